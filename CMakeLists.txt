@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(halftruck VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HALFTRUCK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HALFTRUCK_TESTS "Build the GoogleTest suites" ON)
+option(HALFTRUCK_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra -Werror -Wshadow -Wconversion -Wno-sign-conversion)
+if(HALFTRUCK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The portable core: headers only, freestanding, no allocation.
+add_library(halftruck_core INTERFACE)
+target_include_directories(halftruck_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
+
+add_subdirectory(host-sim)
+
+if(HALFTRUCK_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,149 @@
+// One truck on one road: the model, the classic 4th-order Runge-Kutta step
+// (spec section 9) and the truck's position. One call to step() advances exactly
+// one fixed step: four model evaluations, the first reused from the step before.
+#pragma once
+
+#include <cstdint>
+
+#include "halftruck/half_truck_model.hpp"
+#include "halftruck/road_source.hpp"
+#include "halftruck/scalar_traits.hpp"
+#include "halftruck/vehicle_state.hpp"
+
+namespace halftruck {
+
+enum class SimStatus {
+    ok,
+    invalid_params,
+    invalid_road,
+    step_not_positive,   // dt must be finite and > 0
+    speed_not_valid,     // speed must be finite and >= 0
+};
+
+constexpr const char* describe(SimStatus s) {
+    switch (s) {
+        case SimStatus::ok: return "ok";
+        case SimStatus::invalid_params: return "invalid vehicle parameters";
+        case SimStatus::invalid_road: return "invalid road";
+        case SimStatus::step_not_positive: return "the time step must be finite and greater than zero";
+        case SimStatus::speed_not_valid: return "the speed must be finite and not negative";
+    }
+    return "unknown";
+}
+
+struct SimSetup {
+    SimStatus status = SimStatus::ok;
+    ParamCheck params{};
+    RoadStatus road = RoadStatus::ok;
+    constexpr bool ok() const { return status == SimStatus::ok; }
+};
+
+template <typename T>
+class RideSimulation {
+public:
+    // Starts at rest in static equilibrium with the front axle at start_m.
+    SimSetup initialize(const VehicleParams& params, const ModelFeatures& features, const RoadSource<T>& road,
+                        double speed_mps, double dt_s, double start_m) {
+        ready_ = false;
+        SimSetup setup{};
+        setup.params = model_.initialize(params, features);
+        if (!setup.params.ok()) {
+            setup.status = SimStatus::invalid_params;
+            return setup;
+        }
+        setup.road = road.check();
+        if (setup.road != RoadStatus::ok) {
+            setup.status = SimStatus::invalid_road;
+            return setup;
+        }
+        if (!is_finite(dt_s) || !(dt_s > 0.0)) {
+            setup.status = SimStatus::step_not_positive;
+            return setup;
+        }
+        if (!is_finite(speed_mps) || speed_mps < 0.0 || !is_finite(start_m)) {
+            setup.status = SimStatus::speed_not_valid;
+            return setup;
+        }
+        road_ = road;
+        dt_s_ = dt_s;
+        h_ = lit<T>(dt_s);
+        half_h_ = lit<T>(0.5 * dt_s);
+        sixth_h_ = lit<T>(dt_s / 6.0);
+        speed_mps_ = lit<T>(speed_mps);
+        front_x_m_ = lit<T>(start_m);
+        state_ = VehicleState<T>{};
+        steps_ = 0;
+        current_ = evaluate(state_, front_x_m_);
+        ready_ = true;
+        return setup;
+    }
+
+    // The speed is held constant within a step; it may change between steps.
+    // The tire damping sees v r'(x), so the cached evaluation is redone.
+    void set_speed_mps(T speed_mps) {
+        if (speed_mps == speed_mps_) return;
+        speed_mps_ = speed_mps;
+        if (ready_) current_ = evaluate(state_, front_x_m_);
+    }
+
+    void step() {
+        if (!ready_) return;
+        const StateRate<T>& k1 = current_.rate;
+        const T mid_x = front_x_m_ + half_h_ * speed_mps_;
+        const T end_x = front_x_m_ + h_ * speed_mps_;
+        const StateRate<T> k2 = evaluate(advanced(state_, k1, half_h_), mid_x).rate;
+        const StateRate<T> k3 = evaluate(advanced(state_, k2, half_h_), mid_x).rate;
+        const StateRate<T> k4 = evaluate(advanced(state_, k3, h_), end_x).rate;
+        StateRate<T> k{};
+        k.z = weighted(k1.z, k2.z, k3.z, k4.z);
+        k.theta = weighted(k1.theta, k2.theta, k3.theta, k4.theta);
+        k.zf = weighted(k1.zf, k2.zf, k3.zf, k4.zf);
+        k.zr = weighted(k1.zr, k2.zr, k3.zr, k4.zr);
+        k.vz = weighted(k1.vz, k2.vz, k3.vz, k4.vz);
+        k.vtheta = weighted(k1.vtheta, k2.vtheta, k3.vtheta, k4.vtheta);
+        k.vzf = weighted(k1.vzf, k2.vzf, k3.vzf, k4.vzf);
+        k.vzr = weighted(k1.vzr, k2.vzr, k3.vzr, k4.vzr);
+        state_ = advanced(state_, k, sixth_h_);
+        front_x_m_ = end_x;
+        ++steps_;
+        current_ = evaluate(state_, front_x_m_);
+    }
+
+    bool ready() const { return ready_; }
+    const VehicleState<T>& state() const { return state_; }
+    // Forces, rates and the comfort-point acceleration at the current state.
+    const ModelEvaluation<T>& current() const { return current_; }
+    T front_x_m() const { return front_x_m_; }
+    T rear_x_m() const { return front_x_m_ - model_.wheelbase_m(); }
+    T speed_mps() const { return speed_mps_; }
+    std::uint64_t steps() const { return steps_; }
+    double time_s() const { return static_cast<double>(steps_) * dt_s_; }
+    double dt_s() const { return dt_s_; }
+    const HalfTruckModel<T>& model() const { return model_; }
+    const RoadSource<T>& road() const { return road_; }
+    RoadPoint<T> road_front() const { return road_.at(front_x_m_); }
+    RoadPoint<T> road_rear() const { return road_.at(rear_x_m()); }
+
+private:
+    ModelEvaluation<T> evaluate(const VehicleState<T>& y, T front_x) const {
+        return model_.evaluate(y, road_.at(front_x), road_.at(front_x - model_.wheelbase_m()), speed_mps_);
+    }
+
+    // k1 + 2 k2 + 2 k3 + k4; the h/6 is applied by the caller.
+    static T weighted(T a, T b, T c, T d) { return a + lit<T>(2.0) * (b + c) + d; }
+
+    HalfTruckModel<T> model_{};
+    RoadSource<T> road_ = RoadSource<T>::flat();
+    VehicleState<T> state_{};
+    ModelEvaluation<T> current_{};
+    T h_ = lit<T>(0.0);
+    T half_h_ = lit<T>(0.0);
+    T sixth_h_ = lit<T>(0.0);
+    T speed_mps_ = lit<T>(0.0);
+    T front_x_m_ = lit<T>(0.0);
+    double dt_s_ = 0.0;
+    std::uint64_t steps_ = 0;
+    bool ready_ = false;
+};
+
+}  // namespace halftruck

@@ -1,0 +1,182 @@
+// Road elevation and slope along the road (spec section 8). One small value type
+// for every kind of road, so the model steps without virtual calls or heap.
+#pragma once
+
+#include <cstddef>
+
+#include "halftruck/scalar_traits.hpp"
+#include "halftruck/span.hpp"
+
+namespace halftruck {
+
+template <typename T>
+struct RoadPoint {
+    T elevation_m;
+    T slope;  // dr/dx, dimensionless
+};
+
+enum class RoadKind { flat, half_sine, trapezoid, profile };
+
+enum class RoadStatus {
+    ok,
+    height_not_finite,
+    length_not_positive,
+    ramp_out_of_range,  // must satisfy 0 <= R <= L/2
+    start_not_finite,
+    profile_too_short,  // fewer than two samples
+    profile_not_finite,
+    profile_not_increasing,
+};
+
+constexpr const char* describe(RoadStatus s) {
+    switch (s) {
+        case RoadStatus::ok: return "ok";
+        case RoadStatus::height_not_finite: return "height must be a finite number";
+        case RoadStatus::length_not_positive: return "length must be finite and greater than zero";
+        case RoadStatus::ramp_out_of_range: return "ramp must satisfy 0 <= ramp <= length/2";
+        case RoadStatus::start_not_finite: return "start must be a finite number";
+        case RoadStatus::profile_too_short: return "a profile needs at least two samples";
+        case RoadStatus::profile_not_finite: return "a profile sample is not a finite number";
+        case RoadStatus::profile_not_increasing: return "profile distances must be strictly increasing";
+    }
+    return "unknown";
+}
+
+template <typename T>
+class RoadSource {
+public:
+    static constexpr RoadSource flat() { return RoadSource(RoadKind::flat); }
+
+    static constexpr RoadSource half_sine(T height_m, T length_m, T start_m) {
+        RoadSource r(RoadKind::half_sine);
+        r.height_m_ = height_m;
+        r.length_m_ = length_m;
+        r.start_m_ = start_m;
+        return r;
+    }
+
+    static constexpr RoadSource trapezoid(T height_m, T length_m, T ramp_m, T start_m) {
+        RoadSource r(RoadKind::trapezoid);
+        r.height_m_ = height_m;
+        r.length_m_ = length_m;
+        r.ramp_m_ = ramp_m;
+        r.start_m_ = start_m;
+        return r;
+    }
+
+    // Samples stay owned by the caller and must outlive the road.
+    static constexpr RoadSource profile(Span<const T> distance_m, Span<const T> elevation_m) {
+        RoadSource r(RoadKind::profile);
+        r.distance_m_ = distance_m;
+        r.elevation_m_ = elevation_m;
+        return r;
+    }
+
+    // Checks once, at set-up, what at() relies on; O(samples), never per step.
+    RoadStatus check() const {
+        switch (kind_) {
+            case RoadKind::flat: return RoadStatus::ok;
+            case RoadKind::half_sine:
+            case RoadKind::trapezoid: {
+                if (!finite(height_m_)) return RoadStatus::height_not_finite;
+                if (!finite(length_m_) || !(length_m_ > lit<T>(0.0))) return RoadStatus::length_not_positive;
+                if (!finite(start_m_)) return RoadStatus::start_not_finite;
+                if (kind_ == RoadKind::trapezoid &&
+                    (!finite(ramp_m_) || ramp_m_ < lit<T>(0.0) || lit<T>(2.0) * ramp_m_ > length_m_))
+                    return RoadStatus::ramp_out_of_range;
+                return RoadStatus::ok;
+            }
+            case RoadKind::profile: {
+                const std::size_t n = distance_m_.size();
+                if (n < 2 || elevation_m_.size() != n) return RoadStatus::profile_too_short;
+                for (std::size_t i = 0; i < n; ++i) {
+                    if (!finite(distance_m_[i]) || !finite(elevation_m_[i])) return RoadStatus::profile_not_finite;
+                    if (i > 0 && !(distance_m_[i - 1] < distance_m_[i])) return RoadStatus::profile_not_increasing;
+                }
+                return RoadStatus::ok;
+            }
+        }
+        return RoadStatus::ok;
+    }
+
+    RoadPoint<T> at(T x_m) const {
+        switch (kind_) {
+            case RoadKind::flat: break;
+            case RoadKind::half_sine: return half_sine_at(x_m);
+            case RoadKind::trapezoid: return trapezoid_at(x_m);
+            case RoadKind::profile: return profile_at(x_m);
+        }
+        return {lit<T>(0.0), lit<T>(0.0)};
+    }
+
+    // Where the road's features begin and end: for an obstacle its extent, for a
+    // profile its first and last sample, for a flat road zero.
+    T begin_m() const {
+        if (kind_ == RoadKind::profile) return distance_m_[0];
+        return kind_ == RoadKind::flat ? lit<T>(0.0) : start_m_;
+    }
+    T end_m() const {
+        if (kind_ == RoadKind::profile) return distance_m_[distance_m_.size() - 1];
+        return kind_ == RoadKind::flat ? lit<T>(0.0) : start_m_ + length_m_;
+    }
+
+    RoadKind kind() const { return kind_; }
+    T height_m() const { return height_m_; }
+    T length_m() const { return length_m_; }
+    T ramp_m() const { return ramp_m_; }
+    T start_m() const { return start_m_; }
+    std::size_t sample_count() const { return distance_m_.size(); }
+
+private:
+    explicit constexpr RoadSource(RoadKind kind) : kind_(kind) {}
+
+    static bool finite(T v) { return is_finite(ScalarTraits<T>::to_double(v)); }
+
+    RoadPoint<T> half_sine_at(T x_m) const {
+        const T u = x_m - start_m_;
+        if (u < lit<T>(0.0) || u > length_m_) return {lit<T>(0.0), lit<T>(0.0)};
+        const T k = lit<T>(3.14159265358979323846) / length_m_;  // wavenumber, rad/m
+        const T phase = k * u;
+        return {height_m_ * ScalarTraits<T>::sin(phase), height_m_ * k * ScalarTraits<T>::cos(phase)};
+    }
+
+    RoadPoint<T> trapezoid_at(T x_m) const {
+        const T u = x_m - start_m_;
+        const T zero = lit<T>(0.0);
+        if (u < zero || u > length_m_) return {zero, zero};
+        // A zero ramp is a rectangular step: the edges are jumps, stepped through.
+        if (u < ramp_m_) return {height_m_ * u / ramp_m_, height_m_ / ramp_m_};
+        if (u > length_m_ - ramp_m_) return {height_m_ * (length_m_ - u) / ramp_m_, -height_m_ / ramp_m_};
+        return {height_m_, zero};
+    }
+
+    RoadPoint<T> profile_at(T x_m) const {
+        const std::size_t n = distance_m_.size();
+        const T base = elevation_m_[0];  // elevations are relative to the first sample
+        if (!(x_m > distance_m_[0])) return {lit<T>(0.0), lit<T>(0.0)};
+        if (!(x_m < distance_m_[n - 1])) return {elevation_m_[n - 1] - base, lit<T>(0.0)};
+        // Binary search for distance[lo] <= x < distance[hi]: at most 64 halvings.
+        std::size_t lo = 0;
+        std::size_t hi = n - 1;
+        for (int guard = 0; guard < 64 && hi - lo > 1; ++guard) {
+            const std::size_t mid = lo + (hi - lo) / 2;
+            if (distance_m_[mid] <= x_m)
+                lo = mid;
+            else
+                hi = mid;
+        }
+        const T dx = distance_m_[hi] - distance_m_[lo];
+        const T slope = (elevation_m_[hi] - elevation_m_[lo]) / dx;
+        return {elevation_m_[lo] - base + slope * (x_m - distance_m_[lo]), slope};
+    }
+
+    RoadKind kind_;
+    T height_m_ = lit<T>(0.0);
+    T length_m_ = lit<T>(0.0);
+    T ramp_m_ = lit<T>(0.0);
+    T start_m_ = lit<T>(0.0);
+    Span<const T> distance_m_{};
+    Span<const T> elevation_m_{};
+};
+
+}  // namespace halftruck

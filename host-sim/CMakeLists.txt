@@ -1,0 +1,15 @@
+# Host-side readers, writers and commands, shared by the tool and its tests.
+file(GLOB HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(REMOVE_ITEM HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
+add_library(halftruck_host STATIC ${HOST_SOURCES})
+target_include_directories(halftruck_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(halftruck_host PUBLIC halftruck_core)
+
+add_executable(halftruck src/main.cpp)
+target_link_libraries(halftruck PRIVATE halftruck_host)
+
+if(HALFTRUCK_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(halftruck_bench bench/model_step_bench.cpp)
+  target_link_libraries(halftruck_bench PRIVATE halftruck_host benchmark::benchmark)
+endif()

@@ -1,0 +1,55 @@
+// How fast the model steps: steps per second of the double core, for both
+// variants, over a bump (wheels leave the road) and a recorded profile.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "halftruck/ride_simulation.hpp"
+
+namespace {
+
+using halftruck::ModelFeatures;
+using halftruck::RideSimulation;
+using halftruck::RoadSource;
+
+void run_steps(benchmark::State& state, const ModelFeatures& features, const RoadSource<double>& road,
+               double speed_kmh) {
+    constexpr int kSteps = 10000;  // 10 s of road at 1 ms
+    for (auto _ : state) {
+        RideSimulation<double> sim;
+        sim.initialize(halftruck::paper_truck(), features, road, speed_kmh / 3.6, 0.001, 0.0);
+        for (int i = 0; i < kSteps; ++i) sim.step();
+        benchmark::DoNotOptimize(sim.current().comfort_acc_mps2);
+    }
+    state.counters["steps_per_s"] =
+        benchmark::Counter(static_cast<double>(kSteps) * static_cast<double>(state.iterations()),
+                           benchmark::Counter::kIsRate);
+}
+
+void BM_NonlinearHalfSine(benchmark::State& state) {
+    run_steps(state, ModelFeatures::nonlinear(), RoadSource<double>::half_sine(0.2, 1.0, 1.0), 30.0);
+}
+void BM_LinearHalfSine(benchmark::State& state) {
+    run_steps(state, ModelFeatures::linear(), RoadSource<double>::half_sine(0.2, 1.0, 1.0), 30.0);
+}
+void BM_NonlinearProfile(benchmark::State& state) {
+    // 200 m of a wavy profile at 5 cm spacing: the binary search over 4001 samples.
+    static std::vector<double> x, r;
+    if (x.empty()) {
+        for (int i = 0; i <= 4000; ++i) {
+            x.push_back(0.05 * i);
+            r.push_back(0.01 * std::sin(0.7 * x.back()) + 0.004 * std::sin(3.1 * x.back()));
+        }
+    }
+    run_steps(state, ModelFeatures::nonlinear(),
+              RoadSource<double>::profile({x.data(), x.size()}, {r.data(), r.size()}), 72.0);
+}
+
+BENCHMARK(BM_NonlinearHalfSine)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LinearHalfSine)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NonlinearProfile)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

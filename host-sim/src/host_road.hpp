@@ -1,0 +1,36 @@
+// A road the host can run: an obstacle from a SPEC, or a recorded profile whose
+// samples this object owns (the core's RoadSource only borrows them).
+#pragma once
+
+#include <string>
+
+#include "halftruck/road_source.hpp"
+#include "road_csv.hpp"
+#include "road_spec.hpp"
+
+namespace halftruck::host {
+
+class HostRoad {
+public:
+    static HostRoad from_spec(const RoadSpec& spec);
+    static HostRoad from_profile(RoadProfile profile, const std::string& source_name);
+    // Reads FILE.csv (the format is chosen by the file's ending).
+    static HostRoad from_file(const std::string& path);
+
+    // Valid as long as this HostRoad lives and is not moved.
+    RoadSource<double> source() const;
+    const std::string& description() const { return description_; }
+    const char* kind_name() const;
+    const RoadSpec& spec() const { return spec_; }
+    const RoadProfile& profile() const { return profile_; }
+    const std::string& source_name() const { return source_name_; }
+
+private:
+    RoadKind kind_ = RoadKind::flat;
+    RoadSpec spec_{};
+    RoadProfile profile_{};
+    std::string source_name_;
+    std::string description_;
+};
+
+}  // namespace halftruck::host

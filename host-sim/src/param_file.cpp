@@ -1,0 +1,135 @@
+#include "param_file.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+#include "halftruck/param_check.hpp"
+#include "halftruck/param_fields.hpp"
+#include "input_error.hpp"
+#include "input_text.hpp"
+
+namespace halftruck::host {
+namespace {
+
+const ParamField* find_field(std::string_view key) {
+    for (const ParamField& f : kParamFields)
+        if (key == f.key) return &f;
+    return nullptr;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diag = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+// "did you mean 'x'?" when one key is close, else the list of all keys.
+std::string unknown_key_hint(std::string_view key) {
+    const ParamField* best = nullptr;
+    std::size_t best_distance = 0;
+    if (key.size() <= 64) {  // a long key is junk: a distance would not help
+        for (const ParamField& f : kParamFields) {
+            const std::size_t d = edit_distance(key, f.key);
+            if (!best || d < best_distance) {
+                best = &f;
+                best_distance = d;
+            }
+        }
+    }
+    if (best && best_distance <= std::max<std::size_t>(3, key.size() / 3))
+        return "(did you mean '" + std::string(best->key) + "'?)";
+    std::string list = "(known keys:";
+    for (const ParamField& f : kParamFields) list += std::string(" ") + f.key;
+    return list + ")";
+}
+
+// The spring a default bump-stop stiffness derives from: front_bump_stiffness_npm -> front_stiffness_npm.
+std::string spring_key(std::string bump_key) {
+    const std::size_t at = bump_key.find("bump_");
+    if (at != std::string::npos) bump_key.erase(at, 5);
+    return bump_key;
+}
+
+std::string where(const std::string& source, std::size_t line) {
+    return line ? source + ":" + std::to_string(line) : source;
+}
+
+}  // namespace
+
+VehicleParams parse_params(const std::string& text, const std::string& source_name,
+                           const VehicleParams& base) {
+    VehicleParams p = base;
+    std::size_t line_of[kParamFieldCount] = {};  // where each key was set, 0 if not
+    text::LineReader lines(text);
+    std::string_view line;
+    std::size_t number = 0;
+    while (lines.next(line, number)) {
+        const std::string at = where(source_name, number) + ": ";
+        const std::string_view content = text::trim(line.substr(0, line.find('#')));
+        if (content.empty()) continue;
+        const std::size_t eq = content.find('=');
+        const std::string_view key =
+            eq == std::string_view::npos ? content : text::trim(content.substr(0, eq));
+        if (eq == std::string_view::npos || key.empty())
+            throw InputError(at + "expected 'key = value', got " + text::quote(content));
+        const ParamField* field = find_field(key);
+        if (!field) throw InputError(at + "unknown key " + text::quote(key) + " " + unknown_key_hint(key));
+        const std::size_t index = static_cast<std::size_t>(field - kParamFields);
+        if (line_of[index] != 0)
+            throw InputError(at + "key '" + field->key + "' repeated (first given on line " +
+                             std::to_string(line_of[index]) + ")");
+        const std::string_view value = text::trim(content.substr(eq + 1));
+        double v = 0.0;
+        if (const char* problem = text::parse_number(value, v))
+            throw InputError(at + "key '" + field->key + "': value " + text::quote(value) + " " + problem);
+        p.*(field->member) = v;
+        if (field->given) p.*(field->given) = true;
+        line_of[index] = number;
+    }
+
+    const ParamCheck check = check_params(p);
+    if (!check.ok()) {
+        std::string key = check.key;
+        std::string note;
+        const ParamField* field = find_field(key);
+        std::size_t line_no = field ? line_of[field - kParamFields] : 0;
+        if (field && field->given && !(p.*(field->given))) {
+            // A derived bump-stop stiffness: the spring it is derived from is to blame.
+            const std::string spring = spring_key(key);
+            note = " (10 x " + spring + ")";
+            if (const ParamField* s = find_field(spring)) line_no = line_of[s - kParamFields];
+        }
+        throw InputError(where(source_name, line_no) + ": parameter '" + key +
+                         "' = " + text::format_number(check.value) + note + ": " + describe(check.status));
+    }
+    return p;
+}
+
+VehicleParams read_param_file(const std::string& path, const VehicleParams& base) {
+    return parse_params(text::read_file(path), path, base);
+}
+
+std::string format_params(const VehicleParams& params) {
+    std::string out;
+    for (const ParamField& f : kParamFields) {
+        if (f.given && !(params.*(f.given))) {
+            out += std::string("# ") + f.key + " not given: defaults to 10 x " + spring_key(f.key) + "\n";
+            continue;
+        }
+        out += std::string(f.key) + " = " + text::format_number(params.*(f.member)) + "\n";
+    }
+    return out;
+}
+
+}  // namespace halftruck::host

@@ -1,0 +1,24 @@
+// Parameter files (spec section 2): `key = value` a line, `#` starts a comment.
+#pragma once
+
+#include <string>
+
+#include "halftruck/vehicle_params.hpp"
+
+namespace halftruck::host {
+
+// Reads the file over `base` (keys not given keep their value in base).
+// Throws InputError naming the file, the line and the key for: a file that
+// cannot be read, a line that is not `key = value`, an unknown key, a repeated
+// key, a value that is not a finite number, and (after reading) a set that
+// check_params() rejects.
+VehicleParams read_param_file(const std::string& path, const VehicleParams& base = VehicleParams{});
+
+// The same, from text already in memory; `source_name` stands for the file in messages.
+VehicleParams parse_params(const std::string& text, const std::string& source_name,
+                           const VehicleParams& base = VehicleParams{});
+
+// Writes every key of the table with its value, in the file format.
+std::string format_params(const VehicleParams& params);
+
+}  // namespace halftruck::host

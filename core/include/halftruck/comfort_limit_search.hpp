@@ -1,0 +1,78 @@
+// The comfort speed limit of one road (spec section 11): SpeedLimitSweep decides
+// which speed to try, a ComfortRun scores it. It works in bounded slices:
+// run(max_steps) advances by at most that many model steps, so an ECU can call it
+// in the background of its control loop, and the host to completion; the answer
+// does not depend on the slice size.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "halftruck/comfort_run.hpp"
+#include "halftruck/speed_limit_sweep.hpp"
+
+namespace halftruck {
+
+struct LimitSearchConfig {
+    SweepConfig sweep{};
+    ComfortRunConfig run{};
+};
+
+template <typename T, std::size_t RmsCapacity>
+class ComfortLimitSearch {
+public:
+    LimitStatus start(const VehicleParams& params, const ModelFeatures& features, const RoadSource<T>& road,
+                      const LimitSearchConfig& config) {
+        params_ = params;
+        features_ = features;
+        road_ = road;
+        run_config_ = config.run;
+        run_config_.stop_at_limit = true;  // an exceeding run has said all it can
+        runs_ = 0;
+        steps_ = 0;
+        run_status_ = ComfortRunStatus::ok;
+        if (sweep_.start(config.sweep) == LimitStatus::running) start_run();
+        return sweep_.status();
+    }
+
+    // Advances the search by at most max_steps model steps.
+    LimitStatus run(std::uint64_t max_steps) {
+        std::uint64_t budget = max_steps;
+        while (sweep_.status() == LimitStatus::running && budget > 0) {
+            const std::uint64_t taken = run_.advance(budget);
+            budget -= taken;
+            steps_ += taken;
+            if (!run_.finished()) continue;
+            ++runs_;
+            if (sweep_.report(run_.exceeded(), run_.peak_rcl_db()) == LimitStatus::running) start_run();
+        }
+        return sweep_.status();
+    }
+
+    LimitStatus status() const { return sweep_.status(); }
+    double limit_kmh() const { return sweep_.limit_kmh(); }
+    double rcl_at_limit_db() const { return sweep_.rcl_at_limit_db(); }
+    double first_over_kmh() const { return sweep_.first_over_kmh(); }
+    std::uint64_t runs() const { return runs_; }
+    std::uint64_t steps() const { return steps_; }
+    ComfortRunStatus run_status() const { return run_status_; }
+    const ComfortRun<T, RmsCapacity>& current_run() const { return run_; }
+
+private:
+    void start_run() {
+        run_status_ = run_.start(params_, features_, road_, sweep_.next_speed_kmh(), run_config_);
+        if (run_status_ != ComfortRunStatus::ok) sweep_.fail();
+    }
+
+    VehicleParams params_{};
+    ModelFeatures features_{};
+    RoadSource<T> road_ = RoadSource<T>::flat();
+    ComfortRunConfig run_config_{};
+    SpeedLimitSweep sweep_{};
+    ComfortRun<T, RmsCapacity> run_{};
+    ComfortRunStatus run_status_ = ComfortRunStatus::ok;
+    std::uint64_t runs_ = 0;
+    std::uint64_t steps_ = 0;
+};
+
+}  // namespace halftruck

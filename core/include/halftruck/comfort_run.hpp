@@ -1,0 +1,131 @@
+// One constant-speed run scored for comfort: the model, stepped in bounded
+// slices, feeds the running RMS; the run keeps its peak and overall levels and
+// can stop as soon as the comfort limit is exceeded (all a limit search needs).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "halftruck/ride_comfort.hpp"
+#include "halftruck/ride_simulation.hpp"
+#include "halftruck/run_length.hpp"
+#include "halftruck/running_rms.hpp"
+
+namespace halftruck {
+
+struct ComfortRunConfig {
+    double dt_s = 0.001;
+    double tau_s = 1.0;            // running-RMS window (ISO 2631-1's 1 s)
+    std::size_t block_samples = 1; // > 1: feed the window block mean squares
+    double limit_db = kComfortLimitDb;
+    bool stop_at_limit = false;    // end the run at the first sample over the limit
+    double duration_s = -1.0;      // negative: the spec's default for the road
+};
+
+enum class ComfortRunStatus {
+    ok,
+    invalid_setup,       // see sim_setup
+    window_not_fitting,  // tau / (dt * block) is below 1 or above the capacity
+    never_ends,          // speed 0 over a road with an end, and no duration
+    too_long,            // more than kMaxRunSteps steps
+};
+
+inline constexpr double kMaxRunSteps = 2e9;  // a bound on one run's work
+
+template <typename T, std::size_t RmsCapacity>
+class ComfortRun {
+public:
+    ComfortRunStatus start(const VehicleParams& params, const ModelFeatures& features, const RoadSource<T>& road,
+                           double speed_kmh, const ComfortRunConfig& config) {
+        finished_ = true;
+        exceeded_ = false;
+        const double speed_mps = speed_kmh / 3.6;
+        const double start_m = default_start_m(road);
+        sim_setup_ = sim_.initialize(params, features, road, speed_mps, config.dt_s, start_m);
+        if (!sim_setup_.ok()) return ComfortRunStatus::invalid_setup;
+        const double entries = config.tau_s / (config.dt_s * static_cast<double>(config.block_samples));
+        if (!is_finite(entries) || config.block_samples < 1 || !(entries >= 0.5) ||
+            !(entries < static_cast<double>(RmsCapacity) + 0.5))
+            return ComfortRunStatus::window_not_fitting;
+        rms_.initialize(static_cast<std::size_t>(entries + 0.5), config.block_samples);
+        double duration = config.duration_s;
+        if (!(duration > 0.0)) {
+            duration = default_duration_s(road, params.wheelbase_m(), speed_mps, start_m);
+            if (duration < 0.0) return ComfortRunStatus::never_ends;
+        }
+        const double ratio = duration / config.dt_s;
+        if (!is_finite(ratio) || ratio > kMaxRunSteps) return ComfortRunStatus::too_long;
+        total_steps_ = static_cast<std::uint64_t>(run_steps(duration, config.dt_s));
+        limit_sum_ = lit<T>(mean_square_at_db(config.limit_db) * static_cast<double>(rms_.window_entries()));
+        stop_at_limit_ = config.stop_at_limit;
+        peak_sum_ = lit<T>(0.0);
+        overall_sum_ = lit<T>(0.0);
+        samples_ = 0;
+        speed_kmh_ = speed_kmh;
+        finished_ = false;
+        take_sample();  // t = 0
+        return ComfortRunStatus::ok;
+    }
+
+    // Advances by at most max_steps model steps; returns the steps taken.
+    std::uint64_t advance(std::uint64_t max_steps) {
+        std::uint64_t taken = 0;
+        while (!finished_ && taken < max_steps) {
+            sim_.step();
+            ++taken;
+            take_sample();
+            if (sim_.steps() >= total_steps_ || (stop_at_limit_ && exceeded_)) finished_ = true;
+        }
+        return taken;
+    }
+
+    bool finished() const { return finished_; }
+    bool exceeded() const { return exceeded_; }  // the running RMS passed the limit
+    double speed_kmh() const { return speed_kmh_; }
+    std::uint64_t total_steps() const { return total_steps_; }
+    std::uint64_t steps_done() const { return sim_.steps(); }
+    const SimSetup& sim_setup() const { return sim_setup_; }
+    const RideSimulation<T>& simulation() const { return sim_; }
+    const RunningRms<T, RmsCapacity>& running_rms() const { return rms_; }
+
+    // Largest running RMS so far, as a level. (An early-stopped run reports the
+    // level where it stopped: at least the limit.)
+    double peak_rcl_db() const { return db_of(ScalarTraits<T>::to_double(peak_sum_) / window()); }
+    // RMS over every sample of the run so far.
+    double overall_rcl_db() const {
+        return db_of(ScalarTraits<T>::to_double(overall_sum_) / static_cast<double>(samples_));
+    }
+    // The running RMS now, as a level.
+    double running_rcl_db() const { return db_of(ScalarTraits<T>::to_double(rms_.sum_of_squares()) / window()); }
+
+private:
+    static double db_of(double mean_square) {
+        return mean_square > 0.0 ? rcl_db_of_mean_square(mean_square) : -__builtin_huge_val();  // no motion
+    }
+    double window() const { return static_cast<double>(rms_.window_entries()); }
+
+    void take_sample() {
+        const T acc = sim_.current().comfort_acc_mps2;
+        overall_sum_ = overall_sum_ + acc * acc;
+        ++samples_;
+        if (!rms_.push(acc)) return;
+        const T sum = rms_.sum_of_squares();
+        if (sum > peak_sum_) peak_sum_ = sum;
+        if (sum > limit_sum_) exceeded_ = true;
+    }
+
+    RideSimulation<T> sim_{};
+    RunningRms<T, RmsCapacity> rms_{};
+    SimSetup sim_setup_{};
+    T limit_sum_ = lit<T>(0.0);
+    T peak_sum_ = lit<T>(0.0);
+    T overall_sum_ = lit<T>(0.0);
+    std::uint64_t total_steps_ = 0;
+    std::uint64_t samples_ = 0;
+    double speed_kmh_ = 0.0;
+    bool stop_at_limit_ = false;
+    bool finished_ = true;
+    bool exceeded_ = false;
+};
+
+}  // namespace halftruck

@@ -1,0 +1,92 @@
+#include <cstdio>
+
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "comfort_limit.hpp"
+#include "halftruck/ride_comfort.hpp"
+#include "input_error.hpp"
+#include "json_object.hpp"
+#include "run_options.hpp"
+
+namespace halftruck::host {
+
+namespace {
+
+std::vector<OptionSpec> limit_options() {
+    std::vector<OptionSpec> table = truck_and_model_options();
+    for (auto& o : road_options()) table.push_back(o);
+    table.push_back({"dt", true, false, "S", "integration step, s (default 0.001)"});
+    table.push_back({"tau", true, false, "S", "running-RMS window for the RCL, s (default 1)"});
+    const std::vector<OptionSpec> own = {
+        {"from-kmh", true, false, "V", "lowest speed of the search, km/h (default 5)"},
+        {"to-kmh", true, false, "V", "highest speed of the search, km/h (default 150)"},
+        {"step-kmh", true, false, "S", "sweep step, km/h (default 1)"},
+        {"resolution-kmh", true, false, "S", "bisection resolution, km/h (default 0.1)"},
+        {"json", false, false, "", "print one JSON object"},
+        {"help", false, false, "", "show this help"},
+    };
+    table.insert(table.end(), own.begin(), own.end());
+    return table;
+}
+
+}  // namespace
+
+int limit_command(const std::vector<std::string>& args) {
+    const auto table = limit_options();
+    const ParsedOptions options = parse_options("limit", table, args);
+    if (options.has("help")) {
+        std::printf(
+            "usage: halftruck limit [options]\n\nThe largest speed up to which every speed keeps the peak RCL at or "
+            "below 113 dB.\n\n%s",
+            options_help(table).c_str());
+        return 0;
+    }
+    const RideRunConfig config = ride_config_from(options);
+    const HostRoad road = road_from(options);
+    SweepConfig sweep;
+    sweep.v_lo_kmh = positive_or(options, "from-kmh", sweep.v_lo_kmh);
+    sweep.v_hi_kmh = positive_or(options, "to-kmh", sweep.v_hi_kmh);
+    sweep.sweep_step_kmh = positive_or(options, "step-kmh", sweep.sweep_step_kmh);
+    sweep.resolution_kmh = positive_or(options, "resolution-kmh", sweep.resolution_kmh);
+    const LimitResult r = find_comfort_limit(road, config, sweep);
+
+    if (options.has("json")) {
+        JsonObject report;
+        report.add("limit_kmh", r.limit_kmh);
+        report.add("status", limit_status_name(r.status));
+        report.add("rcl_at_limit_db", r.rcl_at_limit_db);
+        report.add("first_over_kmh", r.first_over_kmh);
+        report.add("limit_db", kComfortLimitDb);
+        report.add("runs", r.runs);
+        report.add("steps", r.steps);
+        report.add("elapsed_s", r.elapsed_s);
+        report.add("model", model_name(config.features));
+        report.add("road", road.description());
+        report.add("tau_s", config.tau_s);
+        report.add("dt_s", config.dt_s);
+        std::printf("%s\n", report.str().c_str());
+        return 0;
+    }
+    switch (r.status) {
+        case LimitStatus::found:
+            std::printf("comfort speed limit %.1f km/h (peak RCL %.2f dB there; %.1f km/h is over %g dB)\n",
+                        r.limit_kmh, r.rcl_at_limit_db, r.first_over_kmh, kComfortLimitDb);
+            break;
+        case LimitStatus::above_range:
+            std::printf("comfort speed limit above %g km/h: no speed up to there exceeds %g dB (peak RCL %.2f dB at "
+                        "%g km/h)\n",
+                        r.limit_kmh, kComfortLimitDb, r.rcl_at_limit_db, r.limit_kmh);
+            break;
+        case LimitStatus::below_range:
+            std::printf("comfort speed limit below %g km/h: already there the peak RCL is over %g dB\n", r.limit_kmh,
+                        kComfortLimitDb);
+            break;
+        default: break;
+    }
+    std::printf("%s, %s model; %llu runs, %llu steps, %.3f s\n", road.description().c_str(),
+                model_name(config.features).c_str(), static_cast<unsigned long long>(r.runs),
+                static_cast<unsigned long long>(r.steps), r.elapsed_s);
+    return 0;
+}
+
+}  // namespace halftruck::host

@@ -1,0 +1,52 @@
+// halftruck: ride comfort of a non-linear half truck, from the command line.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "input_error.hpp"
+
+namespace {
+
+void usage(std::FILE* to) {
+    std::fprintf(to,
+                 "usage: halftruck COMMAND [options]\n\n"
+                 "commands:\n"
+                 "  simulate   run the half truck at constant speed over a road\n"
+                 "  sweep      peak and overall RCL at each speed of a range\n"
+                 "  limit      the comfort speed limit of a road (peak RCL <= 113 dB)\n"
+                 "  paper      the paper's cases, ours beside its: docs/paper.md and plots\n\n"
+                 "'halftruck COMMAND --help' lists a command's options.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) {
+        usage(stderr);
+        return 2;
+    }
+    const std::string command = args.front();
+    args.erase(args.begin());
+    try {
+        if (command == "simulate") return halftruck::host::simulate_command(args);
+        if (command == "sweep") return halftruck::host::sweep_command(args);
+        if (command == "limit") return halftruck::host::limit_command(args);
+        if (command == "paper") return halftruck::host::paper_command(args);
+        if (command == "--help" || command == "help") {
+            usage(stdout);
+            return 0;
+        }
+        std::fprintf(stderr, "halftruck: error: unknown command '%s' (commands: simulate, sweep, limit, paper; see 'halftruck --help')\n",
+                     command.c_str());
+        return 2;
+    } catch (const halftruck::host::InputError& e) {
+        std::fprintf(stderr, "halftruck: error: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "halftruck: internal error: %s\n", e.what());
+        return 1;
+    }
+}

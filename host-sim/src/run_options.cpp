@@ -1,0 +1,109 @@
+#include "run_options.hpp"
+
+#include "input_error.hpp"
+#include "param_file.hpp"
+#include "road_spec.hpp"
+
+namespace halftruck::host {
+
+std::vector<OptionSpec> truck_and_model_options() {
+    return {
+        {"model", true, false, "linear|nonlinear", "model variant (default nonlinear, the paper's model)"},
+        {"feature", true, true, "NAME=on|off",
+         "switch one non-linear feature: large_angle, spring, damper, bump_stop, tire_liftoff"},
+        {"truck", true, false, "paper|damped", "built-in truck data (default paper: the paper's Table 2)"},
+        {"params", true, false, "FILE", "parameter file (key = value) over the truck's data"},
+    };
+}
+
+std::vector<OptionSpec> road_options() {
+    return {
+        {"road", true, false, "SPEC",
+         "flat | half-sine:height=H,length=L[,start=X0] | trapezoid:height=H,length=L[,ramp=R][,start=X0]"},
+        {"road-file", true, false, "FILE.csv", "recorded profile with header distance_m,elevation_m"},
+    };
+}
+
+ModelFeatures features_from(const ParsedOptions& options) {
+    ModelFeatures features = ModelFeatures::nonlinear();
+    if (const auto model = options.value("model")) {
+        if (*model == "linear")
+            features = ModelFeatures::linear();
+        else if (*model != "nonlinear")
+            throw InputError(options.command + ": --model '" + *model + "': expected 'linear' or 'nonlinear'");
+    }
+    for (const std::string& item : options.values("feature")) {
+        const auto eq = item.find('=');
+        const std::string name = item.substr(0, eq);
+        const std::string state = eq == std::string::npos ? "" : item.substr(eq + 1);
+        bool ModelFeatures::*member = nullptr;
+        for (const auto& f : kFeatureNames)
+            if (name == f.name) member = f.member;
+        if (!member)
+            throw InputError(options.command + ": --feature '" + item + "': unknown feature '" + name +
+                             "' (known: large_angle, spring, damper, bump_stop, tire_liftoff)");
+        if (state != "on" && state != "off")
+            throw InputError(options.command + ": --feature '" + item + "': expected NAME=on or NAME=off");
+        features.*member = state == "on";
+    }
+    return features;
+}
+
+std::string model_name(const ModelFeatures& features) {
+    if (features == ModelFeatures::linear()) return "linear";
+    if (features == ModelFeatures::nonlinear()) return "nonlinear";
+    return "custom";
+}
+
+VehicleParams params_from(const ParsedOptions& options) {
+    VehicleParams params = paper_truck();
+    if (const auto truck = options.value("truck")) {
+        if (*truck == "damped")
+            params = damped_example_truck();
+        else if (*truck != "paper")
+            throw InputError(options.command + ": --truck '" + *truck + "': expected 'paper' or 'damped'");
+    }
+    if (const auto path = options.value("params")) params = read_param_file(*path, params);
+    return params;
+}
+
+HostRoad road_from(const ParsedOptions& options) {
+    const auto spec = options.value("road");
+    const auto file = options.value("road-file");
+    if (spec && file) throw InputError(options.command + ": give either --road or --road-file, not both");
+    if (spec) return HostRoad::from_spec(parse_road_spec(*spec));
+    if (file) return HostRoad::from_file(*file);
+    throw InputError(options.command + ": no road: give --road SPEC or --road-file FILE.csv");
+}
+
+std::vector<OptionSpec> step_options() {
+    return {
+        {"dt", true, false, "S", "integration step, s (default 0.001)"},
+        {"tau", true, false, "S", "running-RMS window for the RCL, s (default 1)"},
+        {"duration", true, false, "S", "run time, s (default: until the rear axle has left the road's feature, + 3 s)"},
+    };
+}
+
+RideRunConfig ride_config_from(const ParsedOptions& options) {
+    RideRunConfig config;
+    config.features = features_from(options);
+    config.params = params_from(options);
+    if (const auto dt = options.number("dt")) config.dt_s = *dt;
+    if (const auto tau = options.number("tau")) config.tau_s = *tau;
+    if (const auto duration = options.number("duration")) {
+        if (!(*duration > 0.0))
+            throw InputError(options.command + ": --duration " + *options.value("duration") + ": must be > 0");
+        config.duration_s = *duration;
+    }
+    return config;
+}
+
+double positive_or(const ParsedOptions& options, const std::string& name, double fallback) {
+    const auto v = options.number(name);
+    if (!v) return fallback;
+    if (!(*v > 0.0))
+        throw InputError(options.command + ": --" + name + " " + *options.value(name) + ": must be greater than zero");
+    return *v;
+}
+
+}  // namespace halftruck::host

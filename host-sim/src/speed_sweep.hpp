@@ -1,0 +1,34 @@
+// RCL against speed: one full constant-speed run per speed (spec section 11's RCL(v)).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "host_road.hpp"
+#include "ride_run.hpp"
+
+namespace halftruck::host {
+
+struct SweepPoint {
+    double speed_kmh = 0.0;
+    double peak_rcl_db = 0.0;
+    double overall_rcl_db = 0.0;
+    double peak_acc_mps2 = 0.0;
+    std::uint64_t steps = 0;
+};
+
+// The speeds from, from + step, ... up to `to` (inclusive within rounding).
+// InputError for a range that is empty, not finite, negative, or over 100000 speeds.
+std::vector<double> sweep_speeds(double from_kmh, double to_kmh, double step_kmh);
+
+// Called after each speed with (done, total).
+using SweepProgress = std::function<void(std::size_t, std::size_t)>;
+
+std::vector<SweepPoint> run_sweep(const HostRoad& road, const RideRunConfig& base, const std::vector<double>& speeds,
+                                  const SweepProgress& progress = {});
+
+// A bar on stderr, drawn only when stderr is a terminal.
+SweepProgress terminal_progress_bar(const std::string& label);
+
+}  // namespace halftruck::host

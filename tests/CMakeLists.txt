@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Physics of the core, against the spec and against closed-form references.
+file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(core_tests ${CORE_TEST_SOURCES})
+target_link_libraries(core_tests PRIVATE halftruck_core GTest::gtest_main)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+
+# Host readers and parsers.
+file(GLOB HOST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/*.cpp)
+add_executable(host_tests ${HOST_TEST_SOURCES})
+target_link_libraries(host_tests PRIVATE halftruck_host GTest::gtest_main)
+target_compile_definitions(host_tests PRIVATE HALFTRUCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(host_tests DISCOVERY_TIMEOUT 60)
+
+# The command-line tool, run as a user runs it.
+file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(cli_tests ${CLI_TEST_SOURCES})
+target_link_libraries(cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE
+  HALFTRUCK_BIN="$<TARGET_FILE:halftruck>"
+  HALFTRUCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HALFTRUCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(cli_tests halftruck)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

@@ -2,7 +2,7 @@
 # Sourced, not run. Every step is idempotent, so a second run costs seconds.
 
 # The Debian packages the host build and its tests need.
-HOST_PACKAGES=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev)
+HOST_PACKAGES=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox)
 
 log() { printf '==> %s\n' "$*" >&2; }
 

@@ -1,0 +1,94 @@
+#include "iso8608_road.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "input_error.hpp"
+#include "input_text.hpp"
+
+namespace halftruck::host {
+
+namespace {
+
+constexpr double kN0 = 0.1;       // cycle/m
+constexpr double kNMin = 0.011;   // cycle/m
+constexpr double kNMax = 2.83;    // cycle/m
+constexpr double kMaxSamples = 5e7;
+
+// SplitMix64: a tiny, fully specified generator, so a seed means the same road
+// everywhere (std's distributions are not specified bit for bit).
+std::uint64_t next_random(std::uint64_t& state) {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+}  // namespace
+
+double iso8608_gd_n0(char road_class) {
+    if (road_class < 'A' || road_class > 'H')
+        throw InputError(std::string("ISO 8608 class '") + road_class + "': expected one of A to H");
+    return 16e-6 * std::pow(4.0, road_class - 'A');
+}
+
+double iso8608_psd(char road_class, double n) {
+    const double ratio = n / kN0;
+    return iso8608_gd_n0(road_class) / (ratio * ratio);
+}
+
+RoadProfile iso8608_profile(char road_class, double length_m, double spacing_m, std::uint64_t seed) {
+    iso8608_gd_n0(road_class);  // validates the class
+    if (!std::isfinite(length_m) || !(length_m > 0.0))
+        throw InputError("--length-m " + text::format_number(length_m) + ": must be finite and greater than zero");
+    if (!std::isfinite(spacing_m) || !(spacing_m > 0.0) || spacing_m > length_m)
+        throw InputError("--spacing-m " + text::format_number(spacing_m) +
+                         ": must be greater than zero and at most the length");
+    const double samples = std::floor(length_m / spacing_m + 1e-9) + 1.0;
+    if (samples > kMaxSamples)
+        throw InputError("--length-m " + text::format_number(length_m) + " at --spacing-m " +
+                         text::format_number(spacing_m) + " makes " + text::format_number(samples) +
+                         " samples (at most 5e7)");
+    // Frequency lines k / L inside the band; amplitude sqrt(2 G_d(n) dn) each, so
+    // the variance per line is G_d(n) dn.
+    const double dn = 1.0 / length_m;
+    const long first = static_cast<long>(std::ceil(kNMin / dn));
+    const long last = static_cast<long>(std::floor(kNMax / dn));
+    std::vector<double> amplitude, omega, phase;
+    std::uint64_t state = seed;
+    for (long k = first; k <= last; ++k) {
+        const double n = static_cast<double>(k) * dn;
+        amplitude.push_back(std::sqrt(2.0 * iso8608_psd(road_class, n) * dn));
+        omega.push_back(2.0 * M_PI * n);
+        phase.push_back(2.0 * M_PI * static_cast<double>(next_random(state) >> 11) * 0x1.0p-53);
+    }
+    RoadProfile profile;
+    const auto count = static_cast<std::size_t>(samples);
+    profile.distance_m.resize(count);
+    profile.elevation_m.resize(count);
+    for (std::size_t i = 0; i < count; ++i) profile.distance_m[i] = static_cast<double>(i) * spacing_m;
+    // Each line's cosine by rotating a unit phasor one spacing per sample (a
+    // multiply-add instead of a cos), re-anchored exactly every 256 samples so
+    // rounding cannot build up.
+    for (std::size_t j = 0; j < amplitude.size(); ++j) {
+        const double step_cos = std::cos(omega[j] * spacing_m), step_sin = std::sin(omega[j] * spacing_m);
+        double re = 0.0, im = 0.0;
+        for (std::size_t i = 0; i < count; ++i) {
+            if (i % 256 == 0) {
+                const double angle = omega[j] * profile.distance_m[i] + phase[j];
+                re = std::cos(angle);
+                im = std::sin(angle);
+            }
+            profile.elevation_m[i] += amplitude[j] * re;
+            const double next_re = re * step_cos - im * step_sin;
+            im = re * step_sin + im * step_cos;
+            re = next_re;
+        }
+    }
+    const double base = profile.elevation_m.front();
+    for (double& z : profile.elevation_m) z -= base;
+    return profile;
+}
+
+}  // namespace halftruck::host

@@ -1,0 +1,27 @@
+// ISO 8608 random roads (spec section 8): a sum of sinusoids with seeded random
+// phases whose displacement PSD is G_d(n) = G_d(n0) (n / n0)^-2, n0 = 0.1 cycle/m,
+// over 0.011 to 2.83 cycle/m.
+#pragma once
+
+#include <cstdint>
+
+#include "road_csv.hpp"
+
+namespace halftruck::host {
+
+// G_d(n0) of a class 'A'..'H' in m^3 (geometric means 16e-6 ... 262144e-6).
+// InputError for any other letter.
+double iso8608_gd_n0(char road_class);
+
+// The road's PSD at spatial frequency n (cycle/m), m^3.
+double iso8608_psd(char road_class, double n_cycles_per_m);
+
+// A profile of `length_m` at `spacing_m`, starting at distance 0 and elevation 0
+// (the elevations are relative to the first sample, as every profile's). The
+// sinusoids sit on the grid k / length_m, one per frequency line in the band, so
+// the profile has exactly the class's PSD on that grid. The same seed gives the
+// same profile on every machine (the generator and the phases are our own).
+// InputError for a length, spacing or sample count out of range.
+RoadProfile iso8608_profile(char road_class, double length_m, double spacing_m, std::uint64_t seed);
+
+}  // namespace halftruck::host

@@ -65,10 +65,24 @@ public:
     }
 
     // Samples stay owned by the caller and must outlive the road.
-    static constexpr RoadSource profile(Span<const T> distance_m, Span<const T> elevation_m) {
+    // Evenly spaced samples (to 1e-9 of the spacing) are found by index, others
+    // by binary search: both bounded, the first O(1).
+    static RoadSource profile(Span<const T> distance_m, Span<const T> elevation_m) {
         RoadSource r(RoadKind::profile);
         r.distance_m_ = distance_m;
         r.elevation_m_ = elevation_m;
+        const std::size_t n = distance_m.size();
+        if (n >= 2) {
+            const double first = ScalarTraits<T>::to_double(distance_m[0]);
+            const double step = (ScalarTraits<T>::to_double(distance_m[n - 1]) - first) / static_cast<double>(n - 1);
+            bool even = step > 0.0;
+            for (std::size_t i = 0; even && i < n; ++i) {
+                const double expected = first + step * static_cast<double>(i);
+                const double x = ScalarTraits<T>::to_double(distance_m[i]);
+                even = x - expected <= 1e-9 * step && expected - x <= 1e-9 * step;
+            }
+            r.inverse_spacing_ = even ? 1.0 / step : 0.0;
+        }
         return r;
     }
 
@@ -155,9 +169,19 @@ private:
         const T base = elevation_m_[0];  // elevations are relative to the first sample
         if (!(x_m > distance_m_[0])) return {lit<T>(0.0), lit<T>(0.0)};
         if (!(x_m < distance_m_[n - 1])) return {elevation_m_[n - 1] - base, lit<T>(0.0)};
-        // Binary search for distance[lo] <= x < distance[hi]: at most 64 halvings.
         std::size_t lo = 0;
         std::size_t hi = n - 1;
+        if (inverse_spacing_ > 0.0) {
+            // Even spacing: the index directly, then nudged by one where rounding put it astray.
+            const double u = ScalarTraits<T>::to_double(x_m - distance_m_[0]) * inverse_spacing_;
+            std::size_t k = u <= 0.0 ? 0 : static_cast<std::size_t>(u);
+            if (k > n - 2) k = n - 2;
+            if (k > 0 && x_m < distance_m_[k]) --k;
+            if (k + 2 < n && !(x_m < distance_m_[k + 1])) ++k;
+            lo = k;
+            hi = k + 1;
+        }
+        // Binary search for distance[lo] <= x < distance[hi]: at most 64 halvings.
         for (int guard = 0; guard < 64 && hi - lo > 1; ++guard) {
             const std::size_t mid = lo + (hi - lo) / 2;
             if (distance_m_[mid] <= x_m)
@@ -177,6 +201,7 @@ private:
     T start_m_ = lit<T>(0.0);
     Span<const T> distance_m_{};
     Span<const T> elevation_m_{};
+    double inverse_spacing_ = 0.0;  // 1 / spacing of evenly spaced samples, else 0
 };
 
 }  // namespace halftruck

@@ -1,6 +1,7 @@
 #include "comfort_limit.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 
 #include "halftruck/comfort_limit_search.hpp"
@@ -10,13 +11,20 @@
 namespace halftruck::host {
 
 LimitResult find_comfort_limit(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep) {
+    const auto fail = [](const std::string& option, double value, const std::string& why) {
+        throw InputError("limit: --" + option + " " + text::format_number(value) + ": " + why);
+    };
+    if (!std::isfinite(sweep.v_lo_kmh) || !(sweep.v_lo_kmh > 0.0)) fail("from-kmh", sweep.v_lo_kmh, "must be > 0");
+    if (!std::isfinite(sweep.v_hi_kmh) || !(sweep.v_hi_kmh > sweep.v_lo_kmh))
+        fail("to-kmh", sweep.v_hi_kmh, "must be above --from-kmh " + text::format_number(sweep.v_lo_kmh));
+    if (!std::isfinite(sweep.sweep_step_kmh) || !(sweep.sweep_step_kmh > 0.0))
+        fail("step-kmh", sweep.sweep_step_kmh, "must be > 0");
+    if ((sweep.v_hi_kmh - sweep.v_lo_kmh) / sweep.sweep_step_kmh >= 100000.0)
+        fail("step-kmh", sweep.sweep_step_kmh, "makes 100000 or more sweep speeds (fewer, please)");
+    if (!std::isfinite(sweep.resolution_kmh) || !(sweep.resolution_kmh > 0.0))
+        fail("resolution-kmh", sweep.resolution_kmh, "must be > 0");
     SpeedLimitSweep check;
-    if (check.start(sweep) != LimitStatus::running)
-        throw InputError("speed range " + text::format_number(sweep.v_lo_kmh) + " to " +
-                         text::format_number(sweep.v_hi_kmh) + " km/h in steps of " +
-                         text::format_number(sweep.sweep_step_kmh) + " to " +
-                         text::format_number(sweep.resolution_kmh) +
-                         " km/h: need 0 < from < to, step > 0, resolution > 0");
+    if (check.start(sweep) != LimitStatus::running) fail("from-kmh", sweep.v_lo_kmh, "speed range refused");
     RideRunConfig probe = base;
     probe.speed_kmh = sweep.v_lo_kmh;
     probe.duration_s = -1.0;

@@ -3,8 +3,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 
 #include "input_error.hpp"
@@ -24,13 +26,21 @@ std::string quoted(const std::string& text) {
 
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
-void write_png_plot(const PlotSpec& spec, const std::string& png_path) {
+void check_plot_target(const std::string& png_path) {
     if (!gnuplot_available())
         throw InputError("cannot draw '" + png_path + "': gnuplot is not installed (apt-get install gnuplot-nox)");
+    std::FILE* probe = std::fopen(png_path.c_str(), "ab");
+    if (!probe) throw InputError("cannot create '" + png_path + "': " + std::strerror(errno));
+    std::fclose(probe);
+}
+
+void write_png_plot(const PlotSpec& spec, const std::string& png_path) {
+    check_plot_target(png_path);
     char data_path[] = "/tmp/halftruck-plot-XXXXXX";
     const int fd = ::mkstemp(data_path);
     if (fd < 0) throw InputError("cannot draw '" + png_path + "': no temporary file");
     ::close(fd);
+    const std::string log_path = std::string(data_path) + ".log";
     {
         std::ofstream data(data_path);
         data.precision(10);
@@ -55,12 +65,25 @@ void write_png_plot(const PlotSpec& spec, const std::string& png_path) {
                   quoted(spec.horizontal_label);
     script += "\n";
 
-    std::FILE* pipe = ::popen("gnuplot 2>&1", "w");
+    // gnuplot's own output goes to a log, never onto our stdout (it may carry --json).
+    std::FILE* pipe = ::popen(("gnuplot >'" + log_path + "' 2>&1").c_str(), "w");
     if (!pipe) throw InputError("cannot draw '" + png_path + "': cannot start gnuplot");
     std::fputs(script.c_str(), pipe);
     const int status = ::pclose(pipe);
     std::remove(data_path);
-    if (status != 0) throw InputError("gnuplot failed drawing '" + png_path + "'");
+    std::string complaint;
+    if (std::FILE* log = std::fopen(log_path.c_str(), "r")) {
+        char line[256];
+        while (complaint.empty() && std::fgets(line, sizeof line, log)) {
+            std::string text(line);
+            while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+            if (!text.empty() && text.find_first_not_of(" ^") != std::string::npos) complaint = text;
+        }
+        std::fclose(log);
+    }
+    std::remove(log_path.c_str());
+    if (status != 0)
+        throw InputError("gnuplot failed drawing '" + png_path + "'" + (complaint.empty() ? "" : ": " + complaint));
 }
 
 }  // namespace halftruck::host

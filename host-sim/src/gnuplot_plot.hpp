@@ -25,8 +25,13 @@ struct PlotSpec {
     int height_px = 560;
 };
 
-// Throws InputError when gnuplot is missing or fails, naming the output file.
+// Throws InputError when gnuplot is missing or fails, naming the output file
+// and quoting gnuplot's own first complaint.
 void write_png_plot(const PlotSpec& spec, const std::string& png_path);
+
+// Checks, before any work, that a plot could be written there: gnuplot is
+// installed and the file can be created. InputError otherwise.
+void check_plot_target(const std::string& png_path);
 
 bool gnuplot_available();
 

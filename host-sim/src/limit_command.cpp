@@ -54,8 +54,16 @@ int limit_command(const std::vector<std::string>& args) {
         JsonObject report;
         report.add("limit_kmh", r.limit_kmh);
         report.add("status", limit_status_name(r.status));
-        report.add("rcl_at_limit_db", r.rcl_at_limit_db);
-        report.add("first_over_kmh", r.first_over_kmh);
+        // An exceeding run stops at its first sample over the limit, so below range
+        // the level at v_lo is only "over"; above range no speed was found over.
+        if (r.status == LimitStatus::below_range)
+            report.add_null("rcl_at_limit_db");
+        else
+            report.add("rcl_at_limit_db", r.rcl_at_limit_db);
+        if (r.status == LimitStatus::above_range)
+            report.add_null("first_over_kmh");
+        else
+            report.add("first_over_kmh", r.first_over_kmh);
         report.add("limit_db", kComfortLimitDb);
         report.add("runs", r.runs);
         report.add("steps", r.steps);

@@ -26,7 +26,7 @@ namespace {
 
 struct Trace {
     std::vector<double> t_s, z_m, acc_mps2;
-    double peak_z_m = 0.0, peak_acc_mps2 = 0.0, peak_rcl_db = 0.0;
+    double peak_z_m = 0.0, peak_acc_mps2 = 0.0, peak_rcl_db = 0.0, peak_theta_rad = 0.0;
     double liftoff_s = 0.0, bump_s = 0.0;
 };
 
@@ -43,6 +43,7 @@ Trace trace(const std::string& spec, const VehicleParams& params, const ModelFea
         t.z_m.push_back(sim.state().z_m);
         t.acc_mps2.push_back(e.comfort_acc_mps2);
         t.peak_z_m = std::max(t.peak_z_m, std::fabs(sim.state().z_m));
+        t.peak_theta_rad = std::max(t.peak_theta_rad, std::fabs(sim.state().theta_rad));
         t.peak_acc_mps2 = std::max(t.peak_acc_mps2, std::fabs(e.comfort_acc_mps2));
         t.peak_rcl_db = run.peak_rcl_db();
         if (e.front.tire == 0.0 || e.rear.tire == 0.0) t.liftoff_s += config.dt_s;
@@ -51,11 +52,15 @@ Trace trace(const std::string& spec, const VehicleParams& params, const ModelFea
     return t;
 }
 
-std::string limit_text(const std::string& spec, const VehicleParams& params, const ModelFeatures& features) {
+LimitResult limit_of(const std::string& spec, const VehicleParams& params, const ModelFeatures& features) {
     RideRunConfig config;
     config.params = params;
     config.features = features;
-    const LimitResult r = find_comfort_limit(HostRoad::from_spec(parse_road_spec(spec)), config, SweepConfig{});
+    return find_comfort_limit(HostRoad::from_spec(parse_road_spec(spec)), config, SweepConfig{});
+}
+
+std::string limit_text(const std::string& spec, const VehicleParams& params, const ModelFeatures& features) {
+    const LimitResult r = limit_of(spec, params, features);
     char buf[64];
     switch (r.status) {
         case LimitStatus::found: std::snprintf(buf, sizeof buf, "%.1f km/h", r.limit_kmh); break;
@@ -200,21 +205,30 @@ int paper_command(const std::vector<std::string>& args) {
              "strike their bump stops (%.2f s). The body's acceleration is dominated by those impacts, which a "
              "linear model without bump stops cannot show.\n\n",
              1.0 / (30.0 / 3.6), bump_nl.liftoff_s, bump_nl.bump_s);
-    md.print("**The comfort limits collapse.** 113 dB is an RMS of %.3f m/s^2. Even at 5 km/h, a 0.05 m x 1 m "
-             "bump excites the lightly damped body enough to exceed it, so every one of the paper's obstacles "
-             "gives a limit below 5 km/h with its own data, and still with our damped truck. The paper's limits "
-             "of 75 to 107 km/h need a far better damped truck, or a different RMS (window, weighting or "
-             "reference) than the one it states; it gives neither. On a gentle hump the limit is meaningful: "
-             "0.06 m x 10 m gives %s (paper truck) and %s (damped truck).\n\n",
-             std::sqrt(mean_square_at_db(kComfortLimitDb)),
+    int below = 0, cases = 0;
+    for (const char* spec : {kTrap, kSine10, kSine05})
+        for (const VehicleParams* truck : {&paper, &damped}) {
+            ++cases;
+            below += limit_of(spec, *truck, nl).status == LimitStatus::below_range;
+        }
+    md.print("**The comfort limits collapse.** 113 dB is an RMS of %.3f m/s^2. Of the paper's three obstacles "
+             "run with the nonlinear model on the paper truck and on the damped truck, %d of %d cases already "
+             "exceed it at 5 km/h: a bump of a few centimetres over a metre jolts the axles, and the body rings "
+             "long enough that its 1 s RMS stays above the limit. The paper's limits of 75 to 107 km/h need a "
+             "far better damped truck, or a different RMS (window, weighting or reference) than the one it "
+             "states; it gives neither. On a gentle hump the limit is meaningful: 0.06 m x 10 m gives %s (paper "
+             "truck) and %s (damped truck).\n\n",
+             std::sqrt(mean_square_at_db(kComfortLimitDb)), below, cases,
              limit_text("half-sine:height=0.06,length=10", paper, nl).c_str(),
              limit_text("half-sine:height=0.06,length=10", damped, nl).c_str());
 
     md.print("## Which feature does what (ablation, half-sine 0.2 m x 1 m at 30 km/h, paper truck)\n\n");
     md.print("| model | peak displacement, m | peak acceleration, m/s^2 | peak RCL, dB | time off the road, s | "
              "bump stop, s |\n|---|---|---|---|---|---|\n");
+    double max_pitch = 0.0;
     const auto row = [&](const std::string& name, const ModelFeatures& f) {
         const Trace t = trace(kBump, paper, f, 30.0);
+        max_pitch = std::max(max_pitch, t.peak_theta_rad);
         md.print("| %s | %.3f | %.1f | %.1f | %.3f | %.3f |\n", name.c_str(), t.peak_z_m, t.peak_acc_mps2,
                  t.peak_rcl_db, t.liftoff_s, t.bump_s);
     };
@@ -233,8 +247,9 @@ int paper_command(const std::vector<std::string>& args) {
     md.print("\nThe unilateral tire and the bump stop make most of the difference: once a wheel is in the air "
              "its tire force is zero instead of pulling the axle back, and the axle returns onto a stiff bump "
              "stop. The spring's and damper's non-linearity and the large-angle kinematics change the peaks by "
-             "comparatively little at these amplitudes (pitch stays below %.2f rad).\n\n",
-             0.2);
+             "comparatively little at these amplitudes (the largest pitch in these runs is %.3f rad, where "
+             "sin and the angle differ by %.1f %%).\n\n",
+             max_pitch, 100.0 * (1.0 - std::sin(max_pitch) / max_pitch));
 
     if (plots) {
         write_png_plot(plot("Body displacement, half-sine 0.2 m x 1 m at 30 km/h (paper truck; cf. paper Fig. 7)",

@@ -26,14 +26,17 @@ std::vector<double> sweep_speeds(double from_kmh, double to_kmh, double step_kmh
     return speeds;
 }
 
-std::vector<SweepPoint> run_sweep(const HostRoad& road, const RideRunConfig& base, const std::vector<double>& speeds,
-                                  const SweepProgress& progress) {
-    // Check every speed's set-up before the first run, so a bad one fails at once.
+void plan_sweep(const HostRoad& road, const RideRunConfig& base, const std::vector<double>& speeds) {
     for (double v : speeds) {
         RideRunConfig config = base;
         config.speed_kmh = v;
         plan_ride(road, config);
     }
+}
+
+std::vector<SweepPoint> run_sweep(const HostRoad& road, const RideRunConfig& base, const std::vector<double>& speeds,
+                                  const SweepProgress& progress) {
+    plan_sweep(road, base, speeds);  // a bad speed fails before the first run
     std::vector<SweepPoint> points;
     for (double v : speeds) {
         RideRunConfig config = base;

@@ -22,6 +22,9 @@ struct SweepPoint {
 // InputError for a range that is empty, not finite, negative, or over 100000 speeds.
 std::vector<double> sweep_speeds(double from_kmh, double to_kmh, double step_kmh);
 
+// Checks every speed's set-up (InputError naming the problem) without running.
+void plan_sweep(const HostRoad& road, const RideRunConfig& base, const std::vector<double>& speeds);
+
 // Called after each speed with (done, total).
 using SweepProgress = std::function<void(std::size_t, std::size_t)>;
 

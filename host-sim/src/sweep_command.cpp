@@ -55,6 +55,9 @@ int sweep_command(const std::vector<std::string>& args) {
     const HostRoad road = road_from(options);
     const auto speeds =
         sweep_speeds(required(options, "from-kmh"), required(options, "to-kmh"), required(options, "step-kmh"));
+    // Every input error before any file is created or any run is made.
+    plan_sweep(road, config, speeds);
+    if (const auto png = options.value("plot")) check_plot_target(*png);
     std::optional<OutputFile> csv;
     if (const auto out = options.value("out")) csv.emplace(*out);
     const auto points = run_sweep(road, config, speeds, terminal_progress_bar("sweep"));

@@ -1,0 +1,232 @@
+// `halftruck limit` as a user runs it: the comfort speed limit of spec section 11
+// checked against its definition with `simulate` (the reported limit is
+// comfortable, the first speed over is not), the two out-of-range answers, the
+// options that change the search, and one clear line for every bad input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "cli_runner.hpp"
+
+namespace halftruck::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+const char* const kHump = "--road half-sine:height=0.06,length=10 --truck damped";
+constexpr double kLimitDb = 113.0;
+
+std::string json_string(const std::string& json, const std::string& key) {
+    const std::string needle = "\"" + key + "\": \"";
+    const auto at = json.find(needle);
+    if (at == std::string::npos) return "";
+    const auto begin = at + needle.size();
+    return json.substr(begin, json.find('"', begin) - begin);
+}
+
+// A speed as a shell word that reads back as the same double.
+std::string speed_arg(double kmh) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", kmh);
+    return buf;
+}
+
+// The peak RCL of `simulate` at one speed; NaN when it fails.
+double simulated_peak_rcl(const std::string& road_args, double kmh) {
+    const CliResult r = run_halftruck("simulate " + road_args + " --speed-kmh " + speed_arg(kmh) + " --json");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return json_number(r.out, "peak_rcl_db");
+}
+
+// The default search over the damped truck's hump, shared: a search is many runs.
+class LimitCli : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        hump_ = new CliResult(run_halftruck(std::string("limit ") + kHump + " --json"));
+    }
+    static void TearDownTestSuite() {
+        delete hump_;
+        hump_ = nullptr;
+    }
+    static const CliResult& hump() { return *hump_; }
+
+private:
+    static CliResult* hump_;
+};
+
+CliResult* LimitCli::hump_ = nullptr;
+
+TEST_F(LimitCli, HumpLimitIsFoundWithItsCost) {
+    ASSERT_EQ(hump().exit_code, 0) << hump().err;
+    EXPECT_TRUE(hump().err.empty()) << hump().err;
+    EXPECT_EQ(json_string(hump().out, "status"), "found") << hump().out;
+    const double limit = json_number(hump().out, "limit_kmh");
+    const double first_over = json_number(hump().out, "first_over_kmh");
+    // About 25.3 km/h for this truck and hump; the window only guards against a
+    // search that lands somewhere else entirely.
+    EXPECT_GE(limit, 20.0);
+    EXPECT_LE(limit, 30.0);
+    // Bisection to the default resolution of 0.1 km/h (spec section 11).
+    EXPECT_GT(first_over, limit);
+    EXPECT_LE(first_over - limit, 0.1 + 1e-12);
+    EXPECT_EQ(json_number(hump().out, "limit_db"), kLimitDb);
+    EXPECT_GT(json_number(hump().out, "runs"), 0.0);
+    EXPECT_GT(json_number(hump().out, "steps"), 0.0);
+    EXPECT_GE(json_number(hump().out, "elapsed_s"), 0.0);
+}
+
+TEST_F(LimitCli, LimitIsComfortableAndFirstOverIsNot) {
+    ASSERT_EQ(hump().exit_code, 0) << hump().err;
+    const double limit = json_number(hump().out, "limit_kmh");
+    const double first_over = json_number(hump().out, "first_over_kmh");
+    const double at_limit = simulated_peak_rcl(kHump, limit);
+    EXPECT_LE(at_limit, kLimitDb) << "simulate at the limit, " << limit << " km/h";
+    EXPECT_GT(simulated_peak_rcl(kHump, first_over), kLimitDb) << "simulate at " << first_over << " km/h";
+    // The reported level is that run's: same model, road, step and window, and
+    // both commands print full (round-trip) precision.
+    EXPECT_EQ(json_number(hump().out, "rcl_at_limit_db"), at_limit);
+}
+
+TEST_F(LimitCli, EverySpeedBelowTheLimitIsComfortable) {
+    ASSERT_EQ(hump().exit_code, 0) << hump().err;
+    // The limit is the largest v with RCL(v') <= 113 dB for every v' in [5, v],
+    // not just any comfortable speed: sample that range with a sweep.
+    const double limit = json_number(hump().out, "limit_kmh");
+    const CliResult s = run_halftruck(std::string("sweep ") + kHump + " --from-kmh 5 --to-kmh " +
+                                      speed_arg(limit) + " --step-kmh 5 --json");
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    int points = 0;
+    const std::string key = "\"peak_rcl_db\": ";
+    for (auto at = s.out.find(key); at != std::string::npos; at = s.out.find(key, at + 1)) {
+        ++points;
+        EXPECT_LE(std::strtod(s.out.c_str() + at + key.size(), nullptr), kLimitDb) << s.out;
+    }
+    EXPECT_GE(points, 4) << s.out;
+}
+
+TEST_F(LimitCli, TextReportStatesTheLimit) {
+    ASSERT_EQ(hump().exit_code, 0) << hump().err;
+    const CliResult r = run_halftruck(std::string("limit ") + kHump);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    char expected[64];
+    std::snprintf(expected, sizeof expected, "comfort speed limit %.1f km/h",
+                  json_number(hump().out, "limit_kmh"));
+    EXPECT_THAT(r.out, HasSubstr(expected));
+    EXPECT_THAT(r.out, HasSubstr("runs"));
+}
+
+TEST_F(LimitCli, CoarserResolutionAndOwnRangeStillBracketTheCrossing) {
+    ASSERT_EQ(hump().exit_code, 0) << hump().err;
+    const CliResult r = run_halftruck(std::string("limit ") + kHump +
+                                      " --from-kmh 10 --to-kmh 40 --step-kmh 2 --resolution-kmh 0.5 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_EQ(json_string(r.out, "status"), "found") << r.out;
+    const double limit = json_number(r.out, "limit_kmh");
+    const double first_over = json_number(r.out, "first_over_kmh");
+    EXPECT_GT(first_over, limit);
+    EXPECT_LE(first_over - limit, 0.5 + 1e-12);
+    // The default search swept 5, 6, ... km/h and found every speed comfortable up
+    // to ~25.3 and 26 over: so this sweep of 10, 12, ... first goes over at 26 and
+    // bisects [24, 26].
+    EXPECT_LT(json_number(hump().out, "limit_kmh"), 26.0);
+    EXPECT_GE(limit, 24.0);
+    EXPECT_LE(first_over, 26.0);
+    EXPECT_LE(simulated_peak_rcl(kHump, limit), kLimitDb);
+    EXPECT_GT(simulated_peak_rcl(kHump, first_over), kLimitDb);
+    // Fewer speeds and fewer halvings: fewer runs than the default search.
+    EXPECT_LT(json_number(r.out, "runs"), json_number(hump().out, "runs"));
+}
+
+TEST(LimitCliRange, ToKmhCapsTheSearch) {
+    // Every speed up to 20 km/h is comfortable on this hump (the limit is ~25.3).
+    const CliResult r = run_halftruck(std::string("limit ") + kHump + " --from-kmh 5 --to-kmh 20 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(json_string(r.out, "status"), "above_range") << r.out;
+    EXPECT_EQ(json_number(r.out, "limit_kmh"), 20.0);
+}
+
+TEST(LimitCliRange, FromKmhStartsTheSearch) {
+    // 30 km/h is already over 113 dB on this hump.
+    const CliResult r = run_halftruck(std::string("limit ") + kHump + " --from-kmh 30 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(json_string(r.out, "status"), "below_range") << r.out;
+    EXPECT_EQ(json_number(r.out, "limit_kmh"), 30.0);
+}
+
+TEST(LimitCliRange, SevereBumpIsBelowRange) {
+    const std::string road = "--road half-sine:height=0.1,length=1";
+    const CliResult r = run_halftruck("limit " + road + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(json_string(r.out, "status"), "below_range") << r.out;
+    EXPECT_EQ(json_number(r.out, "limit_kmh"), 5.0);
+    EXPECT_GT(simulated_peak_rcl(road, 5.0), kLimitDb) << "5 km/h must really be over the limit";
+    const CliResult text = run_halftruck("limit " + road);
+    ASSERT_EQ(text.exit_code, 0) << text.err;
+    EXPECT_THAT(text.out, HasSubstr("below 5 km/h"));
+}
+
+TEST(LimitCliRange, TinyBumpIsAboveRange) {
+    const std::string road = "--road half-sine:height=0.001,length=10";
+    const CliResult r = run_halftruck("limit " + road + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(json_string(r.out, "status"), "above_range") << r.out;
+    EXPECT_EQ(json_number(r.out, "limit_kmh"), 150.0);
+    const double at_top = simulated_peak_rcl(road, 150.0);
+    EXPECT_LE(at_top, kLimitDb) << "150 km/h must really be comfortable";
+    EXPECT_EQ(json_number(r.out, "rcl_at_limit_db"), at_top);
+}
+
+TEST(LimitCliRange, FlatRoadIsAboveRange) {
+    // Starting at 140 km/h keeps this to 11 runs (a flat-road run lasts 10 s at any
+    // speed) and still reaches the default top of 150 km/h.
+    const CliResult r = run_halftruck("limit --road flat --from-kmh 140 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(json_string(r.out, "status"), "above_range") << r.out;
+    EXPECT_EQ(json_number(r.out, "limit_kmh"), 150.0);
+}
+
+struct BadInput {
+    const char* args;
+    const char* message;
+};
+
+void PrintTo(const BadInput& b, std::ostream* os) {
+    *os << "halftruck limit ... " << b.args;
+}
+
+class LimitBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(LimitBadInput, ExitsWithCode2AndOneLineNamingTheProblem) {
+    const CliResult r = run_halftruck(std::string("limit ") + kHump + " " + GetParam().args + " --json");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(GetParam().message)) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, LimitBadInput,
+    ::testing::Values(BadInput{"--from-kmh 100 --to-kmh 50", "--to-kmh 50: must be above --from-kmh 100"},
+                      BadInput{"--from-kmh 50 --to-kmh 50", "--to-kmh 50: must be above --from-kmh 50"},
+                      BadInput{"--step-kmh 0", "--step-kmh 0"}, BadInput{"--from-kmh -1", "--from-kmh -1"},
+                      BadInput{"--from-kmh 0", "--from-kmh 0"},
+                      BadInput{"--to-kmh fast", "'fast' is not a number"},
+                      BadInput{"--resolution-kmh 0", "--resolution-kmh 0"},
+                      BadInput{"--resolution-kmh -0.1", "--resolution-kmh -0.1"},
+                      BadInput{"--tau 0", "--tau 0"}, BadInput{"--tau 1e9", "--tau 1000000000"},
+                      BadInput{"--dt 0", "--dt 0"}, BadInput{"--bogus 1", "unknown option '--bogus'"},
+                      BadInput{"--out x.csv", "unknown option '--out'"},
+                      BadInput{"--model quadratic", "'quadratic'"}));
+
+TEST(LimitCliErrors, NoRoadIsNamed) {
+    const CliResult r = run_halftruck("limit --truck damped");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_THAT(r.err, HasSubstr("no road"));
+}
+
+}  // namespace
+}  // namespace halftruck::test

@@ -9,11 +9,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(HALFTRUCK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HALFTRUCK_TESTS "Build the GoogleTest suites" ON)
 option(HALFTRUCK_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(HALFTRUCK_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_compile_options(-Wall -Wextra -Werror -Wshadow -Wconversion -Wno-sign-conversion)
-if(HALFTRUCK_SANITIZE)
+if(HALFTRUCK_FUZZ)
+  # Everything instrumented for coverage; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+elseif(HALFTRUCK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -23,6 +28,9 @@ add_library(halftruck_core INTERFACE)
 target_include_directories(halftruck_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 
 add_subdirectory(host-sim)
+if(HALFTRUCK_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(HALFTRUCK_TESTS)
   enable_testing()

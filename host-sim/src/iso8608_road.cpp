@@ -91,4 +91,16 @@ RoadProfile iso8608_profile(char road_class, double length_m, double spacing_m, 
     return profile;
 }
 
+RoadProfile iso8608_second_track(const RoadProfile& first, char road_class, double length_m, double spacing_m,
+                                 std::uint64_t seed, double correlation) {
+    if (!std::isfinite(correlation) || correlation < 0.0 || correlation > 1.0)
+        throw InputError("--correlation " + text::format_number(correlation) + ": must be from 0 to 1");
+    std::uint64_t state = seed ^ 0x5EC0D7AC4ull;  // a different, still reproducible, stream
+    RoadProfile other = iso8608_profile(road_class, length_m, spacing_m, next_random(state));
+    const double mix = std::sqrt(1.0 - correlation * correlation);
+    for (std::size_t i = 0; i < other.elevation_m.size(); ++i)
+        other.elevation_m[i] = correlation * first.elevation_m[i] + mix * other.elevation_m[i];
+    return other;
+}
+
 }  // namespace halftruck::host

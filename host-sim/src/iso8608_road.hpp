@@ -24,4 +24,11 @@ double iso8608_psd(char road_class, double n_cycles_per_m);
 // InputError for a length, spacing or sample count out of range.
 RoadProfile iso8608_profile(char road_class, double length_m, double spacing_m, std::uint64_t seed);
 
+// A second wheel track correlated with the first by `correlation` (0 to 1):
+// rho * first + sqrt(1 - rho^2) * an independent profile of the same class, so
+// it has the same PSD and, at every frequency, the coherence rho^2. The
+// independent part comes from a seed derived from `seed`.
+RoadProfile iso8608_second_track(const RoadProfile& first, char road_class, double length_m, double spacing_m,
+                                 std::uint64_t seed, double correlation);
+
 }  // namespace halftruck::host

@@ -5,6 +5,7 @@
 
 #include "input_error.hpp"
 #include "input_text.hpp"
+#include "output_file.hpp"
 
 namespace halftruck::host {
 namespace {
@@ -84,6 +85,26 @@ RoadProfile parse_road_csv(const std::string& text, const std::string& source_na
 
 RoadProfile read_road_csv(const std::string& path) {
     return parse_road_csv(text::read_file(path), path);
+}
+
+}  // namespace halftruck::host
+
+namespace halftruck::host {
+
+void write_road_csv(const std::string& path, const RoadProfile& profile, const std::string& comment) {
+    OutputFile out(path);
+    std::size_t start = 0;
+    while (start <= comment.size() && !comment.empty()) {
+        const auto end = comment.find('\n', start);
+        out.print("# %s\n", comment.substr(start, end - start).c_str());
+        if (end == std::string::npos) break;
+        start = end + 1;
+    }
+    out.print("distance_m,elevation_m\n");
+    for (std::size_t i = 0; i < profile.distance_m.size(); ++i)
+        out.print("%s,%s\n", text::format_number(profile.distance_m[i]).c_str(),
+                  text::format_number(profile.elevation_m[i]).c_str());
+    out.close();
 }
 
 }  // namespace halftruck::host

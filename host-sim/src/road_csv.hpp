@@ -19,4 +19,8 @@ struct RoadProfile {
 RoadProfile read_road_csv(const std::string& path);
 RoadProfile parse_road_csv(const std::string& text, const std::string& source_name);
 
+// Writes a profile in the same format, `comment` lines first (each prefixed "# ").
+// InputError when the file cannot be written.
+void write_road_csv(const std::string& path, const RoadProfile& profile, const std::string& comment);
+
 }  // namespace halftruck::host

@@ -4,6 +4,9 @@
 # The Debian packages the host build and its tests need.
 HOST_PACKAGES=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox)
 
+# The libFuzzer targets need clang and its runtime.
+FUZZ_PACKAGES=(clang libclang-rt-14-dev)
+
 log() { printf '==> %s\n' "$*" >&2; }
 
 # Installs the named Debian packages that are not installed yet.
@@ -35,4 +38,34 @@ build_preset() {
     log "configuring and building preset '$preset'"
     cmake --preset "$preset" >/dev/null
     cmake --build --preset "$preset" -j "$(nproc)"
+}
+
+# Runs every fuzz target for $1 seconds each, seeded with the project's sample
+# and regression files; new corpus entries go to a scratch directory, never
+# into the repository. A crash fails the run and leaves the input in build/fuzz.
+run_fuzzers() {
+    local seconds=$1
+    local scratch
+    scratch=$(mktemp -d)
+    local target
+    for target in build/fuzz/bin/fuzz_*; do
+        local name seeds=()
+        name=$(basename "$target")
+        case "$name" in
+            fuzz_road_csv) seeds=(tests/data/roads data/roads) ;;
+            fuzz_param_file) seeds=(tests/data/params data/params) ;;
+            fuzz_opencrg) seeds=(tests/data/opencrg tests/data/opencrg/broken) ;;
+        esac
+        mkdir -p "$scratch/$name"
+        log "fuzzing $name for ${seconds}s"
+        (cd build/fuzz && "../../$target" -max_total_time="$seconds" -print_final_stats=1 \
+            -artifact_prefix="$PWD/$name-" "$scratch/$name" "${seeds[@]/#/../../}" 2>&1 |
+            grep -E '^(Done|==|SUMMARY|stat::number_of_executed_units)') || true
+        if ls build/fuzz/"$name"-crash-* build/fuzz/"$name"-leak-* build/fuzz/"$name"-timeout-* >/dev/null 2>&1; then
+            echo "error: $name found a failing input: $(ls build/fuzz/"$name"-*-*)" >&2
+            rm -rf "$scratch"
+            return 1
+        fi
+    done
+    rm -rf "$scratch"
 }

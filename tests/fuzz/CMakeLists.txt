@@ -1,0 +1,12 @@
+# libFuzzer targets for the readers that take files from users. Built by the
+# `fuzz` preset (clang, -fsanitize=fuzzer,address,undefined).
+foreach(target fuzz_road_csv fuzz_param_file)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE halftruck_host)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_opencrg.cpp)
+  add_executable(fuzz_opencrg fuzz_opencrg.cpp)
+  target_link_libraries(fuzz_opencrg PRIVATE halftruck_host)
+  target_link_options(fuzz_opencrg PRIVATE -fsanitize=fuzzer)
+endif()

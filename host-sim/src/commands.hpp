@@ -11,5 +11,6 @@ int simulate_command(const std::vector<std::string>& args);
 int sweep_command(const std::vector<std::string>& args);
 int limit_command(const std::vector<std::string>& args);
 int paper_command(const std::vector<std::string>& args);
+int road_command(const std::vector<std::string>& args);
 
 }  // namespace halftruck::host

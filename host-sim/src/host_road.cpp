@@ -13,23 +13,23 @@ HostRoad HostRoad::from_spec(const RoadSpec& spec) {
     return road;
 }
 
-HostRoad HostRoad::from_profile(RoadProfile profile, const std::string& source_name) {
+HostRoad HostRoad::from_profile(RoadProfile profile, const std::string& source_name,
+                                const std::string& description) {
     HostRoad road;
     road.kind_ = RoadKind::profile;
     road.profile_ = std::move(profile);
     road.source_name_ = source_name;
     const auto& x = road.profile_.distance_m;
-    road.description_ = "profile '" + source_name + "': " + std::to_string(x.size()) + " samples from " +
-                        text::format_number(x.front()) + " m to " + text::format_number(x.back()) + " m";
+    road.description_ = !description.empty()
+                            ? description
+                            : "profile '" + source_name + "': " + std::to_string(x.size()) + " samples from " +
+                                  text::format_number(x.front()) + " m to " + text::format_number(x.back()) + " m";
     return road;
 }
 
-HostRoad HostRoad::from_file(const std::string& path) {
-    const auto dot = path.rfind('.');
-    const std::string ending = dot == std::string::npos ? "" : path.substr(dot);
-    if (ending != ".csv")
-        throw InputError("'" + path + "': unknown road file type '" + ending + "' (expected a .csv profile)");
-    return from_profile(read_road_csv(path), path);
+HostRoad HostRoad::from_file(const std::string& path, const RoadFileOptions& options) {
+    RoadFile file = read_road_file(path, options);
+    return from_profile(std::move(file.profile), path, file.description);
 }
 
 RoadSource<double> HostRoad::source() const {

@@ -6,6 +6,7 @@
 
 #include "halftruck/road_source.hpp"
 #include "road_csv.hpp"
+#include "road_file.hpp"
 #include "road_spec.hpp"
 
 namespace halftruck::host {
@@ -13,9 +14,10 @@ namespace halftruck::host {
 class HostRoad {
 public:
     static HostRoad from_spec(const RoadSpec& spec);
-    static HostRoad from_profile(RoadProfile profile, const std::string& source_name);
-    // Reads FILE.csv (the format is chosen by the file's ending).
-    static HostRoad from_file(const std::string& path);
+    static HostRoad from_profile(RoadProfile profile, const std::string& source_name,
+                                 const std::string& description = "");
+    // Reads FILE.csv or FILE.crg (by the file's ending) with the given options.
+    static HostRoad from_file(const std::string& path, const RoadFileOptions& options = {});
 
     // Valid as long as this HostRoad lives and is not moved.
     RoadSource<double> source() const;

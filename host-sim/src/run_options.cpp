@@ -20,7 +20,11 @@ std::vector<OptionSpec> road_options() {
     return {
         {"road", true, false, "SPEC",
          "flat | half-sine:height=H,length=L[,start=X0] | trapezoid:height=H,length=L[,ramp=R][,start=X0]"},
-        {"road-file", true, false, "FILE.csv", "recorded profile with header distance_m,elevation_m"},
+        {"road-file", true, false, "FILE", "recorded road: a .csv profile (distance_m,elevation_m) or an OpenCRG .crg"},
+        {"track-v", true, false, "V", "OpenCRG: lateral offset of the wheel track, m (default 0: the reference line)"},
+        {"band", true, false, "V1:V2", "OpenCRG: take the mean of the long sections from V1 to V2 m instead"},
+        {"detrend", false, false, "", "remove the recorded profile's grade (least-squares line)"},
+        {"envelope-m", true, false, "L", "average the recorded profile over a tire contact patch of L m"},
     };
 }
 
@@ -71,8 +75,15 @@ HostRoad road_from(const ParsedOptions& options) {
     const auto spec = options.value("road");
     const auto file = options.value("road-file");
     if (spec && file) throw InputError(options.command + ": give either --road or --road-file, not both");
+    RoadFileOptions file_options;
+    file_options.track_v_m = options.number("track-v");
+    if (const auto band = options.value("band")) file_options.band_v_m = parse_band(*band);
+    file_options.detrend = options.has("detrend");
+    file_options.envelope_m = options.number("envelope-m");
+    if (!file && (file_options.track_v_m || file_options.band_v_m || file_options.detrend || file_options.envelope_m))
+        throw InputError(options.command + ": --track-v, --band, --detrend and --envelope-m need --road-file");
     if (spec) return HostRoad::from_spec(parse_road_spec(*spec));
-    if (file) return HostRoad::from_file(*file);
+    if (file) return HostRoad::from_file(*file, file_options);
     throw InputError(options.command + ": no road: give --road SPEC or --road-file FILE.csv");
 }
 

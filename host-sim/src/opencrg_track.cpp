@@ -1,0 +1,163 @@
+// Longitudinal profiles from an OpenCRG surface, evaluated as the OpenCRG C API
+// evaluates z(u, v) on the grid: grid value (missing ones replaced), plus the
+// reference line's elevation, plus banking times v.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "input_error.hpp"
+#include "input_text.hpp"
+#include "opencrg_reader.hpp"
+
+namespace halftruck::host {
+namespace {
+
+constexpr double kBorderTolerance = 1e-9;  // m; v this close to a long section is on it
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string num(double v) {
+    return text::format_number(v);
+}
+
+void check_complete(const CrgSurface& s) {
+    const bool ok =
+        s.rows >= 2 && s.cols >= 2 && s.v_m.size() == s.cols && s.elevation_m.size() == s.rows * s.cols &&
+        (s.slope.empty() || s.slope.size() == s.rows) && (s.bank.empty() || s.bank.size() == s.rows);
+    if (!ok) throw InputError(s.source_name + ": not a complete OpenCRG surface");
+}
+
+// The reference line's elevation per row, as the C API's calcRefLineZ: the
+// slope integrated along u from REFERENCE_LINE_START_Z; with an END_Z, also
+// backwards from it and the two blended so that both ends hold.
+std::vector<double> reference_z(const CrgSurface& s) {
+    const std::size_t n = s.rows;
+    std::vector<double> z(n, s.z_start_m);
+    if (s.slope.empty() && s.constant_slope == 0.0) return z;
+    const auto rise = [&s](std::size_t i) {  // over the segment from row i-1 to row i
+        return (s.slope.empty() ? s.constant_slope : s.slope[i]) * s.u_increment_m;
+    };
+    if (!s.has_z_end) {
+        for (std::size_t i = 0; i + 1 < n; ++i) z[i + 1] = z[i] + rise(i + 1);
+        return z;
+    }
+    std::vector<double> back(n);
+    back[n - 1] = s.z_end_m;
+    for (std::size_t i = n - 1; i > 0; --i) back[i - 1] = back[i] - rise(i);
+    for (std::size_t i = 0; i + 2 < n; ++i) {
+        const double f = static_cast<double>(i) / static_cast<double>(n - 1);
+        z[i + 1] = (1.0 - f) * (z[i] + rise(i + 1)) + f * back[i + 1];
+    }
+    z[n - 1] = s.z_end_m;
+    return z;
+}
+
+// One row with missing values replaced as GRID_NAN_MODE 2 (keep last) does: by
+// the nearest valid value towards the right (lower v), else towards the left.
+void filled_row(const CrgSurface& s, std::size_t row, std::vector<double>& out) {
+    const double* z = &s.elevation_m[row * s.cols];
+    out.assign(z, z + s.cols);
+    double last = kNaN;
+    for (double& x : out) {
+        if (std::isnan(x))
+            x = last;
+        else
+            last = x;
+    }
+    for (std::size_t c = s.cols; c-- > 0;) {  // NaN still only at the right border
+        if (std::isnan(out[c]))
+            out[c] = last;
+        else
+            last = out[c];
+    }
+    if (std::isnan(out[0]))
+        throw InputError(s.source_name + ": data row " + std::to_string(row + 1) + " (u = " +
+                         num(s.u_at(row)) + " m) has no valid elevation: every long section is NaN");
+}
+
+double bank_at(const CrgSurface& s, std::size_t row) {
+    return s.bank.empty() ? s.constant_bank : s.bank[row];
+}
+
+RoadProfile empty_profile(const CrgSurface& s) {
+    RoadProfile p;
+    p.distance_m.reserve(s.rows);
+    p.elevation_m.reserve(s.rows);
+    return p;
+}
+
+void check_finite(const CrgSurface& s, double v, const char* what) {
+    if (!std::isfinite(v))
+        throw InputError(s.source_name + ": " + what + " " + num(v) + " is not a finite number");
+}
+
+}  // namespace
+
+RoadProfile crg_track(const CrgSurface& s, double v_m) {
+    check_complete(s);
+    check_finite(s, v_m, "track v");
+    const double lo = s.v_m.front(), hi = s.v_m.back();
+    const bool outside = v_m < lo - kBorderTolerance || v_m > hi + kBorderTolerance;
+    if (outside && s.border_mode_v != 1 && s.border_mode_v != 2)
+        throw InputError(s.source_name + ": track v = " + num(v_m) +
+                         " m is beyond the long sections (v = " + num(lo) + " to " + num(hi) +
+                         " m), where $ROAD_CRG_OPTS BORDER_MODE_V = " + std::to_string(s.border_mode_v) +
+                         " gives " +
+                         (s.border_mode_v == 0 ? "no value" : "values this reader does not support"));
+    const double v = std::clamp(v_m, lo, hi);
+    // The two long sections around v, and where v lies between them.
+    std::size_t j = static_cast<std::size_t>(std::upper_bound(s.v_m.begin(), s.v_m.end(), v) - s.v_m.begin());
+    j = std::clamp<std::size_t>(j, 1, s.cols - 1) - 1;
+    double f = std::clamp((v - s.v_m[j]) / (s.v_m[j + 1] - s.v_m[j]), 0.0, 1.0);
+    if (std::fabs(v - s.v_m[j]) <= kBorderTolerance) f = 0.0;
+    if (std::fabs(v - s.v_m[j + 1]) <= kBorderTolerance) f = 1.0;
+
+    const std::vector<double> zref = reference_z(s);
+    RoadProfile p = empty_profile(s);
+    std::vector<double> row;
+    for (std::size_t r = 0; r < s.rows; ++r) {
+        double z = s.border_offset_v_m;  // BORDER_MODE_V = 1 beyond the border: the offset alone
+        if (!outside || s.border_mode_v == 2) {
+            filled_row(s, r, row);
+            const double grid = f == 0.0   ? row[j]
+                                : f == 1.0 ? row[j + 1]
+                                           : (1.0 - f) * row[j] + f * row[j + 1];
+            z = grid + zref[r] + bank_at(s, r) * v + (outside ? s.border_offset_v_m : 0.0);
+        }
+        p.distance_m.push_back(static_cast<double>(r) * s.u_increment_m);
+        p.elevation_m.push_back(z);
+    }
+    return p;
+}
+
+RoadProfile crg_band_mean(const CrgSurface& s, double v1_m, double v2_m) {
+    check_complete(s);
+    check_finite(s, v1_m, "band v1");
+    check_finite(s, v2_m, "band v2");
+    if (v1_m > v2_m)
+        throw InputError(s.source_name + ": band v = " + num(v1_m) + " to " + num(v2_m) +
+                         " m: v1 must not exceed v2");
+    const auto first = std::lower_bound(s.v_m.begin(), s.v_m.end(), v1_m - kBorderTolerance) - s.v_m.begin();
+    const auto last = std::upper_bound(s.v_m.begin(), s.v_m.end(), v2_m + kBorderTolerance) - s.v_m.begin();
+    if (first >= last)
+        throw InputError(s.source_name + ": no long section lies in the band v = " + num(v1_m) + " to " +
+                         num(v2_m) + " m (they are at v = " + num(s.v_m.front()) + " to " +
+                         num(s.v_m.back()) + " m)");
+    const auto b = static_cast<std::size_t>(first), e = static_cast<std::size_t>(last);
+    const double count = static_cast<double>(e - b);
+    double v_mean = 0.0;
+    for (std::size_t c = b; c < e; ++c) v_mean += s.v_m[c] / count;
+
+    const std::vector<double> zref = reference_z(s);
+    RoadProfile p = empty_profile(s);
+    std::vector<double> row;
+    for (std::size_t r = 0; r < s.rows; ++r) {
+        filled_row(s, r, row);
+        double sum = 0.0;
+        for (std::size_t c = b; c < e; ++c) sum += row[c];
+        p.distance_m.push_back(static_cast<double>(r) * s.u_increment_m);
+        p.elevation_m.push_back(sum / count + zref[r] + bank_at(s, r) * v_mean);
+    }
+    return p;
+}
+
+}  // namespace halftruck::host

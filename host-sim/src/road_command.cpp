@@ -1,0 +1,222 @@
+// `halftruck road info|export|iso8608`: look into road files, turn them into
+// profiles, and make standard random roads.
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "input_error.hpp"
+#include "input_text.hpp"
+#include "iso8608_road.hpp"
+#include "json_object.hpp"
+#include "opencrg_reader.hpp"
+#include "road_file.hpp"
+#include "run_options.hpp"
+
+namespace halftruck::host {
+
+namespace {
+
+struct ElevationStats {
+    double min = 0.0, max = 0.0, mean = 0.0, rms = 0.0;
+    std::size_t count = 0;
+};
+
+ElevationStats stats_of(const std::vector<double>& values) {
+    ElevationStats s;
+    double sum = 0.0, sum_sq = 0.0;
+    for (double v : values) {
+        if (std::isnan(v)) continue;
+        s.min = s.count ? std::min(s.min, v) : v;
+        s.max = s.count ? std::max(s.max, v) : v;
+        sum += v;
+        sum_sq += v * v;
+        ++s.count;
+    }
+    if (s.count) {
+        s.mean = sum / static_cast<double>(s.count);
+        s.rms = std::sqrt(std::max(0.0, sum_sq / static_cast<double>(s.count) - s.mean * s.mean));
+    }
+    return s;
+}
+
+JsonObject stats_json(const ElevationStats& s) {
+    JsonObject o;
+    o.add("min_m", s.min).add("max_m", s.max).add("mean_m", s.mean).add("std_m", s.rms);
+    return o;
+}
+
+std::string file_argument(const std::vector<std::string>& args, const char* command) {
+    if (args.empty() || args.front().rfind("--", 0) == 0)
+        throw InputError(std::string("road ") + command + ": give the road FILE first (see 'halftruck road " +
+                         command + " --help')");
+    return args.front();
+}
+
+int road_info(const std::vector<std::string>& args) {
+    const std::vector<OptionSpec> table = {{"json", false, false, "", "print one JSON object"},
+                                           {"help", false, false, "", "show this help"}};
+    if (!args.empty() && args.front() == "--help") {
+        std::printf("usage: halftruck road info FILE [--json]\n\n%s", options_help(table).c_str());
+        return 0;
+    }
+    const std::string path = file_argument(args, "info");
+    const ParsedOptions options = parse_options("road info", table, {args.begin() + 1, args.end()});
+    JsonObject report;
+    report.add("file", path);
+    std::string text;
+    char line[512];
+    if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".crg") == 0) {
+        const CrgSurface s = read_crg(path);
+        const ElevationStats e = stats_of(s.elevation_m);
+        report.add("format", "OpenCRG " + s.format);
+        report.add("u_start_m", s.u_start_m).add("u_end_m", s.u_end_m);
+        report.add("length_m", s.u_end_m - s.u_start_m).add("spacing_m", s.u_increment_m);
+        report.add("rows", static_cast<std::uint64_t>(s.rows));
+        report.add("long_sections", static_cast<std::uint64_t>(s.cols));
+        report.add("v_right_m", s.v_m.front()).add("v_left_m", s.v_m.back());
+        report.add("reference_line", s.curved ? "curved" : "straight");
+        report.add("slope_channel", !s.slope.empty());
+        report.add("nan_count", static_cast<std::uint64_t>(s.nan_count));
+        report.add("elevation", stats_json(e));
+        std::snprintf(line, sizeof line,
+                      "format        OpenCRG %s\nlength        %g m (u %g to %g m), spacing %g m, %zu rows\n"
+                      "lateral       v %g to %g m, %zu long sections\nreference     %s line%s\n"
+                      "elevation     min %.4f, max %.4f, mean %.4f, std %.4f m\nmissing       %zu values (NaN)\n",
+                      s.format.c_str(), s.u_end_m - s.u_start_m, s.u_start_m, s.u_end_m, s.u_increment_m, s.rows,
+                      s.v_m.front(), s.v_m.back(), s.cols, s.curved ? "curved" : "straight",
+                      s.slope.empty() ? "" : ", with a slope channel", e.min, e.max, e.mean, e.rms, s.nan_count);
+        text = line;
+    } else {
+        const RoadFile f = read_road_file(path, {});
+        const auto& x = f.profile.distance_m;
+        double min_dx = x[1] - x[0], max_dx = min_dx;
+        for (std::size_t i = 1; i < x.size(); ++i) {
+            min_dx = std::min(min_dx, x[i] - x[i - 1]);
+            max_dx = std::max(max_dx, x[i] - x[i - 1]);
+        }
+        const ElevationStats e = stats_of(f.profile.elevation_m);
+        report.add("format", "CSV profile");
+        report.add("samples", static_cast<std::uint64_t>(x.size()));
+        report.add("start_m", x.front()).add("end_m", x.back()).add("length_m", x.back() - x.front());
+        report.add("spacing_min_m", min_dx).add("spacing_max_m", max_dx);
+        report.add("nan_count", static_cast<std::uint64_t>(0));
+        report.add("elevation", stats_json(e));
+        std::snprintf(line, sizeof line,
+                      "format        CSV profile\nlength        %g m (%g to %g m), %zu samples\n"
+                      "spacing       %g to %g m\nelevation     min %.4f, max %.4f, mean %.4f, std %.4f m\n",
+                      x.back() - x.front(), x.front(), x.back(), x.size(), min_dx, max_dx, e.min, e.max, e.mean,
+                      e.rms);
+        text = line;
+    }
+    if (options.has("json"))
+        std::printf("%s\n", report.str().c_str());
+    else
+        std::printf("%s", text.c_str());
+    return 0;
+}
+
+int road_export(const std::vector<std::string>& args) {
+    const std::vector<OptionSpec> table = {
+        {"track-v", true, false, "V", "OpenCRG: lateral offset of the wheel track, m (default 0)"},
+        {"band", true, false, "V1:V2", "OpenCRG: mean of the long sections from V1 to V2 m"},
+        {"detrend", false, false, "", "remove the grade (least-squares line)"},
+        {"envelope-m", true, false, "L", "average over a tire contact patch of L m"},
+        {"out", true, false, "FILE.csv", "where the profile goes (required)"},
+        {"help", false, false, "", "show this help"}};
+    if (!args.empty() && args.front() == "--help") {
+        std::printf("usage: halftruck road export FILE [options] --out profile.csv\n\n%s", options_help(table).c_str());
+        return 0;
+    }
+    const std::string path = file_argument(args, "export");
+    const ParsedOptions options = parse_options("road export", table, {args.begin() + 1, args.end()});
+    const auto out = options.value("out");
+    if (!out) throw InputError("road export: --out FILE.csv is required");
+    RoadFileOptions file_options;
+    file_options.track_v_m = options.number("track-v");
+    if (const auto band = options.value("band")) file_options.band_v_m = parse_band(*band);
+    file_options.detrend = options.has("detrend");
+    file_options.envelope_m = options.number("envelope-m");
+    const RoadFile f = read_road_file(path, file_options);
+    write_road_csv(*out, f.profile, "exported by halftruck road export from " + f.description);
+    std::printf("wrote %s: %s\n", out->c_str(), f.description.c_str());
+    return 0;
+}
+
+int road_iso8608(const std::vector<std::string>& args) {
+    const std::vector<OptionSpec> table = {
+        {"class", true, false, "A..H", "ISO 8608 road class (required)"},
+        {"length-m", true, false, "L", "length of the road, m (required)"},
+        {"spacing-m", true, false, "S", "sample spacing, m (default 0.05)"},
+        {"seed", true, false, "N", "seed of the random phases, a whole number (required)"},
+        {"out", true, false, "FILE.csv", "where the profile goes (required)"},
+        {"second-out", true, false, "FILE.csv", "also write a second, partly correlated wheel track"},
+        {"correlation", true, false, "R", "correlation of the second track with the first, 0..1 (default 0.5)"},
+        {"help", false, false, "", "show this help"}};
+    const ParsedOptions options = parse_options("road iso8608", table, args);
+    if (options.has("help")) {
+        std::printf("usage: halftruck road iso8608 --class C --length-m L --seed N --out road.csv\n\n%s",
+                    options_help(table).c_str());
+        return 0;
+    }
+    const auto road_class = options.value("class");
+    if (!road_class || road_class->size() != 1)
+        throw InputError("road iso8608: --class " + (road_class ? text::quote(*road_class) : std::string("")) +
+                         (road_class ? ": expected one letter A to H" : "is required"));
+    const auto length = options.number("length-m");
+    if (!length) throw InputError("road iso8608: --length-m is required");
+    const double spacing = options.number("spacing-m").value_or(0.05);
+    const auto seed_text = options.value("seed");
+    if (!seed_text) throw InputError("road iso8608: --seed is required");
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long seed = std::strtoull(seed_text->c_str(), &end, 10);
+    if (seed_text->empty() || *end != '\0' || errno == ERANGE || (*seed_text)[0] == '-')
+        throw InputError("road iso8608: --seed " + text::quote(*seed_text) + ": expected a whole number");
+    const auto out = options.value("out");
+    if (!out) throw InputError("road iso8608: --out FILE.csv is required");
+    const char c = static_cast<char>((*road_class)[0] >= 'a' ? (*road_class)[0] - 'a' + 'A' : (*road_class)[0]);
+    const double correlation = options.number("correlation").value_or(0.5);
+    if (options.has("correlation") && !options.has("second-out"))
+        throw InputError("road iso8608: --correlation needs --second-out");
+    const RoadProfile first = iso8608_profile(c, *length, spacing, seed);
+    std::optional<RoadProfile> second;
+    if (options.has("second-out")) second = iso8608_second_track(first, c, *length, spacing, seed, correlation);
+    char comment[200];
+    std::snprintf(comment, sizeof comment, "ISO 8608 class %c, %g m at %g m, seed %llu (halftruck road iso8608)", c,
+                  *length, spacing, seed);
+    write_road_csv(*out, first, comment);
+    std::printf("wrote %s: %s\n", out->c_str(), comment);
+    if (second) {
+        std::snprintf(comment, sizeof comment,
+                      "ISO 8608 class %c, %g m at %g m, seed %llu, second track, correlation %g", c, *length,
+                      spacing, seed, correlation);
+        write_road_csv(*options.value("second-out"), *second, comment);
+        std::printf("wrote %s: %s\n", options.value("second-out")->c_str(), comment);
+    }
+    return 0;
+}
+
+}  // namespace
+
+int road_command(const std::vector<std::string>& args) {
+    const std::string sub = args.empty() ? "" : args.front();
+    const std::vector<std::string> rest = args.empty() ? args : std::vector<std::string>(args.begin() + 1, args.end());
+    if (sub == "info") return road_info(rest);
+    if (sub == "export") return road_export(rest);
+    if (sub == "iso8608") return road_iso8608(rest);
+    if (sub.empty()) throw InputError("road: give a sub-command: info, export or iso8608 (see 'halftruck road --help')");
+    if (sub == "--help") {
+        std::printf("usage: halftruck road info|export|iso8608 ...\n\n"
+                    "  info FILE        format, length, spacing, lateral range, elevation statistics, missing values\n"
+                    "  export FILE      a wheel track (or band mean) of a .crg or .csv as a CSV profile\n"
+                    "  iso8608          an ISO 8608 random road of class A to H\n");
+        return 0;
+    }
+    throw InputError("road: unknown sub-command " + text::quote(sub) + " (info, export, iso8608)");
+}
+
+}  // namespace halftruck::host

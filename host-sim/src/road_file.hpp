@@ -1,0 +1,32 @@
+// Reading a road file of either kind into a longitudinal profile: a CSV profile
+// as it is, an OpenCRG surface through one wheel track or the mean of a band;
+// then, if asked, detrended and enveloped.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "road_csv.hpp"
+
+namespace halftruck::host {
+
+struct RoadFileOptions {
+    std::optional<double> track_v_m;            // OpenCRG: lateral offset of the wheel track
+    std::optional<std::pair<double, double>> band_v_m;  // OpenCRG: mean over v1..v2 instead
+    bool detrend = false;
+    std::optional<double> envelope_m;           // contact-patch length for enveloping
+};
+
+struct RoadFile {
+    RoadProfile profile;
+    std::string description;  // what was read and how, for reports
+};
+
+// By the file's ending: .csv or .crg. InputError for any other ending, for
+// OpenCRG options given with a CSV file, and for both --track-v and --band.
+RoadFile read_road_file(const std::string& path, const RoadFileOptions& options);
+
+// "V1:V2" as given to --band.
+std::pair<double, double> parse_band(const std::string& text);
+
+}  // namespace halftruck::host

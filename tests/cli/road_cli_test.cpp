@@ -63,7 +63,7 @@ TEST(RoadCli, ExportedTrackIsWhatSimulateRuns) {
     EXPECT_DOUBLE_EQ(rows.front().first, 0.0);
     EXPECT_NEAR(rows.back().first, 10.0, 1e-9);
     // The bundled CSV was extracted from the same scan at v = 0, printed to 1e-6 m.
-    const auto bundled = read_profile("data/roads/belgian_block_track.csv");
+    const auto bundled = read_profile(std::string(HALFTRUCK_SOURCE_DIR) + "/data/roads/belgian_block_track.csv");
     ASSERT_EQ(bundled.size(), rows.size());
     for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_NEAR(rows[i].second, bundled[i].second, 6e-7) << i;
     // simulate over the .crg and over the exported CSV: the same run.

@@ -1,0 +1,144 @@
+// sin, cos, sqrt and log10 for Fixed<F>, in integer arithmetic only (no libm, no
+// floating point), each with a bounded number of steps. Error bounds, tested
+// against double over the whole input range (tests/core/fixed_math_test.cpp),
+// in units of the result's resolution 2^-F ("ulp"):
+//   sqrt:      at most 0.5 ulp (correctly rounded)
+//   sin, cos:  at most 0.5 ulp + 2^-27 + |angle| 2^-30 (a Q30 polynomial after range
+//              reduction by a Q30 2/pi, whose rounding grows with the angle)
+//   log10:     at most 0.5 ulp + 2^-26 (log2 by repeated squaring in Q30)
+#pragma once
+
+#include <cstdint>
+
+#include "halftruck/fixed_point.hpp"
+#include "halftruck/scalar_traits.hpp"
+
+namespace halftruck {
+namespace fixed_detail {
+
+constexpr int kQ = 30;                                 // working precision of the kernels
+constexpr std::int64_t kOne = std::int64_t{1} << kQ;   // 1.0 in Q30
+constexpr std::int64_t kHalfPi = 1686629713;           // pi/2 in Q30
+constexpr std::int64_t kTwoOverPi = 683565276;         // 2/pi in Q30
+constexpr std::int64_t kLog10Of2 = 323228497;          // log10(2) in Q30
+
+// a >> shift, rounded to nearest (ties away from zero), never shifting a negative.
+constexpr std::int64_t shift_round(std::int64_t a, int shift) {
+    if (shift <= 0) return a;
+    const bool negative = a < 0;
+    const std::uint64_t m = negative ? 0 - static_cast<std::uint64_t>(a) : static_cast<std::uint64_t>(a);
+    const std::uint64_t r = (m + (std::uint64_t{1} << (shift - 1))) >> shift;
+    return negative ? -static_cast<std::int64_t>(r) : static_cast<std::int64_t>(r);
+}
+
+// Product of two Q30 values of magnitude below 4: fits in 64 bits.
+constexpr std::int64_t mul_q30(std::int64_t a, std::int64_t b) { return shift_round(a * b, kQ); }
+
+// sin and cos of x in Q30, |x| <= pi/4 + a little: Taylor terms through x^9 and
+// x^10, whose next terms are below 2^-30 there.
+constexpr void sin_cos_q30(std::int64_t x, std::int64_t& s, std::int64_t& c) {
+    const std::int64_t x2 = mul_q30(x, x);
+    // Horner, with 1/(k(k+1)) factors: sin = x(1 - x2/6(1 - x2/20(1 - x2/42(1 - x2/72))))
+    std::int64_t p = kOne - x2 / 72;
+    p = kOne - mul_q30(x2, p) / 42;
+    p = kOne - mul_q30(x2, p) / 20;
+    p = kOne - mul_q30(x2, p) / 6;
+    s = mul_q30(x, p);
+    // cos = 1 - x2/2(1 - x2/12(1 - x2/30(1 - x2/56(1 - x2/90))))
+    std::int64_t q = kOne - x2 / 90;
+    q = kOne - mul_q30(x2, q) / 56;
+    q = kOne - mul_q30(x2, q) / 30;
+    q = kOne - mul_q30(x2, q) / 12;
+    c = kOne - mul_q30(x2, q) / 2;
+}
+
+template <int F, typename O>
+Fixed<F, O> from_q30(std::int64_t v) {
+    return Fixed<F, O>::from_raw(static_cast<std::int32_t>(shift_round(v, kQ - F)));
+}
+
+template <int F, typename O>
+void sin_cos(Fixed<F, O> angle, Fixed<F, O>& sin_out, Fixed<F, O>& cos_out) {
+    // Quarter turns: angle * 2/pi in Q(F+30); |raw| < 2^31 and 2/pi < 2^30, so < 2^61.
+    const std::int64_t turns = std::int64_t{angle.raw()} * kTwoOverPi;
+    const std::int64_t quadrant = shift_round(turns, F + kQ);         // nearest whole quarter turn
+    const std::int64_t rest = turns - quadrant * (std::int64_t{1} << (F + kQ));  // |rest| <= 1/2 quarter turn
+    const std::int64_t x = mul_q30(shift_round(rest, F), kHalfPi);   // back to radians, Q30
+    std::int64_t s = 0, c = 0;
+    sin_cos_q30(x, s, c);
+    const int q = static_cast<int>(quadrant & 3);  // two's complement & 3 is the quadrant mod 4
+    const std::int64_t sin_q30 = q == 0 ? s : q == 1 ? c : q == 2 ? -s : -c;
+    const std::int64_t cos_q30 = q == 0 ? c : q == 1 ? -s : q == 2 ? -c : s;
+    sin_out = from_q30<F, O>(sin_q30);
+    cos_out = from_q30<F, O>(cos_q30);
+}
+
+template <int F, typename O>
+Fixed<F, O> sqrt(Fixed<F, O> x) {
+    if (x.raw() < 0) {
+        O::overflow("sqrt of a negative", x.to_double(), 0.0);
+        return Fixed<F, O>();
+    }
+    // sqrt(r / 2^F) = sqrt(r 2^F) / 2^F: the integer root of r << F is the result's raw value.
+    const std::uint64_t n = static_cast<std::uint64_t>(x.raw()) << F;  // < 2^61
+    std::uint64_t root = 0, rem = n;
+    for (std::uint64_t bit = std::uint64_t{1} << 62; bit != 0; bit >>= 2) {
+        if (bit > n) continue;
+        if (rem >= root + bit) {
+            rem -= root + bit;
+            root = (root >> 1) + bit;
+        } else {
+            root >>= 1;
+        }
+    }
+    if (rem > root) ++root;  // n - root^2 > root means n is nearer (root + 1)^2
+    return Fixed<F, O>::from_raw(static_cast<std::int32_t>(root));
+}
+
+template <int F, typename O>
+Fixed<F, O> log10(Fixed<F, O> x) {
+    if (x.raw() <= 0) {
+        O::overflow("log10 of a value <= 0", x.to_double(), 0.0);
+        return Fixed<F, O>::from_raw(-Fixed<F, O>::kMaxRaw);
+    }
+    // x = 2^e m with m in [1, 2): e from the highest set bit, m in Q30.
+    const auto r = static_cast<std::uint64_t>(x.raw());
+    int msb = 0;
+    while ((r >> (msb + 1)) != 0) ++msb;  // at most 30 steps
+    std::uint64_t m = msb <= kQ ? r << (kQ - msb) : r >> (msb - kQ);
+    // log2(m) bit by bit: square m; past 2, halve it and that bit of the result is 1.
+    std::int64_t frac = 0;
+    for (int bit = 1; bit <= kQ; ++bit) {
+        m = (m * m + (std::uint64_t{1} << (kQ - 1))) >> kQ;  // m < 2: m*m < 2^62
+        if (m >= (std::uint64_t{2} << kQ)) {
+            m >>= 1;
+            frac |= std::int64_t{1} << (kQ - bit);
+        }
+    }
+    const std::int64_t log2_q30 = (std::int64_t{msb} - F) * kOne + frac;  // |.| < 31 * 2^30
+    return from_q30<F, O>(mul_q30(log2_q30, kLog10Of2));
+}
+
+}  // namespace fixed_detail
+
+template <int F, typename O>
+struct ScalarTraits<Fixed<F, O>> {
+    using T = Fixed<F, O>;
+    static constexpr const char* name = "fixed";
+    static T from_double(double v) { return T::from_double(v); }
+    static constexpr double to_double(T v) { return v.to_double(); }
+    static T sin(T v) {
+        T s, c;
+        fixed_detail::sin_cos(v, s, c);
+        return s;
+    }
+    static T cos(T v) {
+        T s, c;
+        fixed_detail::sin_cos(v, s, c);
+        return c;
+    }
+    static T sqrt(T v) { return fixed_detail::sqrt(v); }
+    static T log10(T v) { return fixed_detail::log10(v); }
+};
+
+}  // namespace halftruck

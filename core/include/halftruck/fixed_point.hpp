@@ -1,0 +1,130 @@
+// Our own Q-format fixed point: 32-bit storage, FracBits fraction bits in the
+// type, 64-bit intermediates, round to nearest (ties away from zero), and an
+// overflow policy chosen at compile time. No operation has undefined behaviour:
+// no signed overflow, no shift of a negative value, no out-of-range conversion.
+//
+// The representable range is symmetric, [-kMaxRaw, kMaxRaw] in raw units, so
+// negation never overflows; a saturated result sits exactly on a rail, where
+// saturated() sees it (the core keeps no global counter: the caller counts).
+#pragma once
+
+#include <cstdint>
+
+namespace halftruck {
+
+// Saturate: clamp to the nearest rail and go on.
+struct SaturateOnOverflow {
+    static constexpr bool traps = false;
+    static void overflow(const char* /*operation*/, double /*a*/, double /*b*/) {}
+};
+
+// Trap (for tests): Handler::overflow(operation, a, b) is called at the first
+// overflow, with the operation and its operands, and must not return normally
+// (a test's handler prints and aborts, so the place is on the stack).
+template <typename Handler>
+struct TrapOnOverflow {
+    static constexpr bool traps = true;
+    static void overflow(const char* operation, double a, double b) { Handler::overflow(operation, a, b); }
+};
+
+template <int FracBits, typename Overflow = SaturateOnOverflow>
+class Fixed {
+    static_assert(FracBits >= 0 && FracBits <= 30, "0 to 30 fraction bits in 32-bit storage");
+
+public:
+    static constexpr int kFracBits = FracBits;
+    static constexpr std::int32_t kMaxRaw = INT32_MAX;
+    static constexpr double kScale = static_cast<double>(std::int64_t{1} << FracBits);
+    static constexpr double kMax = static_cast<double>(kMaxRaw) / kScale;
+    static constexpr double kResolution = 1.0 / kScale;
+
+    constexpr Fixed() = default;
+
+    static constexpr Fixed from_raw(std::int32_t raw) { return Fixed(raw == INT32_MIN ? -kMaxRaw : raw); }
+
+    // Round to nearest; NaN and values beyond the range saturate (NaN to zero).
+    static Fixed from_double(double v) {
+        const double scaled = v * kScale;
+        if (!(scaled == scaled)) return overflowed("from_double(NaN)", v, 0.0, 0);
+        if (scaled >= static_cast<double>(kMaxRaw)) {
+            if (scaled >= static_cast<double>(kMaxRaw) + 0.5) return overflowed("from_double", v, 0.0, 1);
+            return Fixed(kMaxRaw);
+        }
+        if (scaled <= -static_cast<double>(kMaxRaw)) {
+            if (scaled <= -static_cast<double>(kMaxRaw) - 0.5) return overflowed("from_double", v, 0.0, -1);
+            return Fixed(-kMaxRaw);
+        }
+        const double rounded = scaled < 0.0 ? scaled - 0.5 : scaled + 0.5;  // then truncate toward zero
+        return Fixed(static_cast<std::int32_t>(rounded));
+    }
+
+    constexpr double to_double() const { return static_cast<double>(raw_) / kScale; }
+    constexpr std::int32_t raw() const { return raw_; }
+    // On a rail: the result of an overflow (or a value exactly at the range's end).
+    constexpr bool saturated() const { return raw_ == kMaxRaw || raw_ == -kMaxRaw; }
+
+    friend Fixed operator+(Fixed a, Fixed b) { return from_wide(std::int64_t{a.raw_} + b.raw_, "+", a, b); }
+    friend Fixed operator-(Fixed a, Fixed b) { return from_wide(std::int64_t{a.raw_} - b.raw_, "-", a, b); }
+    friend constexpr Fixed operator-(Fixed a) { return Fixed(-a.raw_); }  // symmetric range: never overflows
+
+    friend Fixed operator*(Fixed a, Fixed b) {
+        // |a b| < 2^62: the product fits; round by magnitude so no negative is shifted.
+        const std::int64_t product = std::int64_t{a.raw_} * b.raw_;
+        const bool negative = product < 0;
+        const std::uint64_t magnitude = negative ? 0 - static_cast<std::uint64_t>(product) : static_cast<std::uint64_t>(product);
+        const std::uint64_t half = FracBits > 0 ? std::uint64_t{1} << (FracBits - 1) : 0;
+        const std::uint64_t scaled = (magnitude + half) >> FracBits;
+        return from_magnitude(scaled, negative, "*", a, b);
+    }
+
+    friend Fixed operator/(Fixed a, Fixed b) {
+        if (b.raw_ == 0) {
+            if (a.raw_ == 0) return overflowed("0/0", 0.0, 0.0, 0);
+            return overflowed("/0", a.to_double(), 0.0, a.raw_ > 0 ? 1 : -1);
+        }
+        const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
+        const std::uint64_t num = magnitude_of(a.raw_) << FracBits;  // < 2^61
+        const std::uint64_t den = magnitude_of(b.raw_);
+        return from_magnitude((num + den / 2) / den, negative, "/", a, b);
+    }
+
+    Fixed& operator+=(Fixed b) { return *this = *this + b; }
+    Fixed& operator-=(Fixed b) { return *this = *this - b; }
+    Fixed& operator*=(Fixed b) { return *this = *this * b; }
+
+    friend constexpr bool operator==(Fixed a, Fixed b) { return a.raw_ == b.raw_; }
+    friend constexpr bool operator!=(Fixed a, Fixed b) { return a.raw_ != b.raw_; }
+    friend constexpr bool operator<(Fixed a, Fixed b) { return a.raw_ < b.raw_; }
+    friend constexpr bool operator>(Fixed a, Fixed b) { return a.raw_ > b.raw_; }
+    friend constexpr bool operator<=(Fixed a, Fixed b) { return a.raw_ <= b.raw_; }
+    friend constexpr bool operator>=(Fixed a, Fixed b) { return a.raw_ >= b.raw_; }
+
+private:
+    explicit constexpr Fixed(std::int32_t raw) : raw_(raw) {}
+
+    static constexpr std::uint64_t magnitude_of(std::int32_t raw) {
+        return raw < 0 ? static_cast<std::uint64_t>(-std::int64_t{raw}) : static_cast<std::uint64_t>(raw);
+    }
+
+    static Fixed overflowed(const char* operation, double a, double b, int sign) {
+        Overflow::overflow(operation, a, b);
+        return Fixed(sign > 0 ? kMaxRaw : sign < 0 ? -kMaxRaw : 0);
+    }
+
+    static Fixed from_wide(std::int64_t wide, const char* operation, Fixed a, Fixed b) {
+        if (wide > kMaxRaw) return overflowed(operation, a.to_double(), b.to_double(), 1);
+        if (wide < -std::int64_t{kMaxRaw}) return overflowed(operation, a.to_double(), b.to_double(), -1);
+        return Fixed(static_cast<std::int32_t>(wide));
+    }
+
+    static Fixed from_magnitude(std::uint64_t magnitude, bool negative, const char* operation, Fixed a, Fixed b) {
+        if (magnitude > static_cast<std::uint64_t>(kMaxRaw))
+            return overflowed(operation, a.to_double(), b.to_double(), negative ? -1 : 1);
+        const auto value = static_cast<std::int32_t>(magnitude);
+        return Fixed(negative ? -value : value);
+    }
+
+    std::int32_t raw_ = 0;
+};
+
+}  // namespace halftruck

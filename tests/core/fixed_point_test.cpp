@@ -1,0 +1,114 @@
+// The fixed-point type against exact arithmetic: rounding, saturation, the trap
+// policy, and no undefined behaviour anywhere in its range (this suite runs
+// under UBSan with -fno-sanitize-recover).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+#include "halftruck/fixed_point.hpp"
+
+namespace halftruck {
+namespace {
+
+using Q16 = Fixed<16>;
+
+// The raw value a correctly rounded result would have (ties away from zero).
+double round_away(double v) { return v < 0 ? -std::floor(-v + 0.5) : std::floor(v + 0.5); }
+
+TEST(FixedPoint, ConversionRoundsToNearestTiesAwayFromZero) {
+    EXPECT_EQ(Q16::from_double(1.0).raw(), 65536);
+    EXPECT_EQ(Q16::from_double(0.5 / 65536).raw(), 1);    // a tie rounds away from zero
+    EXPECT_EQ(Q16::from_double(-0.5 / 65536).raw(), -1);
+    EXPECT_EQ(Q16::from_double(0.49 / 65536).raw(), 0);
+    EXPECT_EQ(Q16::from_double(-1.25).raw(), -81920);
+    EXPECT_DOUBLE_EQ(Q16::from_double(3.25).to_double(), 3.25);
+}
+
+TEST(FixedPoint, OutOfRangeConversionsSaturateOnTheRails) {
+    EXPECT_EQ(Q16::from_double(1e9).raw(), INT32_MAX);
+    EXPECT_EQ(Q16::from_double(-1e9).raw(), -INT32_MAX);  // the range is symmetric
+    EXPECT_TRUE(Q16::from_double(1e9).saturated());
+    EXPECT_EQ(Q16::from_double(NAN).raw(), 0);
+    EXPECT_EQ(Q16::from_double(HUGE_VAL).raw(), INT32_MAX);
+    EXPECT_EQ(Q16::from_raw(INT32_MIN).raw(), -INT32_MAX);  // never the asymmetric end
+    EXPECT_FALSE(Q16::from_double(32767.0).saturated());
+}
+
+TEST(FixedPoint, ArithmeticIsCorrectlyRoundedAgainstExactValues) {
+    std::mt19937_64 rng(1);
+    std::uniform_int_distribution<std::int32_t> raw(-(1 << 24), 1 << 24);  // |x| < 256
+    for (int i = 0; i < 200000; ++i) {
+        const Q16 a = Q16::from_raw(raw(rng)), b = Q16::from_raw(raw(rng));
+        // Sums and differences are exact; products and quotients are exact in
+        // double here (|a b| < 2^48 raw units, 53-bit mantissa) before rounding.
+        ASSERT_EQ((a + b).raw(), a.raw() + b.raw());
+        ASSERT_EQ((a - b).raw(), a.raw() - b.raw());
+        const double product = static_cast<double>(a.raw()) * b.raw() / 65536.0;
+        if (std::fabs(product) < INT32_MAX) {
+            ASSERT_EQ((a * b).raw(), round_away(product)) << a.raw() << " " << b.raw();
+        }
+        if (b.raw() != 0) {
+            const double quotient = static_cast<double>(a.raw()) * 65536.0 / b.raw();
+            // A quotient within 1e-6 of a tie may round either way in double: skip those.
+            const double frac = std::fabs(quotient - std::trunc(quotient));
+            if (std::fabs(quotient) < INT32_MAX && std::fabs(frac - 0.5) > 1e-6) {
+                ASSERT_EQ((a / b).raw(), round_away(quotient)) << a.raw() << " / " << b.raw();
+            }
+        }
+    }
+}
+
+TEST(FixedPoint, OverflowSaturatesEveryOperation) {
+    const Q16 big = Q16::from_double(30000.0), two = Q16::from_double(2.0);
+    EXPECT_EQ((big + big).raw(), INT32_MAX);
+    EXPECT_EQ((-big - big).raw(), -INT32_MAX);
+    EXPECT_EQ((big * two).raw(), INT32_MAX);
+    EXPECT_EQ((big * -two).raw(), -INT32_MAX);
+    EXPECT_EQ((big / Q16::from_double(0.5)).raw(), INT32_MAX);
+    EXPECT_EQ((big / Q16()).raw(), INT32_MAX);  // division by zero: the rail of the dividend's sign
+    EXPECT_EQ((-big / Q16()).raw(), -INT32_MAX);
+    EXPECT_EQ((Q16() / Q16()).raw(), 0);
+    const Q16 rail = Q16::from_raw(INT32_MAX);
+    EXPECT_EQ((-rail).raw(), -INT32_MAX);  // negation never overflows
+    EXPECT_EQ((rail * rail).raw(), INT32_MAX);
+}
+
+TEST(FixedPoint, ExtremesOfEveryFormatStayDefined) {
+    // The widest products and quotients of each format: UBSan would stop here on
+    // a signed overflow or a shift of a negative value.
+    const auto probe = [](auto zero) {
+        using T = decltype(zero);
+        const T values[] = {T::from_raw(INT32_MAX), T::from_raw(-INT32_MAX), T::from_raw(1), T::from_raw(-1), T()};
+        for (T a : values)
+            for (T b : values) {
+                (void)(a + b), (void)(a - b), (void)(a * b), (void)(a / b), (void)(-a);
+            }
+    };
+    probe(Fixed<0>());
+    probe(Fixed<16>());
+    probe(Fixed<24>());
+    probe(Fixed<30>());
+}
+
+struct AbortWithPlace {
+    static void overflow(const char* operation, double a, double b) {
+        std::fprintf(stderr, "fixed-point overflow in '%s' of %g and %g\n", operation, a, b);
+        std::abort();
+    }
+};
+
+TEST(FixedPointDeathTest, TrapPolicyStopsAtTheFirstOverflowSayingWhere) {
+    using Trapping = Fixed<16, TrapOnOverflow<AbortWithPlace>>;
+    const Trapping big = Trapping::from_double(30000.0);
+    EXPECT_DEATH((void)(big * Trapping::from_double(2.0)), "overflow in '\\*' of 30000 and 2");
+    EXPECT_DEATH((void)(big + big), "overflow in '\\+' of 30000 and 30000");
+    EXPECT_DEATH((void)Trapping::from_double(1e6), "from_double");
+    // No overflow, no trap.
+    EXPECT_EQ((big + Trapping::from_double(1.0)).to_double(), 30001.0);
+}
+
+}  // namespace
+}  // namespace halftruck

@@ -1,5 +1,5 @@
-// How fast the model steps: steps per second of the double core, for both
-// variants, over a bump (wheels leave the road) and a recorded profile.
+// How fast the model steps: steps per second of the core in double (and float),
+// for both variants, over a bump (wheels leave the road) and a recorded profile.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -13,11 +13,12 @@ using halftruck::ModelFeatures;
 using halftruck::RideSimulation;
 using halftruck::RoadSource;
 
-void run_steps(benchmark::State& state, const ModelFeatures& features, const RoadSource<double>& road,
+template <typename T = double>
+void run_steps(benchmark::State& state, const ModelFeatures& features, const RoadSource<T>& road,
                double speed_kmh) {
     constexpr int kSteps = 10000;  // 10 s of road at 1 ms
     for (auto _ : state) {
-        RideSimulation<double> sim;
+        RideSimulation<T> sim;
         sim.initialize(halftruck::paper_truck(), features, road, speed_kmh / 3.6, 0.001, 0.0);
         for (int i = 0; i < kSteps; ++i) sim.step();
         benchmark::DoNotOptimize(sim.current().comfort_acc_mps2);
@@ -46,7 +47,12 @@ void BM_NonlinearProfile(benchmark::State& state) {
               RoadSource<double>::profile({x.data(), x.size()}, {r.data(), r.size()}), 72.0);
 }
 
+void BM_NonlinearHalfSineFloat(benchmark::State& state) {
+    run_steps<float>(state, ModelFeatures::nonlinear(), RoadSource<float>::half_sine(0.2f, 1.0, 1.0), 30.0);
+}
+
 BENCHMARK(BM_NonlinearHalfSine)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NonlinearHalfSineFloat)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LinearHalfSine)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NonlinearProfile)->Unit(benchmark::kMillisecond);
 

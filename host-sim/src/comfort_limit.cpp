@@ -10,6 +10,9 @@
 
 namespace halftruck::host {
 
+template <typename T>
+LimitResult search_in(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep);
+
 LimitResult find_comfort_limit(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep) {
     const auto fail = [](const std::string& option, double value, const std::string& why) {
         throw InputError("limit: --" + option + " " + text::format_number(value) + ": " + why);
@@ -30,13 +33,19 @@ LimitResult find_comfort_limit(const HostRoad& road, const RideRunConfig& base, 
     probe.duration_s = -1.0;
     plan_ride(road, probe);  // every input error, with its message, before the search
 
+    return base.scalar == Scalar::single_precision ? search_in<float>(road, base, sweep)
+                                                   : search_in<double>(road, base, sweep);
+}
+
+template <typename T>
+LimitResult search_in(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep) {
     const auto started = std::chrono::steady_clock::now();
-    auto search = std::make_unique<ComfortLimitSearch<double, kHostRmsCapacity>>();
+    auto search = std::make_unique<ComfortLimitSearch<T, kHostRmsCapacity>>();
     LimitSearchConfig config;
     config.sweep = sweep;
     config.run.dt_s = base.dt_s;
     config.run.tau_s = base.tau_s;
-    search->start(base.params, base.features, road.source(), config);
+    search->start(base.params, base.features, road.source<T>(), config);
     // Slices of a million steps: the same answer as one call, as the core promises.
     while (search->run(1000000) == LimitStatus::running) {
     }

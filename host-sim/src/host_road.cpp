@@ -1,5 +1,6 @@
 #include "host_road.hpp"
 
+#include "halftruck/scalar_traits.hpp"
 #include "input_error.hpp"
 #include "input_text.hpp"
 
@@ -18,6 +19,10 @@ HostRoad HostRoad::from_profile(RoadProfile profile, const std::string& source_n
     HostRoad road;
     road.kind_ = RoadKind::profile;
     road.profile_ = std::move(profile);
+    // Relative to the first sample before narrowing, as the core takes them: a
+    // float keeps millimetres near a survey's 200 m elevation only poorly.
+    const double base = road.profile_.elevation_m.front();
+    for (double z : road.profile_.elevation_m) road.elevation_f_.push_back(static_cast<float>(z - base));
     road.source_name_ = source_name;
     const auto& x = road.profile_.distance_m;
     road.description_ = !description.empty()
@@ -32,17 +37,30 @@ HostRoad HostRoad::from_file(const std::string& path, const RoadFileOptions& opt
     return from_profile(std::move(file.profile), path, file.description);
 }
 
-RoadSource<double> HostRoad::source() const {
-    switch (kind_) {
-        case RoadKind::flat: return RoadSource<double>::flat();
-        case RoadKind::half_sine: return RoadSource<double>::half_sine(spec_.height_m, spec_.length_m, spec_.start_m);
+template <typename T>
+static RoadSource<T> obstacle(const RoadSpec& spec) {
+    const auto t = [](double v) { return ScalarTraits<T>::from_double(v); };
+    switch (spec.kind) {
+        // Along the road in the position type, the height in T.
+        case RoadKind::half_sine: return RoadSource<T>::half_sine(t(spec.height_m), spec.length_m, spec.start_m);
         case RoadKind::trapezoid:
-            return RoadSource<double>::trapezoid(spec_.height_m, spec_.length_m, spec_.ramp_m, spec_.start_m);
-        case RoadKind::profile:
-            return RoadSource<double>::profile({profile_.distance_m.data(), profile_.distance_m.size()},
-                                               {profile_.elevation_m.data(), profile_.elevation_m.size()});
+            return RoadSource<T>::trapezoid(t(spec.height_m), spec.length_m, spec.ramp_m, spec.start_m);
+        default: return RoadSource<T>::flat();
     }
-    return RoadSource<double>::flat();
+}
+
+template <>
+RoadSource<double> HostRoad::source<double>() const {
+    if (kind_ != RoadKind::profile) return obstacle<double>(spec_);
+    return RoadSource<double>::profile({profile_.distance_m.data(), profile_.distance_m.size()},
+                                       {profile_.elevation_m.data(), profile_.elevation_m.size()});
+}
+
+template <>
+RoadSource<float> HostRoad::source<float>() const {
+    if (kind_ != RoadKind::profile) return obstacle<float>(spec_);
+    return RoadSource<float>::profile({profile_.distance_m.data(), profile_.distance_m.size()},
+                                      {elevation_f_.data(), elevation_f_.size()});
 }
 
 const char* HostRoad::kind_name() const {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "halftruck/road_source.hpp"
 #include "road_csv.hpp"
@@ -20,7 +21,8 @@ public:
     static HostRoad from_file(const std::string& path, const RoadFileOptions& options = {});
 
     // Valid as long as this HostRoad lives and is not moved.
-    RoadSource<double> source() const;
+    template <typename T = double>
+    RoadSource<T> source() const;
     const std::string& description() const { return description_; }
     const char* kind_name() const;
     const RoadSpec& spec() const { return spec_; }
@@ -31,8 +33,14 @@ private:
     RoadKind kind_ = RoadKind::flat;
     RoadSpec spec_{};
     RoadProfile profile_{};
+    std::vector<float> elevation_f_;  // the elevations in float, for float runs (distances stay double)
     std::string source_name_;
     std::string description_;
 };
+
+template <>
+RoadSource<double> HostRoad::source<double>() const;
+template <>
+RoadSource<float> HostRoad::source<float>() const;
 
 }  // namespace halftruck::host

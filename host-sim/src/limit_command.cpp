@@ -69,6 +69,7 @@ int limit_command(const std::vector<std::string>& args) {
         report.add("steps", r.steps);
         report.add("elapsed_s", r.elapsed_s);
         report.add("model", model_name(config.features));
+        report.add("scalar", scalar_name(config.scalar));
         report.add("road", road.description());
         report.add("tau_s", config.tau_s);
         report.add("dt_s", config.dt_s);

@@ -36,16 +36,15 @@ Trace trace(const std::string& spec, const VehicleParams& params, const ModelFea
     config.features = features;
     config.speed_kmh = speed_kmh;
     Trace t;
-    run_ride(HostRoad::from_spec(parse_road_spec(spec)), config, [&](const HostComfortRun& run) {
-        const auto& sim = run.simulation();
-        const auto& e = sim.current();
-        t.t_s.push_back(sim.time_s());
-        t.z_m.push_back(sim.state().z_m);
+    run_ride(HostRoad::from_spec(parse_road_spec(spec)), config, [&](const RideSample& s) {
+        const auto& e = s.eval;
+        t.t_s.push_back(s.t_s);
+        t.z_m.push_back(s.state.z_m);
         t.acc_mps2.push_back(e.comfort_acc_mps2);
-        t.peak_z_m = std::max(t.peak_z_m, std::fabs(sim.state().z_m));
-        t.peak_theta_rad = std::max(t.peak_theta_rad, std::fabs(sim.state().theta_rad));
+        t.peak_z_m = std::max(t.peak_z_m, std::fabs(s.state.z_m));
+        t.peak_theta_rad = std::max(t.peak_theta_rad, std::fabs(s.state.theta_rad));
         t.peak_acc_mps2 = std::max(t.peak_acc_mps2, std::fabs(e.comfort_acc_mps2));
-        t.peak_rcl_db = run.peak_rcl_db();
+        t.peak_rcl_db = s.peak_rcl_db;
         if (e.front.tire == 0.0 || e.rear.tire == 0.0) t.liftoff_s += config.dt_s;
         if (e.front.bump_stop > 0.0 || e.rear.bump_stop > 0.0) t.bump_s += config.dt_s;
     });

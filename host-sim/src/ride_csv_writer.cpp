@@ -12,23 +12,22 @@ const char* RideCsvWriter::header() {
 
 RideCsvWriter::RideCsvWriter(const std::string& path) : file_(path) { file_.print("%s\n", header()); }
 
-void RideCsvWriter::write(const HostComfortRun& run) {
-    const RideSimulation<double>& sim = run.simulation();
-    const auto& y = sim.state();
-    const auto& e = sim.current();
-    const auto& p = sim.model().params();
+void RideCsvWriter::write(const RideSample& s) {
+    const auto& y = s.state;
+    const auto& e = s.eval;
+    const auto& p = *s.params;
     const double body = p.sprung_mass_kg;
     const double mf = p.front_unsprung_mass_kg;
     const double mr = p.rear_unsprung_mass_kg;
     file_.print(
         "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,"
         "%.8g,%.8g,%.8g,%.8g,%.8g,%.10g,%.10g,%d,%d,%.6f\n",
-        sim.time_s(), sim.front_x_m(), y.z_m, y.theta_rad, y.zf_m, y.zr_m, e.comfort_acc_mps2, y.vz_mps,
-        y.vtheta_radps, y.vzf_mps, y.vzr_mps, sim.road_front().elevation_m, sim.road_rear().elevation_m,
+        s.t_s, s.front_x_m, y.z_m, y.theta_rad, y.zf_m, y.zr_m, e.comfort_acc_mps2, y.vz_mps,
+        y.vtheta_radps, y.vzf_mps, y.vzr_mps, s.road_front.elevation_m, s.road_rear.elevation_m,
         e.front.spring * body, e.rear.spring * body, e.front.damper * body, e.rear.damper * body,
         e.front.bump_stop * body, e.rear.bump_stop * body, e.front.suspension * body, e.rear.suspension * body,
         e.front.tire * mf, e.rear.tire * mr, e.front.suspension_travel_m, e.rear.suspension_travel_m,
-        e.front.tire > 0.0 ? 1 : 0, e.rear.tire > 0.0 ? 1 : 0, run.running_rcl_db());
+        e.front.tire > 0.0 ? 1 : 0, e.rear.tire > 0.0 ? 1 : 0, s.running_rcl_db);
 }
 
 }  // namespace halftruck::host

@@ -11,7 +11,7 @@ namespace halftruck::host {
 class RideCsvWriter {
 public:
     explicit RideCsvWriter(const std::string& path);  // InputError when it cannot be created
-    void write(const HostComfortRun& run);
+    void write(const RideSample& sample);
     void close() { file_.close(); }  // InputError if any write failed
     static const char* header();
 

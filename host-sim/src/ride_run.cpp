@@ -64,23 +64,79 @@ RideRunInfo plan_ride(const HostRoad& road, const RideRunConfig& config) {
     return info;
 }
 
-RideRunInfo run_ride(const HostRoad& road, const RideRunConfig& config, const SampleSink& on_sample) {
-    const RideRunInfo info = plan_ride(road, config);
+const char* scalar_name(Scalar s) { return s == Scalar::single_precision ? "float" : "double"; }
+
+Scalar parse_scalar(const std::string& text) {
+    if (text == "double") return Scalar::double_precision;
+    if (text == "float") return Scalar::single_precision;
+    throw InputError("--scalar " + text::quote(text) +
+                     ": expected 'double' or 'float' (the fixed-point build is not in the tool yet)");
+}
+
+namespace {
+
+template <typename T>
+StateRate<double> widened(const StateRate<T>& r) {
+    const auto d = [](T v) { return ScalarTraits<T>::to_double(v); };
+    return {d(r.z), d(r.theta), d(r.zf), d(r.zr), d(r.vz), d(r.vtheta), d(r.vzf), d(r.vzr)};
+}
+
+template <typename T>
+AxleForces<double> widened(const AxleForces<T>& f) {
+    const auto d = [](T v) { return ScalarTraits<T>::to_double(v); };
+    return {d(f.spring), d(f.damper), d(f.bump_stop), d(f.suspension), d(f.tire), d(f.tire_compression_m),
+            d(f.suspension_travel_m)};
+}
+
+template <typename T>
+RideSample sample_of(const ComfortRun<T, kHostRmsCapacity>& run) {
+    const auto d = [](T v) { return ScalarTraits<T>::to_double(v); };
+    const RideSimulation<T>& sim = run.simulation();
+    const VehicleState<T>& y = sim.state();
+    const ModelEvaluation<T>& e = sim.current();
+    RideSample s;
+    s.t_s = sim.time_s();
+    s.front_x_m = static_cast<double>(sim.front_x_m());
+    s.state = {d(y.z_m), d(y.theta_rad), d(y.zf_m), d(y.zr_m), d(y.vz_mps), d(y.vtheta_radps), d(y.vzf_mps),
+               d(y.vzr_mps)};
+    s.eval = {widened(e.rate), widened(e.front), widened(e.rear), d(e.comfort_acc_mps2)};
+    const RoadPoint<T> front = sim.road_front(), rear = sim.road_rear();
+    s.road_front = {d(front.elevation_m), d(front.slope)};
+    s.road_rear = {d(rear.elevation_m), d(rear.slope)};
+    s.running_rcl_db = run.running_rcl_db();
+    s.peak_rcl_db = run.peak_rcl_db();
+    s.overall_rcl_db = run.overall_rcl_db();
+    s.params = &sim.model().params();
+    return s;
+}
+
+template <typename T>
+void run_in(const HostRoad& road, const RideRunConfig& config, const RideRunInfo& info, const SampleSink& on_sample) {
     // The running-RMS ring is 1 MiB: on the heap, not the stack.
-    auto run = std::make_unique<HostComfortRun>();
+    auto run = std::make_unique<ComfortRun<T, kHostRmsCapacity>>();
     ComfortRunConfig run_config;
     run_config.dt_s = config.dt_s;
     run_config.tau_s = config.tau_s;
     run_config.duration_s = info.duration_s;
     const ComfortRunStatus status =
-        run->start(config.params, config.features, road.source(), config.speed_kmh, run_config);
+        run->start(config.params, config.features, road.source<T>(), config.speed_kmh, run_config);
     if (status == ComfortRunStatus::invalid_setup) throw InputError(setup_message(run->sim_setup(), config));
     if (status != ComfortRunStatus::ok) throw InputError("the run could not start (internal check failed)");
-    on_sample(*run);
+    on_sample(sample_of(*run));
     while (!run->finished()) {
         run->advance(1);
-        on_sample(*run);
+        on_sample(sample_of(*run));
     }
+}
+
+}  // namespace
+
+RideRunInfo run_ride(const HostRoad& road, const RideRunConfig& config, const SampleSink& on_sample) {
+    const RideRunInfo info = plan_ride(road, config);
+    if (config.scalar == Scalar::single_precision)
+        run_in<float>(road, config, info, on_sample);
+    else
+        run_in<double>(road, config, info, on_sample);
     return info;
 }
 

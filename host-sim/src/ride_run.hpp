@@ -1,11 +1,12 @@
-// One constant-speed run of the double-precision model over a host road, scored
-// for comfort, with a callback per sample (t = 0 and after every step). The base
-// of simulate and sweep.
+// One constant-speed run of the core over a host road, in the scalar asked for,
+// scored for comfort, with a callback per sample (t = 0 and after every step)
+// that sees the sample in double. The base of simulate, sweep and paper.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "halftruck/comfort_run.hpp"
 #include "halftruck/model_features.hpp"
@@ -16,7 +17,12 @@ namespace halftruck::host {
 
 // The host's running-RMS window: up to 131 s at 1 ms.
 inline constexpr std::size_t kHostRmsCapacity = std::size_t{1} << 17;
-using HostComfortRun = ComfortRun<double, kHostRmsCapacity>;
+
+// The scalars the host can run the core in.
+enum class Scalar { double_precision, single_precision };
+const char* scalar_name(Scalar s);
+// "double" or "float"; InputError naming the option otherwise.
+Scalar parse_scalar(const std::string& text);
 
 struct RideRunConfig {
     VehicleParams params{};
@@ -25,6 +31,21 @@ struct RideRunConfig {
     double dt_s = 0.001;
     double duration_s = -1.0;  // negative: the spec's default for the road
     double tau_s = 1.0;        // running-RMS window
+    Scalar scalar = Scalar::double_precision;
+};
+
+// One sample of a run, whatever the scalar, in double.
+struct RideSample {
+    double t_s = 0.0;
+    double front_x_m = 0.0;
+    VehicleState<double> state{};
+    ModelEvaluation<double> eval{};
+    RoadPoint<double> road_front{};
+    RoadPoint<double> road_rear{};
+    double running_rcl_db = 0.0;
+    double peak_rcl_db = 0.0;     // so far
+    double overall_rcl_db = 0.0;  // so far
+    const VehicleParams* params = nullptr;
 };
 
 struct RideRunInfo {
@@ -39,7 +60,7 @@ constexpr double kmh_to_mps(double kmh) { return kmh / 3.6; }
 // option or parameter when the configuration cannot run.
 RideRunInfo plan_ride(const HostRoad& road, const RideRunConfig& config);
 
-using SampleSink = std::function<void(const HostComfortRun&)>;
+using SampleSink = std::function<void(const RideSample&)>;
 RideRunInfo run_ride(const HostRoad& road, const RideRunConfig& config, const SampleSink& on_sample);
 
 }  // namespace halftruck::host

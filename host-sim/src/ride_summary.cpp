@@ -15,15 +15,14 @@ void RideSummary::add_axle(AxleSummary& s, const AxleForces<double>& f, double w
     s.min_tire_force_n = first ? tire_n : std::min(s.min_tire_force_n, tire_n);
 }
 
-void RideSummary::add(const HostComfortRun& run) {
-    const RideSimulation<double>& sim = run.simulation();
-    const auto& y = sim.state();
-    const auto& e = sim.current();
-    const auto& p = sim.model().params();
+void RideSummary::add(const RideSample& s) {
+    const auto& y = s.state;
+    const auto& e = s.eval;
+    const auto& p = *s.params;
     const double acc = std::fabs(e.comfort_acc_mps2);
     if (acc > peak_acc_mps2 || samples == 0) {
         peak_acc_mps2 = acc;
-        peak_acc_time_s = sim.time_s();
+        peak_acc_time_s = s.t_s;
     }
     peak_z_m = std::max(peak_z_m, std::fabs(y.z_m));
     peak_theta_rad = std::max(peak_theta_rad, std::fabs(y.theta_rad));
@@ -32,8 +31,8 @@ void RideSummary::add(const HostComfortRun& run) {
     add_axle(front, e.front, p.front_unsprung_mass_kg, samples == 0);
     add_axle(rear, e.rear, p.rear_unsprung_mass_kg, samples == 0);
     ++samples;
-    peak_rcl_db = run.peak_rcl_db();
-    overall_rcl_db = run.overall_rcl_db();
+    peak_rcl_db = s.peak_rcl_db;
+    overall_rcl_db = s.overall_rcl_db;
 }
 
 }  // namespace halftruck::host

@@ -18,7 +18,7 @@ struct AxleSummary {
 
 class RideSummary {
 public:
-    void add(const HostComfortRun& run);
+    void add(const RideSample& sample);
 
     double peak_acc_mps2 = 0.0;   // largest |comfort-point acceleration|
     double peak_acc_time_s = 0.0;

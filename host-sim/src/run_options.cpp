@@ -13,6 +13,7 @@ std::vector<OptionSpec> truck_and_model_options() {
          "switch one non-linear feature: large_angle, spring, damper, bump_stop, tire_liftoff"},
         {"truck", true, false, "paper|damped", "built-in truck data (default paper: the paper's Table 2)"},
         {"params", true, false, "FILE", "parameter file (key = value) over the truck's data"},
+        {"scalar", true, false, "double|float", "the scalar the core runs in (default double)"},
     };
 }
 
@@ -101,6 +102,7 @@ RideRunConfig ride_config_from(const ParsedOptions& options) {
     config.params = params_from(options);
     if (const auto dt = options.number("dt")) config.dt_s = *dt;
     if (const auto tau = options.number("tau")) config.tau_s = *tau;
+    if (const auto scalar = options.value("scalar")) config.scalar = parse_scalar(*scalar);
     if (const auto duration = options.number("duration")) {
         if (!(*duration > 0.0))
             throw InputError(options.command + ": --duration " + *options.value("duration") + ": must be > 0");

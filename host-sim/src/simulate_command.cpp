@@ -64,7 +64,7 @@ JsonObject road_json(const HostRoad& road) {
 }
 
 void print_text(const RideRunConfig& config, const HostRoad& road, const RideRunInfo& info, const RideSummary& s) {
-    std::printf("model      %s\n", model_name(config.features).c_str());
+    std::printf("model      %s (%s)\n", model_name(config.features).c_str(), scalar_name(config.scalar));
     std::printf("road       %s\n", road.description().c_str());
     std::printf("speed      %g km/h, dt %g s, %g s, %llu steps\n", config.speed_kmh, config.dt_s, info.duration_s,
                 static_cast<unsigned long long>(info.steps));
@@ -103,15 +103,16 @@ int simulate_command(const std::vector<std::string>& args) {
     std::optional<RideCsvWriter> csv;
     if (const auto out = options.value("out")) csv.emplace(*out);
     RideSummary summary;
-    const RideRunInfo info = run_ride(road, config, [&](const HostComfortRun& run) {
-        summary.add(run);
-        if (csv) csv->write(run);
+    const RideRunInfo info = run_ride(road, config, [&](const RideSample& sample) {
+        summary.add(sample);
+        if (csv) csv->write(sample);
     });
     if (csv) csv->close();
 
     if (options.has("json")) {
         JsonObject report;
         report.add("model", model_name(config.features));
+        report.add("scalar", scalar_name(config.scalar));
         report.add("features", features_json(config.features));
         report.add("road", road_json(road));
         report.add("speed_kmh", config.speed_kmh);

@@ -43,10 +43,10 @@ std::vector<SweepPoint> run_sweep(const HostRoad& road, const RideRunConfig& bas
         config.speed_kmh = v;
         SweepPoint point;
         point.speed_kmh = v;
-        const RideRunInfo info = run_ride(road, config, [&](const HostComfortRun& run) {
-            point.peak_acc_mps2 = std::max(point.peak_acc_mps2, std::fabs(run.simulation().current().comfort_acc_mps2));
-            point.peak_rcl_db = run.peak_rcl_db();
-            point.overall_rcl_db = run.overall_rcl_db();
+        const RideRunInfo info = run_ride(road, config, [&](const RideSample& s) {
+            point.peak_acc_mps2 = std::max(point.peak_acc_mps2, std::fabs(s.eval.comfort_acc_mps2));
+            point.peak_rcl_db = s.peak_rcl_db;
+            point.overall_rcl_db = s.overall_rcl_db;
         });
         point.steps = info.steps;
         points.push_back(point);

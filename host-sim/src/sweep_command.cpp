@@ -100,6 +100,7 @@ int sweep_command(const std::vector<std::string>& args) {
         }
         JsonObject report;
         report.add("model", model_name(config.features));
+        report.add("scalar", scalar_name(config.scalar));
         report.add("road", road.description());
         report.add("tau_s", config.tau_s);
         report.add("dt_s", config.dt_s);

@@ -125,6 +125,8 @@ template <int F, typename O>
 struct ScalarTraits<Fixed<F, O>> {
     using T = Fixed<F, O>;
     static constexpr const char* name = "fixed";
+    // Double for now: an FPU-less target will want a 64-bit integer position.
+    using position = double;
     static T from_double(double v) { return T::from_double(v); }
     static constexpr double to_double(T v) { return v.to_double(); }
     static T sin(T v) {

@@ -41,6 +41,8 @@ struct SimSetup {
 template <typename T>
 class RideSimulation {
 public:
+    using P = Position<T>;
+
     // Starts at rest in static equilibrium with the front axle at start_m.
     SimSetup initialize(const VehicleParams& params, const ModelFeatures& features, const RoadSource<T>& road,
                         double speed_mps, double dt_s, double start_m) {
@@ -70,7 +72,10 @@ public:
         half_h_ = lit<T>(0.5 * dt_s);
         sixth_h_ = lit<T>(dt_s / 6.0);
         speed_mps_ = lit<T>(speed_mps);
-        front_x_m_ = lit<T>(start_m);
+        speed_position_ = P(speed_mps);
+        dt_position_ = P(dt_s);
+        wheelbase_position_ = P(params.wheelbase_m());
+        front_x_m_ = P(start_m);
         state_ = VehicleState<T>{};
         steps_ = 0;
         current_ = evaluate(state_, front_x_m_);
@@ -83,14 +88,18 @@ public:
     void set_speed_mps(T speed_mps) {
         if (speed_mps == speed_mps_) return;
         speed_mps_ = speed_mps;
+        speed_position_ = P(ScalarTraits<T>::to_double(speed_mps));
         if (ready_) current_ = evaluate(state_, front_x_m_);
     }
 
     void step() {
         if (!ready_) return;
         const StateRate<T>& k1 = current_.rate;
-        const T mid_x = front_x_m_ + half_h_ * speed_mps_;
-        const T end_x = front_x_m_ + h_ * speed_mps_;
+        // Positions advance in the position type, from the speed as given, so
+        // every scalar puts the truck at the same place on the road.
+        const P step_m = dt_position_ * speed_position_;
+        const P mid_x = front_x_m_ + P(0.5) * step_m;
+        const P end_x = front_x_m_ + step_m;
         const StateRate<T> k2 = evaluate(advanced(state_, k1, half_h_), mid_x).rate;
         const StateRate<T> k3 = evaluate(advanced(state_, k2, half_h_), mid_x).rate;
         const StateRate<T> k4 = evaluate(advanced(state_, k3, h_), end_x).rate;
@@ -113,8 +122,8 @@ public:
     const VehicleState<T>& state() const { return state_; }
     // Forces, rates and the comfort-point acceleration at the current state.
     const ModelEvaluation<T>& current() const { return current_; }
-    T front_x_m() const { return front_x_m_; }
-    T rear_x_m() const { return front_x_m_ - model_.wheelbase_m(); }
+    P front_x_m() const { return front_x_m_; }
+    P rear_x_m() const { return front_x_m_ - wheelbase_position_; }
     T speed_mps() const { return speed_mps_; }
     std::uint64_t steps() const { return steps_; }
     double time_s() const { return static_cast<double>(steps_) * dt_s_; }
@@ -125,8 +134,8 @@ public:
     RoadPoint<T> road_rear() const { return road_.at(rear_x_m()); }
 
 private:
-    ModelEvaluation<T> evaluate(const VehicleState<T>& y, T front_x) const {
-        return model_.evaluate(y, road_.at(front_x), road_.at(front_x - model_.wheelbase_m()), speed_mps_);
+    ModelEvaluation<T> evaluate(const VehicleState<T>& y, P front_x) const {
+        return model_.evaluate(y, road_.at(front_x), road_.at(front_x - wheelbase_position_), speed_mps_);
     }
 
     // k1 + 2 k2 + 2 k3 + k4; the h/6 is applied by the caller.
@@ -140,7 +149,10 @@ private:
     T half_h_ = lit<T>(0.0);
     T sixth_h_ = lit<T>(0.0);
     T speed_mps_ = lit<T>(0.0);
-    T front_x_m_ = lit<T>(0.0);
+    P front_x_m_ = P(0);
+    P speed_position_ = P(0);      // the speed, in the position type
+    P dt_position_ = P(0);         // the step, in the position type
+    P wheelbase_position_ = P(0);
     double dt_s_ = 0.0;
     std::uint64_t steps_ = 0;
     bool ready_ = false;

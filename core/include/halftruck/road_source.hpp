@@ -42,12 +42,19 @@ constexpr const char* describe(RoadStatus s) {
     return "unknown";
 }
 
+// Everything measured along the road (x, an obstacle's start, length and ramp,
+// a profile's distances) is in the scalar's position type P, and every decision
+// about where on the road a wheel is gets taken there: so a float build puts a
+// wheel on the same side of each corner as a double build. Heights, slopes and
+// the values in between are in T.
 template <typename T>
 class RoadSource {
 public:
+    using P = Position<T>;
+
     static constexpr RoadSource flat() { return RoadSource(RoadKind::flat); }
 
-    static constexpr RoadSource half_sine(T height_m, T length_m, T start_m) {
+    static constexpr RoadSource half_sine(T height_m, P length_m, P start_m) {
         RoadSource r(RoadKind::half_sine);
         r.height_m_ = height_m;
         r.length_m_ = length_m;
@@ -55,7 +62,7 @@ public:
         return r;
     }
 
-    static constexpr RoadSource trapezoid(T height_m, T length_m, T ramp_m, T start_m) {
+    static constexpr RoadSource trapezoid(T height_m, P length_m, P ramp_m, P start_m) {
         RoadSource r(RoadKind::trapezoid);
         r.height_m_ = height_m;
         r.length_m_ = length_m;
@@ -67,18 +74,18 @@ public:
     // Samples stay owned by the caller and must outlive the road.
     // Evenly spaced samples (to 1e-9 of the spacing) are found by index, others
     // by binary search: both bounded, the first O(1).
-    static RoadSource profile(Span<const T> distance_m, Span<const T> elevation_m) {
+    static RoadSource profile(Span<const P> distance_m, Span<const T> elevation_m) {
         RoadSource r(RoadKind::profile);
         r.distance_m_ = distance_m;
         r.elevation_m_ = elevation_m;
         const std::size_t n = distance_m.size();
         if (n >= 2) {
-            const double first = ScalarTraits<T>::to_double(distance_m[0]);
-            const double step = (ScalarTraits<T>::to_double(distance_m[n - 1]) - first) / static_cast<double>(n - 1);
+            const double first = static_cast<double>(distance_m[0]);
+            const double step = (static_cast<double>(distance_m[n - 1]) - first) / static_cast<double>(n - 1);
             bool even = step > 0.0;
             for (std::size_t i = 0; even && i < n; ++i) {
                 const double expected = first + step * static_cast<double>(i);
-                const double x = ScalarTraits<T>::to_double(distance_m[i]);
+                const double x = static_cast<double>(distance_m[i]);
                 even = x - expected <= 1e-9 * step && expected - x <= 1e-9 * step;
             }
             r.inverse_spacing_ = even ? 1.0 / step : 0.0;
@@ -93,10 +100,11 @@ public:
             case RoadKind::half_sine:
             case RoadKind::trapezoid: {
                 if (!finite(height_m_)) return RoadStatus::height_not_finite;
-                if (!finite(length_m_) || !(length_m_ > lit<T>(0.0))) return RoadStatus::length_not_positive;
-                if (!finite(start_m_)) return RoadStatus::start_not_finite;
+                if (!is_finite(static_cast<double>(length_m_)) || !(length_m_ > P(0)))
+                    return RoadStatus::length_not_positive;
+                if (!is_finite(static_cast<double>(start_m_))) return RoadStatus::start_not_finite;
                 if (kind_ == RoadKind::trapezoid &&
-                    (!finite(ramp_m_) || ramp_m_ < lit<T>(0.0) || lit<T>(2.0) * ramp_m_ > length_m_))
+                    (!is_finite(static_cast<double>(ramp_m_)) || ramp_m_ < P(0) || P(2) * ramp_m_ > length_m_))
                     return RoadStatus::ramp_out_of_range;
                 return RoadStatus::ok;
             }
@@ -104,7 +112,8 @@ public:
                 const std::size_t n = distance_m_.size();
                 if (n < 2 || elevation_m_.size() != n) return RoadStatus::profile_too_short;
                 for (std::size_t i = 0; i < n; ++i) {
-                    if (!finite(distance_m_[i]) || !finite(elevation_m_[i])) return RoadStatus::profile_not_finite;
+                    if (!is_finite(static_cast<double>(distance_m_[i])) || !finite(elevation_m_[i]))
+                        return RoadStatus::profile_not_finite;
                     if (i > 0 && !(distance_m_[i - 1] < distance_m_[i])) return RoadStatus::profile_not_increasing;
                 }
                 return RoadStatus::ok;
@@ -113,7 +122,7 @@ public:
         return RoadStatus::ok;
     }
 
-    RoadPoint<T> at(T x_m) const {
+    RoadPoint<T> at(P x_m) const {
         switch (kind_) {
             case RoadKind::flat: break;
             case RoadKind::half_sine: return half_sine_at(x_m);
@@ -125,20 +134,20 @@ public:
 
     // Where the road's features begin and end: for an obstacle its extent, for a
     // profile its first and last sample, for a flat road zero.
-    T begin_m() const {
+    P begin_m() const {
         if (kind_ == RoadKind::profile) return distance_m_[0];
-        return kind_ == RoadKind::flat ? lit<T>(0.0) : start_m_;
+        return kind_ == RoadKind::flat ? P(0) : start_m_;
     }
-    T end_m() const {
+    P end_m() const {
         if (kind_ == RoadKind::profile) return distance_m_[distance_m_.size() - 1];
-        return kind_ == RoadKind::flat ? lit<T>(0.0) : start_m_ + length_m_;
+        return kind_ == RoadKind::flat ? P(0) : start_m_ + length_m_;
     }
 
     RoadKind kind() const { return kind_; }
     T height_m() const { return height_m_; }
-    T length_m() const { return length_m_; }
-    T ramp_m() const { return ramp_m_; }
-    T start_m() const { return start_m_; }
+    P length_m() const { return length_m_; }
+    P ramp_m() const { return ramp_m_; }
+    P start_m() const { return start_m_; }
     std::size_t sample_count() const { return distance_m_.size(); }
 
 private:
@@ -146,25 +155,28 @@ private:
 
     static bool finite(T v) { return is_finite(ScalarTraits<T>::to_double(v)); }
 
-    RoadPoint<T> half_sine_at(T x_m) const {
-        const T u = x_m - start_m_;
-        if (u < lit<T>(0.0) || u > length_m_) return {lit<T>(0.0), lit<T>(0.0)};
-        const T k = lit<T>(3.14159265358979323846) / length_m_;  // wavenumber, rad/m
-        const T phase = k * u;
+    static T narrow(P v) { return lit<T>(static_cast<double>(v)); }
+
+    RoadPoint<T> half_sine_at(P x_m) const {
+        const P u = x_m - start_m_;
+        if (u < P(0) || u > length_m_) return {lit<T>(0.0), lit<T>(0.0)};
+        const T k = lit<T>(3.14159265358979323846 / static_cast<double>(length_m_));  // wavenumber, rad/m
+        const T phase = k * narrow(u);
         return {height_m_ * ScalarTraits<T>::sin(phase), height_m_ * k * ScalarTraits<T>::cos(phase)};
     }
 
-    RoadPoint<T> trapezoid_at(T x_m) const {
-        const T u = x_m - start_m_;
+    RoadPoint<T> trapezoid_at(P x_m) const {
+        const P u = x_m - start_m_;
         const T zero = lit<T>(0.0);
-        if (u < zero || u > length_m_) return {zero, zero};
+        if (u < P(0) || u > length_m_) return {zero, zero};
         // A zero ramp is a rectangular step: the edges are jumps, stepped through.
-        if (u < ramp_m_) return {height_m_ * u / ramp_m_, height_m_ / ramp_m_};
-        if (u > length_m_ - ramp_m_) return {height_m_ * (length_m_ - u) / ramp_m_, -height_m_ / ramp_m_};
+        const T ramp = narrow(ramp_m_);
+        if (u < ramp_m_) return {height_m_ * narrow(u) / ramp, height_m_ / ramp};
+        if (u > length_m_ - ramp_m_) return {height_m_ * narrow(length_m_ - u) / ramp, -height_m_ / ramp};
         return {height_m_, zero};
     }
 
-    RoadPoint<T> profile_at(T x_m) const {
+    RoadPoint<T> profile_at(P x_m) const {
         const std::size_t n = distance_m_.size();
         const T base = elevation_m_[0];  // elevations are relative to the first sample
         if (!(x_m > distance_m_[0])) return {lit<T>(0.0), lit<T>(0.0)};
@@ -173,7 +185,7 @@ private:
         std::size_t hi = n - 1;
         if (inverse_spacing_ > 0.0) {
             // Even spacing: the index directly, then nudged by one where rounding put it astray.
-            const double u = ScalarTraits<T>::to_double(x_m - distance_m_[0]) * inverse_spacing_;
+            const double u = static_cast<double>(x_m - distance_m_[0]) * inverse_spacing_;
             std::size_t k = u <= 0.0 ? 0 : static_cast<std::size_t>(u);
             if (k > n - 2) k = n - 2;
             if (k > 0 && x_m < distance_m_[k]) --k;
@@ -189,17 +201,18 @@ private:
             else
                 hi = mid;
         }
-        const T dx = distance_m_[hi] - distance_m_[lo];
+        const T dx = lit<T>(static_cast<double>(distance_m_[hi] - distance_m_[lo]));
         const T slope = (elevation_m_[hi] - elevation_m_[lo]) / dx;
-        return {elevation_m_[lo] - base + slope * (x_m - distance_m_[lo]), slope};
+        const T along = lit<T>(static_cast<double>(x_m - distance_m_[lo]));
+        return {elevation_m_[lo] - base + slope * along, slope};
     }
 
     RoadKind kind_;
     T height_m_ = lit<T>(0.0);
-    T length_m_ = lit<T>(0.0);
-    T ramp_m_ = lit<T>(0.0);
-    T start_m_ = lit<T>(0.0);
-    Span<const T> distance_m_{};
+    P length_m_ = P(0);
+    P ramp_m_ = P(0);
+    P start_m_ = P(0);
+    Span<const P> distance_m_{};
     Span<const T> elevation_m_{};
     double inverse_spacing_ = 0.0;  // 1 / spacing of evenly spaced samples, else 0
 };

@@ -14,14 +14,14 @@ inline constexpr double kFlatRoadDurationS = 10.0;  // a flat road has no end: o
 // Where the front axle starts on this road.
 template <typename T>
 double default_start_m(const RoadSource<T>& road) {
-    return road.kind() == RoadKind::profile ? ScalarTraits<T>::to_double(road.begin_m()) : 0.0;
+    return road.kind() == RoadKind::profile ? static_cast<double>(road.begin_m()) : 0.0;
 }
 
 // Seconds, or a negative value when the truck would never get there (speed 0).
 template <typename T>
 double default_duration_s(const RoadSource<T>& road, double wheelbase_m, double speed_mps, double start_m) {
     if (road.kind() == RoadKind::flat) return kFlatRoadDurationS;
-    const double rear_clear_front_x = ScalarTraits<T>::to_double(road.end_m()) + wheelbase_m;
+    const double rear_clear_front_x = static_cast<double>(road.end_m()) + wheelbase_m;
     const double distance_m = rear_clear_front_x - start_m;
     if (distance_m <= 0.0) return kRunTailS;
     if (!(speed_mps > 0.0)) return -1.0;

@@ -8,9 +8,14 @@ namespace halftruck {
 template <typename T>
 struct ScalarTraits;
 
+// Every scalar's traits also name its position type: the distance along the
+// road, kept apart from the model's scalar. A float's 24 bits cannot say on which
+// side of a road's corner (or a profile's sample) a truck 500 m down the road
+// is, so every build keeps positions, and compares them, in the same type.
 template <>
 struct ScalarTraits<double> {
     static constexpr const char* name = "double";
+    using position = double;
     static constexpr double from_double(double v) { return v; }
     static constexpr double to_double(double v) { return v; }
     static double sin(double v) { return __builtin_sin(v); }
@@ -22,6 +27,7 @@ struct ScalarTraits<double> {
 template <>
 struct ScalarTraits<float> {
     static constexpr const char* name = "float";
+    using position = double;
     static constexpr float from_double(double v) { return static_cast<float>(v); }
     static constexpr double to_double(float v) { return static_cast<double>(v); }
     static float sin(float v) { return __builtin_sinf(v); }
@@ -29,6 +35,9 @@ struct ScalarTraits<float> {
     static float sqrt(float v) { return __builtin_sqrtf(v); }
     static float log10(float v) { return __builtin_log10f(v); }
 };
+
+template <typename T>
+using Position = typename ScalarTraits<T>::position;
 
 // Shorthand for a constant in the scalar of the calling algorithm.
 template <typename T>

@@ -23,9 +23,8 @@ void run_steps(benchmark::State& state, const ModelFeatures& features, const Roa
         for (int i = 0; i < kSteps; ++i) sim.step();
         benchmark::DoNotOptimize(sim.current().comfort_acc_mps2);
     }
-    state.counters["steps_per_s"] =
-        benchmark::Counter(static_cast<double>(kSteps) * static_cast<double>(state.iterations()),
-                           benchmark::Counter::kIsRate);
+    state.counters["steps_per_s"] = benchmark::Counter(
+        static_cast<double>(kSteps) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_NonlinearHalfSine(benchmark::State& state) {

@@ -17,7 +17,8 @@ LimitResult find_comfort_limit(const HostRoad& road, const RideRunConfig& base, 
     const auto fail = [](const std::string& option, double value, const std::string& why) {
         throw InputError("limit: --" + option + " " + text::format_number(value) + ": " + why);
     };
-    if (!std::isfinite(sweep.v_lo_kmh) || !(sweep.v_lo_kmh > 0.0)) fail("from-kmh", sweep.v_lo_kmh, "must be > 0");
+    if (!std::isfinite(sweep.v_lo_kmh) || !(sweep.v_lo_kmh > 0.0))
+        fail("from-kmh", sweep.v_lo_kmh, "must be > 0");
     if (!std::isfinite(sweep.v_hi_kmh) || !(sweep.v_hi_kmh > sweep.v_lo_kmh))
         fail("to-kmh", sweep.v_hi_kmh, "must be above --from-kmh " + text::format_number(sweep.v_lo_kmh));
     if (!std::isfinite(sweep.sweep_step_kmh) || !(sweep.sweep_step_kmh > 0.0))

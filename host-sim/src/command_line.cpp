@@ -5,7 +5,9 @@
 
 namespace halftruck::host {
 
-bool ParsedOptions::has(const std::string& name) const { return given.count(name) != 0; }
+bool ParsedOptions::has(const std::string& name) const {
+    return given.count(name) != 0;
+}
 
 std::optional<std::string> ParsedOptions::value(const std::string& name) const {
     const auto it = given.find(name);
@@ -35,8 +37,8 @@ ParsedOptions parse_options(const std::string& command, const std::vector<Option
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
         if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
-            throw InputError(command + ": unexpected argument '" + arg + "' (options start with --; see 'halftruck " +
-                             command + " --help')");
+            throw InputError(command + ": unexpected argument '" + arg +
+                             "' (options start with --; see 'halftruck " + command + " --help')");
         }
         std::string name = arg.substr(2);
         std::optional<std::string> inline_value;
@@ -48,15 +50,19 @@ ParsedOptions parse_options(const std::string& command, const std::vector<Option
         const OptionSpec* spec = nullptr;
         for (const auto& s : table)
             if (s.name == name) spec = &s;
-        if (!spec) throw InputError(command + ": unknown option '--" + name + "' (see 'halftruck " + command + " --help')");
-        if (!spec->repeatable && parsed.has(name)) throw InputError(command + ": option '--" + name + "' given twice");
+        if (!spec)
+            throw InputError(command + ": unknown option '--" + name + "' (see 'halftruck " + command +
+                             " --help')");
+        if (!spec->repeatable && parsed.has(name))
+            throw InputError(command + ": option '--" + name + "' given twice");
         std::string value;
         if (spec->takes_value) {
             if (inline_value) {
                 value = *inline_value;
             } else {
                 if (i + 1 >= args.size())
-                    throw InputError(command + ": option '--" + name + "' needs a value (" + spec->value_hint + ")");
+                    throw InputError(command + ": option '--" + name + "' needs a value (" +
+                                     spec->value_hint + ")");
                 value = args[++i];
             }
         } else if (inline_value) {
@@ -71,8 +77,10 @@ std::string options_help(const std::vector<OptionSpec>& table) {
     std::string out;
     for (const auto& s : table) {
         std::string left = "  --" + s.name + (s.takes_value ? " " + s.value_hint : "");
-        if (left.size() < 30) left.resize(30, ' ');
-        else left += "  ";
+        if (left.size() < 30)
+            left.resize(30, ' ');
+        else
+            left += "  ";
         out += left + s.help + "\n";
     }
     return out;

@@ -10,9 +10,9 @@
 namespace halftruck::host {
 
 struct OptionSpec {
-    std::string name;      // without the leading dashes
-    bool takes_value;      // false for a flag such as --json
-    bool repeatable;       // true for --feature
+    std::string name;  // without the leading dashes
+    bool takes_value;  // false for a flag such as --json
+    bool repeatable;   // true for --feature
     std::string value_hint;
     std::string help;
 };

@@ -24,11 +24,14 @@ std::string quoted(const std::string& text) {
 
 }  // namespace
 
-bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+bool gnuplot_available() {
+    return std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+}
 
 void check_plot_target(const std::string& png_path) {
     if (!gnuplot_available())
-        throw InputError("cannot draw '" + png_path + "': gnuplot is not installed (apt-get install gnuplot-nox)");
+        throw InputError("cannot draw '" + png_path +
+                         "': gnuplot is not installed (apt-get install gnuplot-nox)");
     std::FILE* probe = std::fopen(png_path.c_str(), "ab");
     if (!probe) throw InputError("cannot create '" + png_path + "': " + std::strerror(errno));
     std::fclose(probe);
@@ -45,7 +48,8 @@ void write_png_plot(const PlotSpec& spec, const std::string& png_path) {
         std::ofstream data(data_path);
         data.precision(10);
         for (const PlotSeries& s : spec.series) {
-            for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) data << s.x[i] << ' ' << s.y[i] << '\n';
+            for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+                data << s.x[i] << ' ' << s.y[i] << '\n';
             data << "\n\n";  // a blank pair of lines separates gnuplot data sets
         }
     }
@@ -83,7 +87,8 @@ void write_png_plot(const PlotSpec& spec, const std::string& png_path) {
     }
     std::remove(log_path.c_str());
     if (status != 0)
-        throw InputError("gnuplot failed drawing '" + png_path + "'" + (complaint.empty() ? "" : ": " + complaint));
+        throw InputError("gnuplot failed drawing '" + png_path + "'" +
+                         (complaint.empty() ? "" : ": " + complaint));
 }
 
 }  // namespace halftruck::host

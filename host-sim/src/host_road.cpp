@@ -25,10 +25,10 @@ HostRoad HostRoad::from_profile(RoadProfile profile, const std::string& source_n
     for (double z : road.profile_.elevation_m) road.elevation_f_.push_back(static_cast<float>(z - base));
     road.source_name_ = source_name;
     const auto& x = road.profile_.distance_m;
-    road.description_ = !description.empty()
-                            ? description
-                            : "profile '" + source_name + "': " + std::to_string(x.size()) + " samples from " +
-                                  text::format_number(x.front()) + " m to " + text::format_number(x.back()) + " m";
+    road.description_ = !description.empty() ? description
+                                             : "profile '" + source_name + "': " + std::to_string(x.size()) +
+                                                   " samples from " + text::format_number(x.front()) +
+                                                   " m to " + text::format_number(x.back()) + " m";
     return road;
 }
 
@@ -42,10 +42,12 @@ static RoadSource<T> obstacle(const RoadSpec& spec) {
     const auto t = [](double v) { return ScalarTraits<T>::from_double(v); };
     switch (spec.kind) {
         // Along the road in the position type, the height in T.
-        case RoadKind::half_sine: return RoadSource<T>::half_sine(t(spec.height_m), spec.length_m, spec.start_m);
+        case RoadKind::half_sine:
+            return RoadSource<T>::half_sine(t(spec.height_m), spec.length_m, spec.start_m);
         case RoadKind::trapezoid:
             return RoadSource<T>::trapezoid(t(spec.height_m), spec.length_m, spec.ramp_m, spec.start_m);
-        default: return RoadSource<T>::flat();
+        default:
+            return RoadSource<T>::flat();
     }
 }
 
@@ -65,10 +67,14 @@ RoadSource<float> HostRoad::source<float>() const {
 
 const char* HostRoad::kind_name() const {
     switch (kind_) {
-        case RoadKind::flat: return "flat";
-        case RoadKind::half_sine: return "half-sine";
-        case RoadKind::trapezoid: return "trapezoid";
-        case RoadKind::profile: return "profile";
+        case RoadKind::flat:
+            return "flat";
+        case RoadKind::half_sine:
+            return "half-sine";
+        case RoadKind::trapezoid:
+            return "trapezoid";
+        case RoadKind::profile:
+            return "profile";
     }
     return "unknown";
 }

@@ -11,9 +11,9 @@ namespace halftruck::host {
 
 namespace {
 
-constexpr double kN0 = 0.1;       // cycle/m
-constexpr double kNMin = 0.011;   // cycle/m
-constexpr double kNMax = 2.83;    // cycle/m
+constexpr double kN0 = 0.1;      // cycle/m
+constexpr double kNMin = 0.011;  // cycle/m
+constexpr double kNMax = 2.83;   // cycle/m
 constexpr double kMaxSamples = 5e7;
 
 // SplitMix64: a tiny, fully specified generator, so a seed means the same road
@@ -41,7 +41,8 @@ double iso8608_psd(char road_class, double n) {
 RoadProfile iso8608_profile(char road_class, double length_m, double spacing_m, std::uint64_t seed) {
     iso8608_gd_n0(road_class);  // validates the class
     if (!std::isfinite(length_m) || !(length_m > 0.0))
-        throw InputError("--length-m " + text::format_number(length_m) + ": must be finite and greater than zero");
+        throw InputError("--length-m " + text::format_number(length_m) +
+                         ": must be finite and greater than zero");
     if (!std::isfinite(spacing_m) || !(spacing_m > 0.0) || spacing_m > length_m)
         throw InputError("--spacing-m " + text::format_number(spacing_m) +
                          ": must be greater than zero and at most the length");

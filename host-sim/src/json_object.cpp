@@ -11,11 +11,21 @@ std::string json_string(const std::string& text) {
     std::string out = "\"";
     for (unsigned char c : text) {
         switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\n': out += "\\n"; break;
-            case '\r': out += "\\r"; break;
-            case '\t': out += "\\t"; break;
+            case '"':
+                out += "\\\"";
+                break;
+            case '\\':
+                out += "\\\\";
+                break;
+            case '\n':
+                out += "\\n";
+                break;
+            case '\r':
+                out += "\\r";
+                break;
+            case '\t':
+                out += "\\t";
+                break;
             default:
                 if (c < 0x20) {
                     char buffer[8];
@@ -29,7 +39,9 @@ std::string json_string(const std::string& text) {
     return out + "\"";
 }
 
-std::string json_number(double value) { return std::isfinite(value) ? text::format_number(value) : "null"; }
+std::string json_number(double value) {
+    return std::isfinite(value) ? text::format_number(value) : "null";
+}
 
 JsonObject& JsonObject::add(const std::string& key, double value) {
     members_.push_back({key, json_number(value), {}, false});

@@ -26,8 +26,8 @@ public:
 private:
     struct Member {
         std::string key;
-        std::string scalar;             // an encoded value, when not nested
-        std::vector<JsonObject> nested; // one object, or the elements of an array
+        std::string scalar;              // an encoded value, when not nested
+        std::vector<JsonObject> nested;  // one object, or the elements of an array
         bool is_array = false;
     };
     std::vector<Member> members_;

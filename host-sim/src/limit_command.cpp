@@ -1,8 +1,8 @@
 #include <cstdio>
 
+#include "comfort_limit.hpp"
 #include "command_line.hpp"
 #include "commands.hpp"
-#include "comfort_limit.hpp"
 #include "halftruck/ride_comfort.hpp"
 #include "input_error.hpp"
 #include "json_object.hpp"
@@ -36,7 +36,8 @@ int limit_command(const std::vector<std::string>& args) {
     const ParsedOptions options = parse_options("limit", table, args);
     if (options.has("help")) {
         std::printf(
-            "usage: halftruck limit [options]\n\nThe largest speed up to which every speed keeps the peak RCL at or "
+            "usage: halftruck limit [options]\n\nThe largest speed up to which every speed keeps the peak "
+            "RCL at or "
             "below 113 dB.\n\n%s",
             options_help(table).c_str());
         return 0;
@@ -82,15 +83,17 @@ int limit_command(const std::vector<std::string>& args) {
                         r.limit_kmh, r.rcl_at_limit_db, r.first_over_kmh, kComfortLimitDb);
             break;
         case LimitStatus::above_range:
-            std::printf("comfort speed limit above %g km/h: no speed up to there exceeds %g dB (peak RCL %.2f dB at "
-                        "%g km/h)\n",
-                        r.limit_kmh, kComfortLimitDb, r.rcl_at_limit_db, r.limit_kmh);
+            std::printf(
+                "comfort speed limit above %g km/h: no speed up to there exceeds %g dB (peak RCL %.2f dB at "
+                "%g km/h)\n",
+                r.limit_kmh, kComfortLimitDb, r.rcl_at_limit_db, r.limit_kmh);
             break;
         case LimitStatus::below_range:
-            std::printf("comfort speed limit below %g km/h: already there the peak RCL is over %g dB\n", r.limit_kmh,
-                        kComfortLimitDb);
+            std::printf("comfort speed limit below %g km/h: already there the peak RCL is over %g dB\n",
+                        r.limit_kmh, kComfortLimitDb);
             break;
-        default: break;
+        default:
+            break;
     }
     std::printf("%s, %s model; %llu runs, %llu steps, %.3f s\n", road.description().c_str(),
                 model_name(config.features).c_str(), static_cast<unsigned long long>(r.runs),

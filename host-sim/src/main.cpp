@@ -41,7 +41,9 @@ int main(int argc, char** argv) {
             usage(stdout);
             return 0;
         }
-        std::fprintf(stderr, "halftruck: error: unknown command '%s' (commands: simulate, sweep, limit, paper, road; see 'halftruck --help')\n",
+        std::fprintf(stderr,
+                     "halftruck: error: unknown command '%s' (commands: simulate, sweep, limit, paper, road; "
+                     "see 'halftruck --help')\n",
                      command.c_str());
         return 2;
     } catch (const halftruck::host::InputError& e) {

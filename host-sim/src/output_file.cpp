@@ -33,7 +33,8 @@ void OutputFile::close() {
     const bool close_failed = std::fclose(file_) != 0;
     file_ = nullptr;
     if (failed_ || flush_failed || close_failed)
-        throw InputError("writing " + text::quote(path_) + " failed: " + std::strerror(saved ? saved : errno));
+        throw InputError("writing " + text::quote(path_) +
+                         " failed: " + std::strerror(saved ? saved : errno));
 }
 
 }  // namespace halftruck::host

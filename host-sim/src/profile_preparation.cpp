@@ -33,7 +33,8 @@ namespace {
 // Integral of the piecewise-linear profile from x[0] to `at`, flat outside.
 class ProfileIntegral {
 public:
-    explicit ProfileIntegral(const RoadProfile& p) : x_(p.distance_m), z_(p.elevation_m), cumulative_(x_.size(), 0.0) {
+    explicit ProfileIntegral(const RoadProfile& p)
+        : x_(p.distance_m), z_(p.elevation_m), cumulative_(x_.size(), 0.0) {
         for (std::size_t i = 1; i < x_.size(); ++i)
             cumulative_[i] = cumulative_[i - 1] + 0.5 * (z_[i] + z_[i - 1]) * (x_[i] - x_[i - 1]);
     }

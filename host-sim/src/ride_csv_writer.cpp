@@ -1,6 +1,5 @@
 #include "ride_csv_writer.hpp"
 
-
 namespace halftruck::host {
 
 const char* RideCsvWriter::header() {
@@ -10,7 +9,9 @@ const char* RideCsvWriter::header() {
            "travel_front_m,travel_rear_m,contact_front,contact_rear,rcl_run_db";
 }
 
-RideCsvWriter::RideCsvWriter(const std::string& path) : file_(path) { file_.print("%s\n", header()); }
+RideCsvWriter::RideCsvWriter(const std::string& path) : file_(path) {
+    file_.print("%s\n", header());
+}
 
 void RideCsvWriter::write(const RideSample& s) {
     const auto& y = s.state;
@@ -20,14 +21,15 @@ void RideCsvWriter::write(const RideSample& s) {
     const double mf = p.front_unsprung_mass_kg;
     const double mr = p.rear_unsprung_mass_kg;
     file_.print(
-        "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,"
+        "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%."
+        "8g,"
         "%.8g,%.8g,%.8g,%.8g,%.8g,%.10g,%.10g,%d,%d,%.6f\n",
-        s.t_s, s.front_x_m, y.z_m, y.theta_rad, y.zf_m, y.zr_m, e.comfort_acc_mps2, y.vz_mps,
-        y.vtheta_radps, y.vzf_mps, y.vzr_mps, s.road_front.elevation_m, s.road_rear.elevation_m,
-        e.front.spring * body, e.rear.spring * body, e.front.damper * body, e.rear.damper * body,
-        e.front.bump_stop * body, e.rear.bump_stop * body, e.front.suspension * body, e.rear.suspension * body,
-        e.front.tire * mf, e.rear.tire * mr, e.front.suspension_travel_m, e.rear.suspension_travel_m,
-        e.front.tire > 0.0 ? 1 : 0, e.rear.tire > 0.0 ? 1 : 0, s.running_rcl_db);
+        s.t_s, s.front_x_m, y.z_m, y.theta_rad, y.zf_m, y.zr_m, e.comfort_acc_mps2, y.vz_mps, y.vtheta_radps,
+        y.vzf_mps, y.vzr_mps, s.road_front.elevation_m, s.road_rear.elevation_m, e.front.spring * body,
+        e.rear.spring * body, e.front.damper * body, e.rear.damper * body, e.front.bump_stop * body,
+        e.rear.bump_stop * body, e.front.suspension * body, e.rear.suspension * body, e.front.tire * mf,
+        e.rear.tire * mr, e.front.suspension_travel_m, e.rear.suspension_travel_m, e.front.tire > 0.0 ? 1 : 0,
+        e.rear.tire > 0.0 ? 1 : 0, s.running_rcl_db);
 }
 
 }  // namespace halftruck::host

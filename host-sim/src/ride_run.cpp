@@ -14,13 +14,16 @@ namespace {
 std::string setup_message(const SimSetup& setup, const RideRunConfig& config) {
     switch (setup.status) {
         case SimStatus::invalid_params:
-            return std::string("parameter '") + setup.params.key + "' = " + text::format_number(setup.params.value) + ": " +
-                   describe(setup.params.status);
-        case SimStatus::invalid_road: return std::string("road: ") + describe(setup.road);
-        case SimStatus::step_not_positive: return "--dt " + text::format_number(config.dt_s) + ": " + describe(setup.status);
+            return std::string("parameter '") + setup.params.key +
+                   "' = " + text::format_number(setup.params.value) + ": " + describe(setup.params.status);
+        case SimStatus::invalid_road:
+            return std::string("road: ") + describe(setup.road);
+        case SimStatus::step_not_positive:
+            return "--dt " + text::format_number(config.dt_s) + ": " + describe(setup.status);
         case SimStatus::speed_not_valid:
             return "--speed-kmh " + text::format_number(config.speed_kmh) + ": " + describe(setup.status);
-        case SimStatus::ok: break;
+        case SimStatus::ok:
+            break;
     }
     return "ok";
 }
@@ -29,26 +32,31 @@ std::string setup_message(const SimSetup& setup, const RideRunConfig& config) {
 
 RideRunInfo plan_ride(const HostRoad& road, const RideRunConfig& config) {
     if (!std::isfinite(config.speed_kmh) || config.speed_kmh < 0.0)
-        throw InputError("--speed-kmh " + text::format_number(config.speed_kmh) + ": must be finite and not negative");
+        throw InputError("--speed-kmh " + text::format_number(config.speed_kmh) +
+                         ": must be finite and not negative");
     if (!std::isfinite(config.dt_s) || !(config.dt_s > 0.0))
-        throw InputError("--dt " + text::format_number(config.dt_s) + ": must be finite and greater than zero");
+        throw InputError("--dt " + text::format_number(config.dt_s) +
+                         ": must be finite and greater than zero");
     const ParamCheck check = check_params(config.params);
     if (!check.ok())
-        throw InputError(std::string("parameter '") + check.key + "' = " + text::format_number(check.value) + ": " +
-                         describe(check.status));
+        throw InputError(std::string("parameter '") + check.key + "' = " + text::format_number(check.value) +
+                         ": " + describe(check.status));
     const RoadSource<double> source = road.source();
     const RoadStatus road_status = source.check();
-    if (road_status != RoadStatus::ok) throw InputError("road " + road.description() + ": " + describe(road_status));
+    if (road_status != RoadStatus::ok)
+        throw InputError("road " + road.description() + ": " + describe(road_status));
 
     RideRunInfo info;
     info.start_m = default_start_m(source);
     double duration = config.duration_s;
     if (duration < 0.0) {
-        duration = default_duration_s(source, config.params.wheelbase_m(), kmh_to_mps(config.speed_kmh), info.start_m);
+        duration = default_duration_s(source, config.params.wheelbase_m(), kmh_to_mps(config.speed_kmh),
+                                      info.start_m);
         if (duration < 0.0)
             throw InputError("--speed-kmh 0: the truck never reaches the end of the road; give --duration");
     } else if (!std::isfinite(duration) || !(duration > 0.0)) {
-        throw InputError("--duration " + text::format_number(duration) + ": must be finite and greater than zero");
+        throw InputError("--duration " + text::format_number(duration) +
+                         ": must be finite and greater than zero");
     }
     const double steps = run_steps(duration, config.dt_s);
     if (!(steps <= kMaxRunSteps))
@@ -58,13 +66,16 @@ RideRunInfo plan_ride(const HostRoad& road, const RideRunConfig& config) {
     const double window = config.tau_s / config.dt_s;
     if (!std::isfinite(config.tau_s) || !(window >= 0.5) || !(window < kHostRmsCapacity + 0.5))
         throw InputError("--tau " + text::format_number(config.tau_s) + ": the window must hold 1 to " +
-                         std::to_string(kHostRmsCapacity) + " steps of --dt " + text::format_number(config.dt_s));
+                         std::to_string(kHostRmsCapacity) + " steps of --dt " +
+                         text::format_number(config.dt_s));
     info.steps = static_cast<std::uint64_t>(steps);
     info.duration_s = static_cast<double>(info.steps) * config.dt_s;
     return info;
 }
 
-const char* scalar_name(Scalar s) { return s == Scalar::single_precision ? "float" : "double"; }
+const char* scalar_name(Scalar s) {
+    return s == Scalar::single_precision ? "float" : "double";
+}
 
 Scalar parse_scalar(const std::string& text) {
     if (text == "double") return Scalar::double_precision;
@@ -84,7 +95,12 @@ StateRate<double> widened(const StateRate<T>& r) {
 template <typename T>
 AxleForces<double> widened(const AxleForces<T>& f) {
     const auto d = [](T v) { return ScalarTraits<T>::to_double(v); };
-    return {d(f.spring), d(f.damper), d(f.bump_stop), d(f.suspension), d(f.tire), d(f.tire_compression_m),
+    return {d(f.spring),
+            d(f.damper),
+            d(f.bump_stop),
+            d(f.suspension),
+            d(f.tire),
+            d(f.tire_compression_m),
             d(f.suspension_travel_m)};
 }
 
@@ -97,8 +113,8 @@ RideSample sample_of(const ComfortRun<T, kHostRmsCapacity>& run) {
     RideSample s;
     s.t_s = sim.time_s();
     s.front_x_m = static_cast<double>(sim.front_x_m());
-    s.state = {d(y.z_m), d(y.theta_rad), d(y.zf_m), d(y.zr_m), d(y.vz_mps), d(y.vtheta_radps), d(y.vzf_mps),
-               d(y.vzr_mps)};
+    s.state = {d(y.z_m),    d(y.theta_rad),    d(y.zf_m),    d(y.zr_m),
+               d(y.vz_mps), d(y.vtheta_radps), d(y.vzf_mps), d(y.vzr_mps)};
     s.eval = {widened(e.rate), widened(e.front), widened(e.rear), d(e.comfort_acc_mps2)};
     const RoadPoint<T> front = sim.road_front(), rear = sim.road_rear();
     s.road_front = {d(front.elevation_m), d(front.slope)};
@@ -111,7 +127,8 @@ RideSample sample_of(const ComfortRun<T, kHostRmsCapacity>& run) {
 }
 
 template <typename T>
-void run_in(const HostRoad& road, const RideRunConfig& config, const RideRunInfo& info, const SampleSink& on_sample) {
+void run_in(const HostRoad& road, const RideRunConfig& config, const RideRunInfo& info,
+            const SampleSink& on_sample) {
     // The running-RMS ring is 1 MiB: on the heap, not the stack.
     auto run = std::make_unique<ComfortRun<T, kHostRmsCapacity>>();
     ComfortRunConfig run_config;

@@ -54,7 +54,9 @@ struct RideRunInfo {
     double start_m = 0.0;
 };
 
-constexpr double kmh_to_mps(double kmh) { return kmh / 3.6; }
+constexpr double kmh_to_mps(double kmh) {
+    return kmh / 3.6;
+}
 
 // The number of steps and the duration a run will take; InputError naming the
 // option or parameter when the configuration cannot run.

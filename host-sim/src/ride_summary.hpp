@@ -20,7 +20,7 @@ class RideSummary {
 public:
     void add(const RideSample& sample);
 
-    double peak_acc_mps2 = 0.0;   // largest |comfort-point acceleration|
+    double peak_acc_mps2 = 0.0;  // largest |comfort-point acceleration|
     double peak_acc_time_s = 0.0;
     double peak_z_m = 0.0;        // largest |body bounce|
     double peak_theta_rad = 0.0;  // largest |pitch|

@@ -82,13 +82,14 @@ int road_info(const std::vector<std::string>& args) {
         report.add("slope_channel", !s.slope.empty());
         report.add("nan_count", static_cast<std::uint64_t>(s.nan_count));
         report.add("elevation", stats_json(e));
-        std::snprintf(line, sizeof line,
-                      "format        OpenCRG %s\nlength        %g m (u %g to %g m), spacing %g m, %zu rows\n"
-                      "lateral       v %g to %g m, %zu long sections\nreference     %s line%s\n"
-                      "elevation     min %.4f, max %.4f, mean %.4f, std %.4f m\nmissing       %zu values (NaN)\n",
-                      s.format.c_str(), s.u_end_m - s.u_start_m, s.u_start_m, s.u_end_m, s.u_increment_m, s.rows,
-                      s.v_m.front(), s.v_m.back(), s.cols, s.curved ? "curved" : "straight",
-                      s.slope.empty() ? "" : ", with a slope channel", e.min, e.max, e.mean, e.rms, s.nan_count);
+        std::snprintf(
+            line, sizeof line,
+            "format        OpenCRG %s\nlength        %g m (u %g to %g m), spacing %g m, %zu rows\n"
+            "lateral       v %g to %g m, %zu long sections\nreference     %s line%s\n"
+            "elevation     min %.4f, max %.4f, mean %.4f, std %.4f m\nmissing       %zu values (NaN)\n",
+            s.format.c_str(), s.u_end_m - s.u_start_m, s.u_start_m, s.u_end_m, s.u_increment_m, s.rows,
+            s.v_m.front(), s.v_m.back(), s.cols, s.curved ? "curved" : "straight",
+            s.slope.empty() ? "" : ", with a slope channel", e.min, e.max, e.mean, e.rms, s.nan_count);
         text = line;
     } else {
         const RoadFile f = read_road_file(path, {});
@@ -108,8 +109,8 @@ int road_info(const std::vector<std::string>& args) {
         std::snprintf(line, sizeof line,
                       "format        CSV profile\nlength        %g m (%g to %g m), %zu samples\n"
                       "spacing       %g to %g m\nelevation     min %.4f, max %.4f, mean %.4f, std %.4f m\n",
-                      x.back() - x.front(), x.front(), x.back(), x.size(), min_dx, max_dx, e.min, e.max, e.mean,
-                      e.rms);
+                      x.back() - x.front(), x.front(), x.back(), x.size(), min_dx, max_dx, e.min, e.max,
+                      e.mean, e.rms);
         text = line;
     }
     if (options.has("json"))
@@ -128,7 +129,8 @@ int road_export(const std::vector<std::string>& args) {
         {"out", true, false, "FILE.csv", "where the profile goes (required)"},
         {"help", false, false, "", "show this help"}};
     if (!args.empty() && args.front() == "--help") {
-        std::printf("usage: halftruck road export FILE [options] --out profile.csv\n\n%s", options_help(table).c_str());
+        std::printf("usage: halftruck road export FILE [options] --out profile.csv\n\n%s",
+                    options_help(table).c_str());
         return 0;
     }
     const std::string path = file_argument(args, "export");
@@ -154,7 +156,8 @@ int road_iso8608(const std::vector<std::string>& args) {
         {"seed", true, false, "N", "seed of the random phases, a whole number (required)"},
         {"out", true, false, "FILE.csv", "where the profile goes (required)"},
         {"second-out", true, false, "FILE.csv", "also write a second, partly correlated wheel track"},
-        {"correlation", true, false, "R", "correlation of the second track with the first, 0..1 (default 0.5)"},
+        {"correlation", true, false, "R",
+         "correlation of the second track with the first, 0..1 (default 0.5)"},
         {"help", false, false, "", "show this help"}};
     const ParsedOptions options = parse_options("road iso8608", table, args);
     if (options.has("help")) {
@@ -164,7 +167,8 @@ int road_iso8608(const std::vector<std::string>& args) {
     }
     const auto road_class = options.value("class");
     if (!road_class || road_class->size() != 1)
-        throw InputError("road iso8608: --class " + (road_class ? text::quote(*road_class) : std::string("")) +
+        throw InputError("road iso8608: --class " +
+                         (road_class ? text::quote(*road_class) : std::string("")) +
                          (road_class ? ": expected one letter A to H" : "is required"));
     const auto length = options.number("length-m");
     if (!length) throw InputError("road iso8608: --length-m is required");
@@ -178,16 +182,19 @@ int road_iso8608(const std::vector<std::string>& args) {
         throw InputError("road iso8608: --seed " + text::quote(*seed_text) + ": expected a whole number");
     const auto out = options.value("out");
     if (!out) throw InputError("road iso8608: --out FILE.csv is required");
-    const char c = static_cast<char>((*road_class)[0] >= 'a' ? (*road_class)[0] - 'a' + 'A' : (*road_class)[0]);
+    const char c =
+        static_cast<char>((*road_class)[0] >= 'a' ? (*road_class)[0] - 'a' + 'A' : (*road_class)[0]);
     const double correlation = options.number("correlation").value_or(0.5);
     if (options.has("correlation") && !options.has("second-out"))
         throw InputError("road iso8608: --correlation needs --second-out");
     const RoadProfile first = iso8608_profile(c, *length, spacing, seed);
     std::optional<RoadProfile> second;
-    if (options.has("second-out")) second = iso8608_second_track(first, c, *length, spacing, seed, correlation);
+    if (options.has("second-out"))
+        second = iso8608_second_track(first, c, *length, spacing, seed, correlation);
     char comment[200];
-    std::snprintf(comment, sizeof comment, "ISO 8608 class %c, %g m at %g m, seed %llu (halftruck road iso8608)", c,
-                  *length, spacing, seed);
+    std::snprintf(comment, sizeof comment,
+                  "ISO 8608 class %c, %g m at %g m, seed %llu (halftruck road iso8608)", c, *length, spacing,
+                  seed);
     write_road_csv(*out, first, comment);
     std::printf("wrote %s: %s\n", out->c_str(), comment);
     if (second) {
@@ -204,16 +211,20 @@ int road_iso8608(const std::vector<std::string>& args) {
 
 int road_command(const std::vector<std::string>& args) {
     const std::string sub = args.empty() ? "" : args.front();
-    const std::vector<std::string> rest = args.empty() ? args : std::vector<std::string>(args.begin() + 1, args.end());
+    const std::vector<std::string> rest =
+        args.empty() ? args : std::vector<std::string>(args.begin() + 1, args.end());
     if (sub == "info") return road_info(rest);
     if (sub == "export") return road_export(rest);
     if (sub == "iso8608") return road_iso8608(rest);
-    if (sub.empty()) throw InputError("road: give a sub-command: info, export or iso8608 (see 'halftruck road --help')");
+    if (sub.empty())
+        throw InputError("road: give a sub-command: info, export or iso8608 (see 'halftruck road --help')");
     if (sub == "--help") {
-        std::printf("usage: halftruck road info|export|iso8608 ...\n\n"
-                    "  info FILE        format, length, spacing, lateral range, elevation statistics, missing values\n"
-                    "  export FILE      a wheel track (or band mean) of a .crg or .csv as a CSV profile\n"
-                    "  iso8608          an ISO 8608 random road of class A to H\n");
+        std::printf(
+            "usage: halftruck road info|export|iso8608 ...\n\n"
+            "  info FILE        format, length, spacing, lateral range, elevation statistics, missing "
+            "values\n"
+            "  export FILE      a wheel track (or band mean) of a .crg or .csv as a CSV profile\n"
+            "  iso8608          an ISO 8608 random road of class A to H\n");
         return 0;
     }
     throw InputError("road: unknown sub-command " + text::quote(sub) + " (info, export, iso8608)");

@@ -39,7 +39,8 @@ RoadFile read_road_file(const std::string& path, const RoadFileOptions& options)
         road.profile = read_road_csv(path);
         road.description = "profile " + text::quote(path);
     } else if (ending == ".crg") {
-        if (options.track_v_m && options.band_v_m) throw InputError("give either --track-v or --band, not both");
+        if (options.track_v_m && options.band_v_m)
+            throw InputError("give either --track-v or --band, not both");
         const CrgSurface surface = read_crg(path);
         // A track beyond the scanned width would only repeat its edge: a mistake, not a road.
         const auto inside = [&](double v, const char* option) {
@@ -57,8 +58,8 @@ RoadFile read_road_file(const std::string& path, const RoadFileOptions& options)
         }
         if (options.band_v_m) {
             road.profile = crg_band_mean(surface, options.band_v_m->first, options.band_v_m->second);
-            road.description = "OpenCRG " + text::quote(path) + " mean of v = " +
-                               text::format_number(options.band_v_m->first) + " to " +
+            road.description = "OpenCRG " + text::quote(path) +
+                               " mean of v = " + text::format_number(options.band_v_m->first) + " to " +
                                text::format_number(options.band_v_m->second) + " m";
         } else {
             const double v = options.track_v_m.value_or(0.0);  // the reference line unless told

@@ -11,10 +11,10 @@
 namespace halftruck::host {
 
 struct RoadFileOptions {
-    std::optional<double> track_v_m;            // OpenCRG: lateral offset of the wheel track
+    std::optional<double> track_v_m;                    // OpenCRG: lateral offset of the wheel track
     std::optional<std::pair<double, double>> band_v_m;  // OpenCRG: mean over v1..v2 instead
     bool detrend = false;
-    std::optional<double> envelope_m;           // contact-patch length for enveloping
+    std::optional<double> envelope_m;  // contact-patch length for enveloping
 };
 
 struct RoadFile {

@@ -21,8 +21,10 @@ std::vector<OptionSpec> road_options() {
     return {
         {"road", true, false, "SPEC",
          "flat | half-sine:height=H,length=L[,start=X0] | trapezoid:height=H,length=L[,ramp=R][,start=X0]"},
-        {"road-file", true, false, "FILE", "recorded road: a .csv profile (distance_m,elevation_m) or an OpenCRG .crg"},
-        {"track-v", true, false, "V", "OpenCRG: lateral offset of the wheel track, m (default 0: the reference line)"},
+        {"road-file", true, false, "FILE",
+         "recorded road: a .csv profile (distance_m,elevation_m) or an OpenCRG .crg"},
+        {"track-v", true, false, "V",
+         "OpenCRG: lateral offset of the wheel track, m (default 0: the reference line)"},
         {"band", true, false, "V1:V2", "OpenCRG: take the mean of the long sections from V1 to V2 m instead"},
         {"detrend", false, false, "", "remove the recorded profile's grade (least-squares line)"},
         {"envelope-m", true, false, "L", "average the recorded profile over a tire contact patch of L m"},
@@ -35,7 +37,8 @@ ModelFeatures features_from(const ParsedOptions& options) {
         if (*model == "linear")
             features = ModelFeatures::linear();
         else if (*model != "nonlinear")
-            throw InputError(options.command + ": --model '" + *model + "': expected 'linear' or 'nonlinear'");
+            throw InputError(options.command + ": --model '" + *model +
+                             "': expected 'linear' or 'nonlinear'");
     }
     for (const std::string& item : options.values("feature")) {
         const auto eq = item.find('=');
@@ -81,8 +84,10 @@ HostRoad road_from(const ParsedOptions& options) {
     if (const auto band = options.value("band")) file_options.band_v_m = parse_band(*band);
     file_options.detrend = options.has("detrend");
     file_options.envelope_m = options.number("envelope-m");
-    if (!file && (file_options.track_v_m || file_options.band_v_m || file_options.detrend || file_options.envelope_m))
-        throw InputError(options.command + ": --track-v, --band, --detrend and --envelope-m need --road-file");
+    if (!file &&
+        (file_options.track_v_m || file_options.band_v_m || file_options.detrend || file_options.envelope_m))
+        throw InputError(options.command +
+                         ": --track-v, --band, --detrend and --envelope-m need --road-file");
     if (spec) return HostRoad::from_spec(parse_road_spec(*spec));
     if (file) return HostRoad::from_file(*file, file_options);
     throw InputError(options.command + ": no road: give --road SPEC or --road-file FILE.csv");
@@ -92,7 +97,8 @@ std::vector<OptionSpec> step_options() {
     return {
         {"dt", true, false, "S", "integration step, s (default 0.001)"},
         {"tau", true, false, "S", "running-RMS window for the RCL, s (default 1)"},
-        {"duration", true, false, "S", "run time, s (default: until the rear axle has left the road's feature, + 3 s)"},
+        {"duration", true, false, "S",
+         "run time, s (default: until the rear axle has left the road's feature, + 3 s)"},
     };
 }
 
@@ -105,7 +111,8 @@ RideRunConfig ride_config_from(const ParsedOptions& options) {
     if (const auto scalar = options.value("scalar")) config.scalar = parse_scalar(*scalar);
     if (const auto duration = options.number("duration")) {
         if (!(*duration > 0.0))
-            throw InputError(options.command + ": --duration " + *options.value("duration") + ": must be > 0");
+            throw InputError(options.command + ": --duration " + *options.value("duration") +
+                             ": must be > 0");
         config.duration_s = *duration;
     }
     return config;
@@ -115,7 +122,8 @@ double positive_or(const ParsedOptions& options, const std::string& name, double
     const auto v = options.number(name);
     if (!v) return fallback;
     if (!(*v > 0.0))
-        throw InputError(options.command + ": --" + name + " " + *options.value(name) + ": must be greater than zero");
+        throw InputError(options.command + ": --" + name + " " + *options.value(name) +
+                         ": must be greater than zero");
     return *v;
 }
 

@@ -1,11 +1,11 @@
 #include <cstdio>
 #include <optional>
 
-#include "commands.hpp"
 #include "command_line.hpp"
+#include "commands.hpp"
+#include "halftruck/ride_comfort.hpp"
 #include "input_error.hpp"
 #include "json_object.hpp"
-#include "halftruck/ride_comfort.hpp"
 #include "ride_csv_writer.hpp"
 #include "ride_run.hpp"
 #include "ride_summary.hpp"
@@ -63,12 +63,14 @@ JsonObject road_json(const HostRoad& road) {
     return o;
 }
 
-void print_text(const RideRunConfig& config, const HostRoad& road, const RideRunInfo& info, const RideSummary& s) {
+void print_text(const RideRunConfig& config, const HostRoad& road, const RideRunInfo& info,
+                const RideSummary& s) {
     std::printf("model      %s (%s)\n", model_name(config.features).c_str(), scalar_name(config.scalar));
     std::printf("road       %s\n", road.description().c_str());
-    std::printf("speed      %g km/h, dt %g s, %g s, %llu steps\n", config.speed_kmh, config.dt_s, info.duration_s,
-                static_cast<unsigned long long>(info.steps));
-    std::printf("peak comfort-point acceleration  %.4f m/s^2 at t = %.3f s\n", s.peak_acc_mps2, s.peak_acc_time_s);
+    std::printf("speed      %g km/h, dt %g s, %g s, %llu steps\n", config.speed_kmh, config.dt_s,
+                info.duration_s, static_cast<unsigned long long>(info.steps));
+    std::printf("peak comfort-point acceleration  %.4f m/s^2 at t = %.3f s\n", s.peak_acc_mps2,
+                s.peak_acc_time_s);
     std::printf("peak RCL (%g s running RMS)       %.2f dB: %s (limit %g dB)\n", config.tau_s, s.peak_rcl_db,
                 comfort_class_name(comfort_class_of_db(s.peak_rcl_db)), kComfortLimitDb);
     std::printf("overall RCL                      %.2f dB\n", s.overall_rcl_db);
@@ -89,8 +91,10 @@ int simulate_command(const std::vector<std::string>& args) {
     const auto table = simulate_options();
     const ParsedOptions options = parse_options("simulate", table, args);
     if (options.has("help")) {
-        std::printf("usage: halftruck simulate [options]\n\nRuns the half truck at constant speed over one road.\n\n%s",
-                    options_help(table).c_str());
+        std::printf(
+            "usage: halftruck simulate [options]\n\nRuns the half truck at constant speed over one "
+            "road.\n\n%s",
+            options_help(table).c_str());
         return 0;
     }
     RideRunConfig config = ride_config_from(options);

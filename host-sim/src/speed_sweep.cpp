@@ -14,13 +14,15 @@ std::vector<double> sweep_speeds(double from_kmh, double to_kmh, double step_kmh
     if (!std::isfinite(from_kmh) || from_kmh < 0.0)
         throw InputError("--from-kmh " + text::format_number(from_kmh) + ": must be finite and not negative");
     if (!std::isfinite(to_kmh) || to_kmh < from_kmh)
-        throw InputError("--to-kmh " + text::format_number(to_kmh) + ": must be finite and not below --from-kmh");
+        throw InputError("--to-kmh " + text::format_number(to_kmh) +
+                         ": must be finite and not below --from-kmh");
     if (!std::isfinite(step_kmh) || !(step_kmh > 0.0))
-        throw InputError("--step-kmh " + text::format_number(step_kmh) + ": must be finite and greater than zero");
+        throw InputError("--step-kmh " + text::format_number(step_kmh) +
+                         ": must be finite and greater than zero");
     const double count = std::floor((to_kmh - from_kmh) / step_kmh + 1e-9) + 1.0;
     if (count > 100000.0)
-        throw InputError("--step-kmh " + text::format_number(step_kmh) + " makes " + text::format_number(count) +
-                         " speeds (at most 100000)");
+        throw InputError("--step-kmh " + text::format_number(step_kmh) + " makes " +
+                         text::format_number(count) + " speeds (at most 100000)");
     std::vector<double> speeds;
     for (int i = 0; i < static_cast<int>(count); ++i) speeds.push_back(from_kmh + i * step_kmh);
     return speeds;
@@ -34,8 +36,8 @@ void plan_sweep(const HostRoad& road, const RideRunConfig& base, const std::vect
     }
 }
 
-std::vector<SweepPoint> run_sweep(const HostRoad& road, const RideRunConfig& base, const std::vector<double>& speeds,
-                                  const SweepProgress& progress) {
+std::vector<SweepPoint> run_sweep(const HostRoad& road, const RideRunConfig& base,
+                                  const std::vector<double>& speeds, const SweepProgress& progress) {
     plan_sweep(road, base, speeds);  // a bad speed fails before the first run
     std::vector<SweepPoint> points;
     for (double v : speeds) {

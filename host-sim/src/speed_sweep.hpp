@@ -28,8 +28,8 @@ void plan_sweep(const HostRoad& road, const RideRunConfig& base, const std::vect
 // Called after each speed with (done, total).
 using SweepProgress = std::function<void(std::size_t, std::size_t)>;
 
-std::vector<SweepPoint> run_sweep(const HostRoad& road, const RideRunConfig& base, const std::vector<double>& speeds,
-                                  const SweepProgress& progress = {});
+std::vector<SweepPoint> run_sweep(const HostRoad& road, const RideRunConfig& base,
+                                  const std::vector<double>& speeds, const SweepProgress& progress = {});
 
 // A bar on stderr, drawn only when stderr is a terminal.
 SweepProgress terminal_progress_bar(const std::string& label);

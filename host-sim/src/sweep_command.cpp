@@ -24,7 +24,8 @@ std::vector<OptionSpec> sweep_options() {
         {"from-kmh", true, false, "A", "first speed, km/h (required)"},
         {"to-kmh", true, false, "B", "last speed, km/h (required)"},
         {"step-kmh", true, false, "S", "speed step, km/h (required)"},
-        {"out", true, false, "FILE.csv", "write speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class"},
+        {"out", true, false, "FILE.csv",
+         "write speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class"},
         {"plot", true, false, "FILE.png", "draw RCL against speed with the 113 dB limit (needs gnuplot)"},
         {"json", false, false, "", "print one JSON object instead of the table"},
         {"help", false, false, "", "show this help"},
@@ -39,7 +40,9 @@ double required(const ParsedOptions& options, const char* name) {
     return *v;
 }
 
-std::string class_of(double rcl_db) { return comfort_class_name(comfort_class_of_db(rcl_db)); }
+std::string class_of(double rcl_db) {
+    return comfort_class_name(comfort_class_of_db(rcl_db));
+}
 
 }  // namespace
 
@@ -47,14 +50,15 @@ int sweep_command(const std::vector<std::string>& args) {
     const auto table = sweep_options();
     const ParsedOptions options = parse_options("sweep", table, args);
     if (options.has("help")) {
-        std::printf("usage: halftruck sweep [options]\n\nPeak and overall RCL at each speed of a range.\n\n%s",
-                    options_help(table).c_str());
+        std::printf(
+            "usage: halftruck sweep [options]\n\nPeak and overall RCL at each speed of a range.\n\n%s",
+            options_help(table).c_str());
         return 0;
     }
     const RideRunConfig config = ride_config_from(options);
     const HostRoad road = road_from(options);
-    const auto speeds =
-        sweep_speeds(required(options, "from-kmh"), required(options, "to-kmh"), required(options, "step-kmh"));
+    const auto speeds = sweep_speeds(required(options, "from-kmh"), required(options, "to-kmh"),
+                                     required(options, "step-kmh"));
     // Every input error before any file is created or any run is made.
     plan_sweep(road, config, speeds);
     if (const auto png = options.value("plot")) check_plot_target(*png);
@@ -65,8 +69,8 @@ int sweep_command(const std::vector<std::string>& args) {
     if (csv) {
         csv->print("speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class\n");
         for (const auto& p : points)
-            csv->print("%.6g,%.6f,%.6f,%.8g,%s\n", p.speed_kmh, p.peak_rcl_db, p.overall_rcl_db, p.peak_acc_mps2,
-                       class_of(p.peak_rcl_db).c_str());
+            csv->print("%.6g,%.6f,%.6f,%.8g,%s\n", p.speed_kmh, p.peak_rcl_db, p.overall_rcl_db,
+                       p.peak_acc_mps2, class_of(p.peak_rcl_db).c_str());
         csv->close();
     }
     if (const auto png = options.value("plot")) {
@@ -107,8 +111,8 @@ int sweep_command(const std::vector<std::string>& args) {
         report.add("points", rows);
         std::printf("%s\n", report.str().c_str());
     } else {
-        std::printf("%10s %12s %15s %14s  %s\n", "speed_kmh", "peak_rcl_db", "overall_rcl_db", "peak_acc_mps2",
-                    "comfort_class");
+        std::printf("%10s %12s %15s %14s  %s\n", "speed_kmh", "peak_rcl_db", "overall_rcl_db",
+                    "peak_acc_mps2", "comfort_class");
         for (const auto& p : points)
             std::printf("%10.6g %12.2f %15.2f %14.4f  %s\n", p.speed_kmh, p.peak_rcl_db, p.overall_rcl_db,
                         p.peak_acc_mps2, class_of(p.peak_rcl_db).c_str());

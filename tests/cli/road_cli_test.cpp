@@ -63,7 +63,8 @@ TEST(RoadCli, ExportedTrackIsWhatSimulateRuns) {
     EXPECT_DOUBLE_EQ(rows.front().first, 0.0);
     EXPECT_NEAR(rows.back().first, 10.0, 1e-9);
     // The bundled CSV was extracted from the same scan at v = 0, printed to 1e-6 m.
-    const auto bundled = read_profile(std::string(HALFTRUCK_SOURCE_DIR) + "/data/roads/belgian_block_track.csv");
+    const auto bundled =
+        read_profile(std::string(HALFTRUCK_SOURCE_DIR) + "/data/roads/belgian_block_track.csv");
     ASSERT_EQ(bundled.size(), rows.size());
     for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_NEAR(rows[i].second, bundled[i].second, 6e-7) << i;
     // simulate over the .crg and over the exported CSV: the same run.
@@ -97,9 +98,12 @@ TEST(RoadCli, BandMeanIsTheMeanOfItsTracks) {
 TEST(RoadCli, Iso8608WritesAReproducibleProfileAndASecondTrack) {
     const std::string a = scratch_dir() + "/iso_a.csv", b = scratch_dir() + "/iso_b.csv";
     const std::string second = scratch_dir() + "/iso_2.csv";
-    ASSERT_EQ(run_halftruck("road iso8608 --class C --length-m 100 --spacing-m 0.1 --seed 3 --out " + a).exit_code, 0);
-    const CliResult r = run_halftruck("road iso8608 --class c --length-m 100 --spacing-m 0.1 --seed 3 --out " + b +
-                                      " --second-out " + second + " --correlation 0.9");
+    ASSERT_EQ(
+        run_halftruck("road iso8608 --class C --length-m 100 --spacing-m 0.1 --seed 3 --out " + a).exit_code,
+        0);
+    const CliResult r =
+        run_halftruck("road iso8608 --class c --length-m 100 --spacing-m 0.1 --seed 3 --out " + b +
+                      " --second-out " + second + " --correlation 0.9");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(read_profile(a), read_profile(b));  // same seed, same road (and 'c' is 'C')
     const auto first = read_profile(b), other = read_profile(second);
@@ -124,7 +128,9 @@ struct BadInput {
     const char* args;
     const char* message;
 };
-void PrintTo(const BadInput& b, std::ostream* os) { *os << "halftruck " << b.args; }
+void PrintTo(const BadInput& b, std::ostream* os) {
+    *os << "halftruck " << b.args;
+}
 
 class RoadBadInput : public ::testing::TestWithParam<BadInput> {};
 
@@ -141,8 +147,10 @@ TEST_P(RoadBadInput, ExitsWithCode2AndOneLine) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, RoadBadInput,
     ::testing::Values(
-        BadInput{"road", "give a sub-command"}, BadInput{"road frobnicate", "unknown sub-command 'frobnicate'"},
-        BadInput{"road info", "give the road FILE first"}, BadInput{"road info /nonexistent.crg", "/nonexistent.crg"},
+        BadInput{"road", "give a sub-command"},
+        BadInput{"road frobnicate", "unknown sub-command 'frobnicate'"},
+        BadInput{"road info", "give the road FILE first"},
+        BadInput{"road info /nonexistent.crg", "/nonexistent.crg"},
         BadInput{"road export CRG", "--out FILE.csv is required"},
         BadInput{"road export CRG --track-v 0 --band -1:1 --out /tmp/x.csv", "not both"},
         BadInput{"road export CRG --band 1:-1 --out /tmp/x.csv", "V1 must be less than V2"},
@@ -162,7 +170,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "--correlation 2",
                  "--correlation 2"},
         BadInput{"simulate --road flat --track-v 1 --speed-kmh 10", "need --road-file"},
-        BadInput{"simulate --road-file CRG --track-v 5 --speed-kmh 10", "--track-v 5 m lies outside the surface's lateral range -1.7 to 1.7 m"}));
+        BadInput{"simulate --road-file CRG --track-v 5 --speed-kmh 10",
+                 "--track-v 5 m lies outside the surface's lateral range -1.7 to 1.7 m"}));
 
 }  // namespace
 }  // namespace halftruck::test

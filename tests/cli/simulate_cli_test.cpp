@@ -14,7 +14,8 @@ namespace {
 using ::testing::HasSubstr;
 
 TEST(SimulateCli, JsonReportHasThePromisedFields) {
-    const CliResult r = run_halftruck("simulate --model nonlinear --road half-sine:height=0.1,length=1 --speed-kmh 36 --json");
+    const CliResult r = run_halftruck(
+        "simulate --model nonlinear --road half-sine:height=0.1,length=1 --speed-kmh 36 --json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     for (const char* key : {"peak_acc_mps2", "peak_z_m", "peak_theta_rad", "steps", "duration_s"})
         EXPECT_FALSE(std::isnan(json_number(r.out, key))) << key << " missing in\n" << r.out;
@@ -28,8 +29,10 @@ TEST(SimulateCli, JsonReportHasThePromisedFields) {
 
 TEST(SimulateCli, OutWritesOneRowPerStepWithTheRequiredColumns) {
     const std::string out = scratch_dir() + "/run.csv";
-    const CliResult r = run_halftruck("simulate --model linear --road trapezoid:height=0.05,length=0.9 --speed-kmh 20 "
-                                      "--duration 0.5 --out " + out);
+    const CliResult r = run_halftruck(
+        "simulate --model linear --road trapezoid:height=0.05,length=0.9 --speed-kmh 20 "
+        "--duration 0.5 --out " +
+        out);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     std::istringstream csv(read_text(out));
     std::string header;
@@ -57,7 +60,8 @@ TEST(SimulateCli, RoadFileRunsOverTheProfile) {
 
 TEST(SimulateCli, FeatureSwitchMakesACustomModel) {
     const CliResult r = run_halftruck(
-        "simulate --model linear --feature tire_liftoff=on --road half-sine:height=0.2,length=1 --speed-kmh 30 --json");
+        "simulate --model linear --feature tire_liftoff=on --road half-sine:height=0.2,length=1 --speed-kmh "
+        "30 --json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_THAT(r.out, HasSubstr("\"model\": \"custom\""));
     EXPECT_THAT(r.out, HasSubstr("\"tire_liftoff\": true"));
@@ -69,7 +73,9 @@ struct BadInput {
     const char* message;
 };
 
-void PrintTo(const BadInput& b, std::ostream* os) { *os << "halftruck " << b.args; }
+void PrintTo(const BadInput& b, std::ostream* os) {
+    *os << "halftruck " << b.args;
+}
 
 class SimulateBadInput : public ::testing::TestWithParam<BadInput> {};
 
@@ -112,7 +118,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"simulate --road-file road.txt --speed-kmh 10", "road.txt"},
         BadInput{"simulate --road flat --speed-kmh 10 --params /nonexistent.params", "/nonexistent.params"},
         BadInput{"simulate --road flat --speed-kmh 10 --truck heavy", "'heavy'"},
-        BadInput{"simulate --road flat --speed-kmh 10 --out /nonexistent/dir/out.csv", "/nonexistent/dir/out.csv"},
+        BadInput{"simulate --road flat --speed-kmh 10 --out /nonexistent/dir/out.csv",
+                 "/nonexistent/dir/out.csv"},
         BadInput{"frobnicate", "unknown command 'frobnicate'"}));
 
 TEST(SimulateCli, MalformedRoadFileNamesFileAndLine) {
@@ -137,8 +144,8 @@ TEST(SimulateCli, ShippedDampedTruckRuns) {
         "simulate --params data/params/damped_example_truck.params --road half-sine:height=0.06,length=10 "
         "--speed-kmh 40 --json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    const CliResult builtin = run_halftruck(
-        "simulate --truck damped --road half-sine:height=0.06,length=10 --speed-kmh 40 --json");
+    const CliResult builtin =
+        run_halftruck("simulate --truck damped --road half-sine:height=0.06,length=10 --speed-kmh 40 --json");
     ASSERT_EQ(builtin.exit_code, 0) << builtin.err;
     // The shipped file and the built-in damped truck are the same data.
     EXPECT_EQ(json_number(r.out, "peak_acc_mps2"), json_number(builtin.out, "peak_acc_mps2"));

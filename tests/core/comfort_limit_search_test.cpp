@@ -1,11 +1,11 @@
 // ComfortLimitSearch on the real model: the answer does not depend on how the
 // work is sliced, it is stable in dt, and it matches the definition.
+#include "halftruck/comfort_limit_search.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
-
-#include "halftruck/comfort_limit_search.hpp"
 
 namespace halftruck {
 namespace {
@@ -21,7 +21,8 @@ struct Result {
     std::uint64_t steps;
 };
 
-Result find(const VehicleParams& p, const RoadSource<double>& road, std::uint64_t slice, double dt_s = 0.001) {
+Result find(const VehicleParams& p, const RoadSource<double>& road, std::uint64_t slice,
+            double dt_s = 0.001) {
     auto search = std::make_unique<Search>();
     LimitSearchConfig config;
     config.run.dt_s = dt_s;
@@ -63,8 +64,9 @@ TEST(ComfortLimitSearch, LimitIsComfortableAndFirstOverIsNot) {
     EXPECT_LE(r.first_over_kmh - r.limit_kmh, 0.1);
     for (const auto& [speed, over] : {std::pair{r.limit_kmh, false}, std::pair{r.first_over_kmh, true}}) {
         auto run = std::make_unique<ComfortRun<double, 1024>>();
-        ASSERT_EQ(run->start(damped_example_truck(), ModelFeatures::nonlinear(), kHump, speed, ComfortRunConfig{}),
-                  ComfortRunStatus::ok);
+        ASSERT_EQ(
+            run->start(damped_example_truck(), ModelFeatures::nonlinear(), kHump, speed, ComfortRunConfig{}),
+            ComfortRunStatus::ok);
         run->advance(UINT64_MAX);
         EXPECT_EQ(run->peak_rcl_db() > kComfortLimitDb, over) << speed << " km/h: " << run->peak_rcl_db();
     }
@@ -88,7 +90,8 @@ TEST(ComfortLimitSearch, PaperCasesAreStableWhenDtIsHalved) {
         const Result coarse = find(c.truck, c.road, UINT64_MAX, 0.001);
         const Result fine = find(c.truck, c.road, UINT64_MAX, 0.0005);
         EXPECT_EQ(coarse.status, fine.status);
-        EXPECT_LT(std::fabs(coarse.limit_kmh - fine.limit_kmh), 0.2) << coarse.limit_kmh << " vs " << fine.limit_kmh;
+        EXPECT_LT(std::fabs(coarse.limit_kmh - fine.limit_kmh), 0.2)
+            << coarse.limit_kmh << " vs " << fine.limit_kmh;
     }
 }
 
@@ -96,12 +99,14 @@ TEST(ComfortLimitSearch, BadSetupIsInvalidNotACrash) {
     auto search = std::make_unique<Search>();
     VehicleParams bad = paper_truck();
     bad.sprung_mass_kg = -1.0;
-    EXPECT_EQ(search->start(bad, ModelFeatures::nonlinear(), kHump, LimitSearchConfig{}), LimitStatus::invalid);
+    EXPECT_EQ(search->start(bad, ModelFeatures::nonlinear(), kHump, LimitSearchConfig{}),
+              LimitStatus::invalid);
     EXPECT_EQ(search->run(1000), LimitStatus::invalid);
     EXPECT_EQ(search->run_status(), ComfortRunStatus::invalid_setup);
     LimitSearchConfig too_long_window;
     too_long_window.run.tau_s = 3.0;  // 3000 samples do not fit a capacity of 2048
-    EXPECT_EQ(search->start(paper_truck(), ModelFeatures::nonlinear(), kHump, too_long_window), LimitStatus::invalid);
+    EXPECT_EQ(search->start(paper_truck(), ModelFeatures::nonlinear(), kHump, too_long_window),
+              LimitStatus::invalid);
     EXPECT_EQ(search->run_status(), ComfortRunStatus::window_not_fitting);
 }
 

@@ -1,11 +1,11 @@
 // sin, cos, sqrt, log10 of the fixed-point type against double, over the whole
 // input range each is used on, with the error bounds fixed_math.hpp states.
+#include "halftruck/fixed_math.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
-
-#include "halftruck/fixed_math.hpp"
 
 namespace halftruck {
 namespace {
@@ -19,7 +19,8 @@ void check_sin_cos(double max_angle) {
     std::uniform_int_distribution<std::int32_t> raw(-limit, limit);
     double worst = 0.0;
     for (int i = 0; i < 300000; ++i) {
-        const T angle = T::from_raw(i < 1000 ? i - 500 : raw(rng));  // every raw near zero, then across the range
+        const T angle =
+            T::from_raw(i < 1000 ? i - 500 : raw(rng));  // every raw near zero, then across the range
         const double x = angle.to_double();
         const double bound = 0.5 * ulp + std::ldexp(1.0, -27) + std::fabs(x) * std::ldexp(1.0, -30);
         const double es = std::fabs(ScalarTraits<T>::sin(angle).to_double() - std::sin(x));

@@ -1,6 +1,8 @@
 // The fixed-point type against exact arithmetic: rounding, saturation, the trap
 // policy, and no undefined behaviour anywhere in its range (this suite runs
 // under UBSan with -fno-sanitize-recover).
+#include "halftruck/fixed_point.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,19 +10,19 @@
 #include <cstdlib>
 #include <random>
 
-#include "halftruck/fixed_point.hpp"
-
 namespace halftruck {
 namespace {
 
 using Q16 = Fixed<16>;
 
 // The raw value a correctly rounded result would have (ties away from zero).
-double round_away(double v) { return v < 0 ? -std::floor(-v + 0.5) : std::floor(v + 0.5); }
+double round_away(double v) {
+    return v < 0 ? -std::floor(-v + 0.5) : std::floor(v + 0.5);
+}
 
 TEST(FixedPoint, ConversionRoundsToNearestTiesAwayFromZero) {
     EXPECT_EQ(Q16::from_double(1.0).raw(), 65536);
-    EXPECT_EQ(Q16::from_double(0.5 / 65536).raw(), 1);    // a tie rounds away from zero
+    EXPECT_EQ(Q16::from_double(0.5 / 65536).raw(), 1);  // a tie rounds away from zero
     EXPECT_EQ(Q16::from_double(-0.5 / 65536).raw(), -1);
     EXPECT_EQ(Q16::from_double(0.49 / 65536).raw(), 0);
     EXPECT_EQ(Q16::from_double(-1.25).raw(), -81920);
@@ -81,7 +83,8 @@ TEST(FixedPoint, ExtremesOfEveryFormatStayDefined) {
     // a signed overflow or a shift of a negative value.
     const auto probe = [](auto zero) {
         using T = decltype(zero);
-        const T values[] = {T::from_raw(INT32_MAX), T::from_raw(-INT32_MAX), T::from_raw(1), T::from_raw(-1), T()};
+        const T values[] = {T::from_raw(INT32_MAX), T::from_raw(-INT32_MAX), T::from_raw(1), T::from_raw(-1),
+                            T()};
         for (T a : values)
             for (T b : values) {
                 (void)(a + b), (void)(a - b), (void)(a * b), (void)(a / b), (void)(-a);

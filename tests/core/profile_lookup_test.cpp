@@ -60,8 +60,8 @@ TEST(ProfileLookup, TwoSampleProfileAndTheFlatExtensions) {
     const std::vector<double> x{2.0, 4.0}, r{1.0, 1.5};
     expect_same_everywhere(x, r);
     const auto road = RoadSource<double>::profile({x.data(), 2}, {r.data(), 2});
-    EXPECT_EQ(road.at(0.0).elevation_m, 0.0);   // before: the first elevation, relative
-    EXPECT_EQ(road.at(9.0).elevation_m, 0.5);   // after: the last one
+    EXPECT_EQ(road.at(0.0).elevation_m, 0.0);  // before: the first elevation, relative
+    EXPECT_EQ(road.at(9.0).elevation_m, 0.5);  // after: the last one
     EXPECT_EQ(road.at(3.0).slope, 0.25);
 }
 

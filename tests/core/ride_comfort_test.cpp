@@ -1,10 +1,10 @@
 // RCL in dB and the comfort classes of the paper's Table 1 (spec section 10).
+#include "halftruck/ride_comfort.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
-
-#include "halftruck/ride_comfort.hpp"
 
 namespace halftruck {
 namespace {

@@ -1,12 +1,12 @@
 // RunningRms against a brute-force RMS over the same window (spec section 10).
+#include "halftruck/running_rms.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
 #include <random>
 #include <vector>
-
-#include "halftruck/running_rms.hpp"
 
 namespace halftruck {
 namespace {
@@ -102,7 +102,7 @@ TEST(RunningRms, DecimatedBlocksFeedBlockMeanSquares) {
     RunningRms<double, 16> rms;
     ASSERT_TRUE(rms.initialize(4, 10));  // 4 blocks of 10 samples
     for (int i = 0; i < 9; ++i) EXPECT_FALSE(rms.push(1.0));
-    EXPECT_TRUE(rms.push(1.0));  // the 10th sample closes a block
+    EXPECT_TRUE(rms.push(1.0));                 // the 10th sample closes a block
     EXPECT_DOUBLE_EQ(rms.mean_square(), 0.25);  // one block of mean square 1 in a window of 4
     for (int i = 0; i < 30; ++i) rms.push(3.0);
     EXPECT_DOUBLE_EQ(rms.mean_square(), (1.0 + 9.0 * 3) / 4.0);

@@ -1,10 +1,10 @@
 // The limit search's logic on synthetic RCL(v) curves (spec section 11).
+#include "halftruck/speed_limit_sweep.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
-
-#include "halftruck/speed_limit_sweep.hpp"
 
 namespace halftruck {
 namespace {
@@ -86,7 +86,7 @@ TEST(SpeedLimitSweep, InvalidConfigurationsAreRefused) {
     EXPECT_EQ(sweep.start({5.0, 150.0, 1.0, 0.0}), LimitStatus::invalid);
     EXPECT_EQ(sweep.start({5.0, NAN, 1.0, 0.1}), LimitStatus::invalid);
     EXPECT_EQ(sweep.start({5.0, 1e9, 1e-6, 0.1}), LimitStatus::invalid);  // unbounded work
-    EXPECT_EQ(sweep.report(true, 120.0), LimitStatus::invalid);          // and stays so
+    EXPECT_EQ(sweep.report(true, 120.0), LimitStatus::invalid);           // and stays so
 }
 
 }  // namespace

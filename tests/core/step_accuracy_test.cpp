@@ -41,7 +41,8 @@ TEST(StepAccuracy, OneMillisecondMeetsThePeakAndSampleBars) {
     const Case cases[] = {
         {"half-sine 0.1 x 1 at 60 km/h (wheels off, bump stops)", paper_truck(),
          RoadSource<double>::half_sine(0.1, 1.0, 1.0), 60.0},
-        {"trapezoid 0.1 x 0.3 at 40 km/h", paper_truck(), RoadSource<double>::trapezoid(0.1, 0.3, 0.1, 1.0), 40.0},
+        {"trapezoid 0.1 x 0.3 at 40 km/h", paper_truck(), RoadSource<double>::trapezoid(0.1, 0.3, 0.1, 1.0),
+         40.0},
         {"half-sine 0.5 x 6 at 80 km/h", paper_truck(), RoadSource<double>::half_sine(0.5, 6.0, 1.0), 80.0},
         {"damped truck, half-sine 0.06 x 10 at 30 km/h", damped_example_truck(),
          RoadSource<double>::half_sine(0.06, 10.0, 1.0), 30.0},
@@ -57,11 +58,13 @@ TEST(StepAccuracy, OneMillisecondMeetsThePeakAndSampleBars) {
             peak_coarse = std::max(peak_coarse, std::fabs(coarse[i]));
             peak_fine = std::max(peak_fine, std::fabs(fine[i]));
         }
-        for (std::size_t i = 0; i < fine.size(); ++i) worst = std::max(worst, std::fabs(coarse[i] - fine[i]) / peak_fine);
+        for (std::size_t i = 0; i < fine.size(); ++i)
+            worst = std::max(worst, std::fabs(coarse[i] - fine[i]) / peak_fine);
         const double peak_error = std::fabs(peak_coarse - peak_fine) / peak_fine;
         EXPECT_LE(peak_error, 0.01) << c.name;
         EXPECT_LE(worst, 0.05) << c.name;
-        std::printf("%-52s peak %.3f%%, worst sample %.2f%% of the peak\n", c.name, 100 * peak_error, 100 * worst);
+        std::printf("%-52s peak %.3f%%, worst sample %.2f%% of the peak\n", c.name, 100 * peak_error,
+                    100 * worst);
     }
 }
 

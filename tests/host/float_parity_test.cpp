@@ -48,7 +48,8 @@ Series run(const HostRoad& road, const ModelFeatures& features, double speed_kmh
         s.peak_rcl_db = sample.peak_rcl_db;
         const auto& f = sample.eval.front;
         const auto& r = sample.eval.rear;
-        if (f.tire == 0.0 || r.tire == 0.0 || f.bump_stop > 0.0 || r.bump_stop > 0.0) s.contact_lost_or_bump = true;
+        if (f.tire == 0.0 || r.tire == 0.0 || f.bump_stop > 0.0 || r.bump_stop > 0.0)
+            s.contact_lost_or_bump = true;
     });
     return s;
 }
@@ -69,10 +70,13 @@ TEST(FloatParity, EveryCaseMeetsTheFloatBars) {
         for (double v : {30.0, 60.0, 90.0}) cases.push_back({spec, &roads.back(), v});
     }
     for (char c = 'A'; c <= 'E'; ++c) {
-        roads.push_back(HostRoad::from_profile(iso8608_profile(c, 500.0, 0.05, 2026), std::string("ISO ") + c));
-        for (double v : {40.0, 70.0, 100.0}) cases.push_back({std::string("ISO 8608 class ") + c, &roads.back(), v});
+        roads.push_back(
+            HostRoad::from_profile(iso8608_profile(c, 500.0, 0.05, 2026), std::string("ISO ") + c));
+        for (double v : {40.0, 70.0, 100.0})
+            cases.push_back({std::string("ISO 8608 class ") + c, &roads.back(), v});
     }
-    roads.push_back(HostRoad::from_file(std::string(HALFTRUCK_TEST_DATA_DIR) + "/../../data/roads/belgian_block_track.csv"));
+    roads.push_back(HostRoad::from_file(std::string(HALFTRUCK_TEST_DATA_DIR) +
+                                        "/../../data/roads/belgian_block_track.csv"));
     for (double v : {20.0, 40.0}) cases.push_back({"Belgian block", &roads.back(), v});
 
     double worst_peak = 0.0, worst_rcl = 0.0, worst_smooth = 0.0, worst_rough = 0.0;
@@ -91,15 +95,17 @@ TEST(FloatParity, EveryCaseMeetsTheFloatBars) {
             const bool rough = d.contact_lost_or_bump;
             EXPECT_LE(peak_error, 1e-3) << what;
             EXPECT_LE(rcl_error, 0.01) << what;
-            EXPECT_LE(sample_error, rough ? 0.02 : 1e-3) << what << (rough ? " (wheel off or bump stop)" : "");
+            EXPECT_LE(sample_error, rough ? 0.02 : 1e-3)
+                << what << (rough ? " (wheel off or bump stop)" : "");
             worst_peak = std::max(worst_peak, peak_error);
             worst_rcl = std::max(worst_rcl, rcl_error);
             (rough ? worst_rough : worst_smooth) = std::max(rough ? worst_rough : worst_smooth, sample_error);
         }
     }
-    std::printf("float vs double over %zu cases x 2 variants: peak acceleration %.2e, peak RCL %.2e dB, "
-                "per sample %.2e of the peak (contact kept), %.2e (wheel off or bump stop)\n",
-                cases.size(), worst_peak, worst_rcl, worst_smooth, worst_rough);
+    std::printf(
+        "float vs double over %zu cases x 2 variants: peak acceleration %.2e, peak RCL %.2e dB, "
+        "per sample %.2e of the peak (contact kept), %.2e (wheel off or bump stop)\n",
+        cases.size(), worst_peak, worst_rcl, worst_smooth, worst_rough);
 }
 
 }  // namespace

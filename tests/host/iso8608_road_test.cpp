@@ -1,4 +1,7 @@
 // ISO 8608 random roads: the PSD of each class, reproducibility, bad input.
+#include "iso8608_road.hpp"
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,8 +9,6 @@
 #include <vector>
 
 #include "input_error_message.hpp"
-#include "iso8608_road.hpp"
-#include <gmock/gmock.h>
 
 namespace halftruck::host {
 namespace {
@@ -64,10 +65,13 @@ TEST(Iso8608Road, SeedReproducesTheProfileAndAnotherSeedDoesNot) {
 }
 
 TEST(Iso8608Road, BadInputIsRefusedWithItsValue) {
-    EXPECT_THAT(input_error_message([] { iso8608_profile('I', 100.0, 0.1, 1); }), ::testing::HasSubstr("'I'"));
+    EXPECT_THAT(input_error_message([] { iso8608_profile('I', 100.0, 0.1, 1); }),
+                ::testing::HasSubstr("'I'"));
     EXPECT_THAT(input_error_message([] { iso8608_profile('A', -1.0, 0.1, 1); }), ::testing::HasSubstr("-1"));
-    EXPECT_THAT(input_error_message([] { iso8608_profile('A', 100.0, 0.0, 1); }), ::testing::HasSubstr("--spacing-m 0"));
-    EXPECT_THAT(input_error_message([] { iso8608_profile('A', 1e9, 1e-3, 1); }), ::testing::HasSubstr("at most"));
+    EXPECT_THAT(input_error_message([] { iso8608_profile('A', 100.0, 0.0, 1); }),
+                ::testing::HasSubstr("--spacing-m 0"));
+    EXPECT_THAT(input_error_message([] { iso8608_profile('A', 1e9, 1e-3, 1); }),
+                ::testing::HasSubstr("at most"));
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
 // Detrending and contact-patch enveloping of recorded profiles.
+#include "profile_preparation.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "input_error_message.hpp"
-#include "profile_preparation.hpp"
 
 namespace halftruck::host {
 namespace {
@@ -25,7 +26,8 @@ TEST(Detrend, RemovesGradeAndOffsetButKeepsTheUnevenness) {
     detrend(p);
     double max_error = 0.0;
     for (std::size_t i = 0; i < p.distance_m.size(); ++i)
-        max_error = std::max(max_error, std::fabs(p.elevation_m[i] - 0.01 * std::sin(M_PI * p.distance_m[i])));
+        max_error =
+            std::max(max_error, std::fabs(p.elevation_m[i] - 0.01 * std::sin(M_PI * p.distance_m[i])));
     // A sine over whole periods still correlates slightly with x (it is not
     // orthogonal to a line): the fitted line takes ~1e-4 m of it, not the grade.
     EXPECT_LT(max_error, 5e-4);
@@ -58,8 +60,10 @@ TEST(Envelope, FillsANarrowDipTheTireBridges) {
 
 TEST(Envelope, RefusesABadPatchLength) {
     RoadProfile p = sampled(0.1, 10, [](double) { return 0.0; });
-    EXPECT_THAT(testing::input_error_message([&] { envelope(p, 0.0); }), ::testing::HasSubstr("--envelope-m 0"));
-    EXPECT_THAT(testing::input_error_message([&] { envelope(p, NAN); }), ::testing::HasSubstr("--envelope-m"));
+    EXPECT_THAT(testing::input_error_message([&] { envelope(p, 0.0); }),
+                ::testing::HasSubstr("--envelope-m 0"));
+    EXPECT_THAT(testing::input_error_message([&] { envelope(p, NAN); }),
+                ::testing::HasSubstr("--envelope-m"));
 }
 
 }  // namespace

@@ -15,11 +15,11 @@ namespace halftruck {
 
 struct ComfortRunConfig {
     double dt_s = 0.001;
-    double tau_s = 1.0;            // running-RMS window (ISO 2631-1's 1 s)
-    std::size_t block_samples = 1; // > 1: feed the window block mean squares
+    double tau_s = 1.0;             // running-RMS window (ISO 2631-1's 1 s)
+    std::size_t block_samples = 1;  // > 1: feed the window block mean squares
     double limit_db = kComfortLimitDb;
-    bool stop_at_limit = false;    // end the run at the first sample over the limit
-    double duration_s = -1.0;      // negative: the spec's default for the road
+    bool stop_at_limit = false;  // end the run at the first sample over the limit
+    double duration_s = -1.0;    // negative: the spec's default for the road
 };
 
 enum class ComfortRunStatus {
@@ -35,8 +35,8 @@ inline constexpr double kMaxRunSteps = 2e9;  // a bound on one run's work
 template <typename T, std::size_t RmsCapacity>
 class ComfortRun {
 public:
-    ComfortRunStatus start(const VehicleParams& params, const ModelFeatures& features, const RoadSource<T>& road,
-                           double speed_kmh, const ComfortRunConfig& config) {
+    ComfortRunStatus start(const VehicleParams& params, const ModelFeatures& features,
+                           const RoadSource<T>& road, double speed_kmh, const ComfortRunConfig& config) {
         finished_ = true;
         exceeded_ = false;
         const double speed_mps = speed_kmh / 3.6;
@@ -96,7 +96,9 @@ public:
         return db_of(ScalarTraits<T>::to_double(overall_sum_) / static_cast<double>(samples_));
     }
     // The running RMS now, as a level.
-    double running_rcl_db() const { return db_of(ScalarTraits<T>::to_double(rms_.sum_of_squares()) / window()); }
+    double running_rcl_db() const {
+        return db_of(ScalarTraits<T>::to_double(rms_.sum_of_squares()) / window());
+    }
 
 private:
     static double db_of(double mean_square) {

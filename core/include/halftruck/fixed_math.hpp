@@ -16,11 +16,11 @@
 namespace halftruck {
 namespace fixed_detail {
 
-constexpr int kQ = 30;                                 // working precision of the kernels
-constexpr std::int64_t kOne = std::int64_t{1} << kQ;   // 1.0 in Q30
-constexpr std::int64_t kHalfPi = 1686629713;           // pi/2 in Q30
-constexpr std::int64_t kTwoOverPi = 683565276;         // 2/pi in Q30
-constexpr std::int64_t kLog10Of2 = 323228497;          // log10(2) in Q30
+constexpr int kQ = 30;                                // working precision of the kernels
+constexpr std::int64_t kOne = std::int64_t{1} << kQ;  // 1.0 in Q30
+constexpr std::int64_t kHalfPi = 1686629713;          // pi/2 in Q30
+constexpr std::int64_t kTwoOverPi = 683565276;        // 2/pi in Q30
+constexpr std::int64_t kLog10Of2 = 323228497;         // log10(2) in Q30
 
 // a >> shift, rounded to nearest (ties away from zero), never shifting a negative.
 constexpr std::int64_t shift_round(std::int64_t a, int shift) {
@@ -32,7 +32,9 @@ constexpr std::int64_t shift_round(std::int64_t a, int shift) {
 }
 
 // Product of two Q30 values of magnitude below 4: fits in 64 bits.
-constexpr std::int64_t mul_q30(std::int64_t a, std::int64_t b) { return shift_round(a * b, kQ); }
+constexpr std::int64_t mul_q30(std::int64_t a, std::int64_t b) {
+    return shift_round(a * b, kQ);
+}
 
 // sin and cos of x in Q30, |x| <= pi/4 + a little: Taylor terms through x^9 and
 // x^10, whose next terms are below 2^-30 there.
@@ -61,9 +63,9 @@ template <int F, typename O>
 void sin_cos(Fixed<F, O> angle, Fixed<F, O>& sin_out, Fixed<F, O>& cos_out) {
     // Quarter turns: angle * 2/pi in Q(F+30); |raw| < 2^31 and 2/pi < 2^30, so < 2^61.
     const std::int64_t turns = std::int64_t{angle.raw()} * kTwoOverPi;
-    const std::int64_t quadrant = shift_round(turns, F + kQ);         // nearest whole quarter turn
+    const std::int64_t quadrant = shift_round(turns, F + kQ);                    // nearest whole quarter turn
     const std::int64_t rest = turns - quadrant * (std::int64_t{1} << (F + kQ));  // |rest| <= 1/2 quarter turn
-    const std::int64_t x = mul_q30(shift_round(rest, F), kHalfPi);   // back to radians, Q30
+    const std::int64_t x = mul_q30(shift_round(rest, F), kHalfPi);               // back to radians, Q30
     std::int64_t s = 0, c = 0;
     sin_cos_q30(x, s, c);
     const int q = static_cast<int>(quadrant & 3);  // two's complement & 3 is the quadrant mod 4

@@ -71,7 +71,8 @@ public:
         // |a b| < 2^62: the product fits; round by magnitude so no negative is shifted.
         const std::int64_t product = std::int64_t{a.raw_} * b.raw_;
         const bool negative = product < 0;
-        const std::uint64_t magnitude = negative ? 0 - static_cast<std::uint64_t>(product) : static_cast<std::uint64_t>(product);
+        const std::uint64_t magnitude =
+            negative ? 0 - static_cast<std::uint64_t>(product) : static_cast<std::uint64_t>(product);
         const std::uint64_t half = FracBits > 0 ? std::uint64_t{1} << (FracBits - 1) : 0;
         const std::uint64_t scaled = (magnitude + half) >> FracBits;
         return from_magnitude(scaled, negative, "*", a, b);
@@ -117,7 +118,8 @@ private:
         return Fixed(static_cast<std::int32_t>(wide));
     }
 
-    static Fixed from_magnitude(std::uint64_t magnitude, bool negative, const char* operation, Fixed a, Fixed b) {
+    static Fixed from_magnitude(std::uint64_t magnitude, bool negative, const char* operation, Fixed a,
+                                Fixed b) {
         if (magnitude > static_cast<std::uint64_t>(kMaxRaw))
             return overflowed(operation, a.to_double(), b.to_double(), negative ? -1 : 1);
         const auto value = static_cast<std::int32_t>(magnitude);

@@ -20,13 +20,13 @@ namespace halftruck {
 // suspension per body mass (N/kg = m/s^2), tire per unsprung mass.
 template <typename T>
 struct AxleForces {
-    T spring;        // S / M_s
-    T damper;        // D / M_s
-    T bump_stop;     // B / M_s
-    T suspension;    // P / M_s = (S + D + B) / M_s
-    T tire;          // T / m_i
-    T tire_compression_m;    // e_i: <= 0 means the wheel is off the road
-    T suspension_travel_m;   // d_i - d_i0, positive in compression
+    T spring;               // S / M_s
+    T damper;               // D / M_s
+    T bump_stop;            // B / M_s
+    T suspension;           // P / M_s = (S + D + B) / M_s
+    T tire;                 // T / m_i
+    T tire_compression_m;   // e_i: <= 0 means the wheel is off the road
+    T suspension_travel_m;  // d_i - d_i0, positive in compression
 };
 
 template <typename T>
@@ -39,17 +39,17 @@ struct ModelEvaluation {
 
 template <typename T>
 struct AxleCoefficients {
-    T x_m;                 // a_i
-    T mount_z_m;           // h_i
-    T spring_per_body;     // k_i / M_s
-    DamperLaw<T> damper;   // c_i / M_s
-    T bump_per_body;       // k_bi / M_s
-    T bump_clearance_m;    // g_i
-    T static_spring_m;     // d_i0
-    T tire_k_per_wheel;    // k_ti / m_i
-    T tire_c_per_wheel;    // c_ti / m_i
-    T static_tire_m;       // e_i0
-    T body_per_wheel;      // M_s / m_i
+    T x_m;                // a_i
+    T mount_z_m;          // h_i
+    T spring_per_body;    // k_i / M_s
+    DamperLaw<T> damper;  // c_i / M_s
+    T bump_per_body;      // k_bi / M_s
+    T bump_clearance_m;   // g_i
+    T static_spring_m;    // d_i0
+    T tire_k_per_wheel;   // k_ti / m_i
+    T tire_c_per_wheel;   // c_ti / m_i
+    T static_tire_m;      // e_i0
+    T body_per_wheel;     // M_s / m_i
 };
 
 template <typename T>
@@ -93,8 +93,10 @@ public:
         ModelEvaluation<T> out{};
         T arm_front = front_.x_m;
         T arm_rear = rear_.x_m;
-        out.front = axle_forces(front_, y, y.zf_m, y.vzf_mps, road_front, speed_mps, sin_theta, cos_theta, arm_front);
-        out.rear = axle_forces(rear_, y, y.zr_m, y.vzr_mps, road_rear, speed_mps, sin_theta, cos_theta, arm_rear);
+        out.front =
+            axle_forces(front_, y, y.zf_m, y.vzf_mps, road_front, speed_mps, sin_theta, cos_theta, arm_front);
+        out.rear =
+            axle_forces(rear_, y, y.zr_m, y.vzr_mps, road_rear, speed_mps, sin_theta, cos_theta, arm_rear);
 
         StateRate<T>& r = out.rate;
         r.z = y.vz_mps;
@@ -123,10 +125,10 @@ public:
     T wheelbase_m() const { return wheelbase_m_; }
 
 private:
-    static AxleCoefficients<T> axle(const VehicleParams& p, const AxleEquilibrium& eq, double x_m, double mount_z_m,
-                                    double damping, double stiffness, double bump_stiffness, double clearance,
-                                    double tire_stiffness, double tire_damping, double wheel_mass,
-                                    bool nonlinear_damper) {
+    static AxleCoefficients<T> axle(const VehicleParams& p, const AxleEquilibrium& eq, double x_m,
+                                    double mount_z_m, double damping, double stiffness, double bump_stiffness,
+                                    double clearance, double tire_stiffness, double tire_damping,
+                                    double wheel_mass, bool nonlinear_damper) {
         const double body = p.sprung_mass_kg;
         AxleCoefficients<T> a{};
         a.x_m = lit<T>(x_m);

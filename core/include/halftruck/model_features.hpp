@@ -25,8 +25,10 @@ struct FeatureName {
 };
 
 inline constexpr FeatureName kFeatureNames[] = {
-    {"large_angle", &ModelFeatures::large_angle}, {"spring", &ModelFeatures::spring},
-    {"damper", &ModelFeatures::damper},           {"bump_stop", &ModelFeatures::bump_stop},
+    {"large_angle", &ModelFeatures::large_angle},
+    {"spring", &ModelFeatures::spring},
+    {"damper", &ModelFeatures::damper},
+    {"bump_stop", &ModelFeatures::bump_stop},
     {"tire_liftoff", &ModelFeatures::tire_liftoff},
 };
 

@@ -25,10 +25,14 @@ struct ParamCheck {
 
 constexpr const char* describe(ParamStatus s) {
     switch (s) {
-        case ParamStatus::ok: return "ok";
-        case ParamStatus::not_finite: return "must be a finite number";
-        case ParamStatus::not_positive: return "must be finite and greater than zero";
-        case ParamStatus::negative: return "must be finite and not negative";
+        case ParamStatus::ok:
+            return "ok";
+        case ParamStatus::not_finite:
+            return "must be a finite number";
+        case ParamStatus::not_positive:
+            return "must be finite and greater than zero";
+        case ParamStatus::negative:
+            return "must be finite and not negative";
         case ParamStatus::cg_not_between_axles:
             return "the CG must lie strictly between the axles (rear_axle_x_m < 0 < front_axle_x_m)";
     }

@@ -8,9 +8,9 @@
 namespace halftruck {
 
 enum class ParamRule {
-    positive,     // masses, inertia, stiffnesses: finite and > 0
-    non_negative, // dampings, beta, alpha, clearances, bump stiffnesses, gravity: finite and >= 0
-    finite,       // geometry: any finite value
+    positive,      // masses, inertia, stiffnesses: finite and > 0
+    non_negative,  // dampings, beta, alpha, clearances, bump stiffnesses, gravity: finite and >= 0
+    finite,        // geometry: any finite value
 };
 
 struct ParamField {

@@ -21,11 +21,16 @@ inline constexpr double kComfortClassLowerDb[] = {103.0, 108.0, 113.0, 118.0};
 
 constexpr const char* comfort_class_name(ComfortClass c) {
     switch (c) {
-        case ComfortClass::very_comfortable: return "very_comfortable";
-        case ComfortClass::comfortable: return "comfortable";
-        case ComfortClass::medium: return "medium";
-        case ComfortClass::uncomfortable: return "uncomfortable";
-        case ComfortClass::very_uncomfortable: return "very_uncomfortable";
+        case ComfortClass::very_comfortable:
+            return "very_comfortable";
+        case ComfortClass::comfortable:
+            return "comfortable";
+        case ComfortClass::medium:
+            return "medium";
+        case ComfortClass::uncomfortable:
+            return "uncomfortable";
+        case ComfortClass::very_uncomfortable:
+            return "very_uncomfortable";
     }
     return "unknown";
 }

@@ -16,17 +16,22 @@ enum class SimStatus {
     ok,
     invalid_params,
     invalid_road,
-    step_not_positive,   // dt must be finite and > 0
-    speed_not_valid,     // speed must be finite and >= 0
+    step_not_positive,  // dt must be finite and > 0
+    speed_not_valid,    // speed must be finite and >= 0
 };
 
 constexpr const char* describe(SimStatus s) {
     switch (s) {
-        case SimStatus::ok: return "ok";
-        case SimStatus::invalid_params: return "invalid vehicle parameters";
-        case SimStatus::invalid_road: return "invalid road";
-        case SimStatus::step_not_positive: return "the time step must be finite and greater than zero";
-        case SimStatus::speed_not_valid: return "the speed must be finite and not negative";
+        case SimStatus::ok:
+            return "ok";
+        case SimStatus::invalid_params:
+            return "invalid vehicle parameters";
+        case SimStatus::invalid_road:
+            return "invalid road";
+        case SimStatus::step_not_positive:
+            return "the time step must be finite and greater than zero";
+        case SimStatus::speed_not_valid:
+            return "the speed must be finite and not negative";
     }
     return "unknown";
 }
@@ -150,8 +155,8 @@ private:
     T sixth_h_ = lit<T>(0.0);
     T speed_mps_ = lit<T>(0.0);
     P front_x_m_ = P(0);
-    P speed_position_ = P(0);      // the speed, in the position type
-    P dt_position_ = P(0);         // the step, in the position type
+    P speed_position_ = P(0);  // the speed, in the position type
+    P dt_position_ = P(0);     // the step, in the position type
     P wheelbase_position_ = P(0);
     double dt_s_ = 0.0;
     std::uint64_t steps_ = 0;

@@ -30,14 +30,22 @@ enum class RoadStatus {
 
 constexpr const char* describe(RoadStatus s) {
     switch (s) {
-        case RoadStatus::ok: return "ok";
-        case RoadStatus::height_not_finite: return "height must be a finite number";
-        case RoadStatus::length_not_positive: return "length must be finite and greater than zero";
-        case RoadStatus::ramp_out_of_range: return "ramp must satisfy 0 <= ramp <= length/2";
-        case RoadStatus::start_not_finite: return "start must be a finite number";
-        case RoadStatus::profile_too_short: return "a profile needs at least two samples";
-        case RoadStatus::profile_not_finite: return "a profile sample is not a finite number";
-        case RoadStatus::profile_not_increasing: return "profile distances must be strictly increasing";
+        case RoadStatus::ok:
+            return "ok";
+        case RoadStatus::height_not_finite:
+            return "height must be a finite number";
+        case RoadStatus::length_not_positive:
+            return "length must be finite and greater than zero";
+        case RoadStatus::ramp_out_of_range:
+            return "ramp must satisfy 0 <= ramp <= length/2";
+        case RoadStatus::start_not_finite:
+            return "start must be a finite number";
+        case RoadStatus::profile_too_short:
+            return "a profile needs at least two samples";
+        case RoadStatus::profile_not_finite:
+            return "a profile sample is not a finite number";
+        case RoadStatus::profile_not_increasing:
+            return "profile distances must be strictly increasing";
     }
     return "unknown";
 }
@@ -96,15 +104,16 @@ public:
     // Checks once, at set-up, what at() relies on; O(samples), never per step.
     RoadStatus check() const {
         switch (kind_) {
-            case RoadKind::flat: return RoadStatus::ok;
+            case RoadKind::flat:
+                return RoadStatus::ok;
             case RoadKind::half_sine:
             case RoadKind::trapezoid: {
                 if (!finite(height_m_)) return RoadStatus::height_not_finite;
                 if (!is_finite(static_cast<double>(length_m_)) || !(length_m_ > P(0)))
                     return RoadStatus::length_not_positive;
                 if (!is_finite(static_cast<double>(start_m_))) return RoadStatus::start_not_finite;
-                if (kind_ == RoadKind::trapezoid &&
-                    (!is_finite(static_cast<double>(ramp_m_)) || ramp_m_ < P(0) || P(2) * ramp_m_ > length_m_))
+                if (kind_ == RoadKind::trapezoid && (!is_finite(static_cast<double>(ramp_m_)) ||
+                                                     ramp_m_ < P(0) || P(2) * ramp_m_ > length_m_))
                     return RoadStatus::ramp_out_of_range;
                 return RoadStatus::ok;
             }
@@ -114,7 +123,8 @@ public:
                 for (std::size_t i = 0; i < n; ++i) {
                     if (!is_finite(static_cast<double>(distance_m_[i])) || !finite(elevation_m_[i]))
                         return RoadStatus::profile_not_finite;
-                    if (i > 0 && !(distance_m_[i - 1] < distance_m_[i])) return RoadStatus::profile_not_increasing;
+                    if (i > 0 && !(distance_m_[i - 1] < distance_m_[i]))
+                        return RoadStatus::profile_not_increasing;
                 }
                 return RoadStatus::ok;
             }
@@ -124,10 +134,14 @@ public:
 
     RoadPoint<T> at(P x_m) const {
         switch (kind_) {
-            case RoadKind::flat: break;
-            case RoadKind::half_sine: return half_sine_at(x_m);
-            case RoadKind::trapezoid: return trapezoid_at(x_m);
-            case RoadKind::profile: return profile_at(x_m);
+            case RoadKind::flat:
+                break;
+            case RoadKind::half_sine:
+                return half_sine_at(x_m);
+            case RoadKind::trapezoid:
+                return trapezoid_at(x_m);
+            case RoadKind::profile:
+                return profile_at(x_m);
         }
         return {lit<T>(0.0), lit<T>(0.0)};
     }

@@ -7,8 +7,8 @@
 
 namespace halftruck {
 
-inline constexpr double kRunTailS = 3.0;         // assumed in the spec
-inline constexpr double kObstacleLeadM = 1.0;    // obstacle start ahead of the front axle
+inline constexpr double kRunTailS = 3.0;            // assumed in the spec
+inline constexpr double kObstacleLeadM = 1.0;       // obstacle start ahead of the front axle
 inline constexpr double kFlatRoadDurationS = 10.0;  // a flat road has no end: our choice
 
 // Where the front axle starts on this road.

@@ -28,11 +28,16 @@ enum class LimitStatus {
 
 constexpr const char* limit_status_name(LimitStatus s) {
     switch (s) {
-        case LimitStatus::running: return "running";
-        case LimitStatus::found: return "found";
-        case LimitStatus::above_range: return "above_range";
-        case LimitStatus::below_range: return "below_range";
-        case LimitStatus::invalid: return "invalid";
+        case LimitStatus::running:
+            return "running";
+        case LimitStatus::found:
+            return "found";
+        case LimitStatus::above_range:
+            return "above_range";
+        case LimitStatus::below_range:
+            return "below_range";
+        case LimitStatus::invalid:
+            return "invalid";
     }
     return "unknown";
 }
@@ -47,10 +52,10 @@ public:
         hi_kmh_ = config.v_hi_kmh;
         lo_rcl_db_ = 0.0;
         const double span = (config.v_hi_kmh - config.v_lo_kmh) / config.sweep_step_kmh;
-        const bool valid = is_finite(config.v_lo_kmh) && is_finite(config.v_hi_kmh) && config.v_lo_kmh > 0.0 &&
-                           config.v_hi_kmh > config.v_lo_kmh && is_finite(config.sweep_step_kmh) &&
-                           config.sweep_step_kmh > 0.0 && span < 100000.0 && is_finite(config.resolution_kmh) &&
-                           config.resolution_kmh > 0.0;
+        const bool valid = is_finite(config.v_lo_kmh) && is_finite(config.v_hi_kmh) &&
+                           config.v_lo_kmh > 0.0 && config.v_hi_kmh > config.v_lo_kmh &&
+                           is_finite(config.sweep_step_kmh) && config.sweep_step_kmh > 0.0 &&
+                           span < 100000.0 && is_finite(config.resolution_kmh) && config.resolution_kmh > 0.0;
         count_ = valid ? static_cast<std::uint64_t>(span + 1e-9) + 1 : 0;
         next_kmh_ = config.v_lo_kmh;
         status_ = valid ? LimitStatus::running : LimitStatus::invalid;

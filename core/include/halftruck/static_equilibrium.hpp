@@ -9,9 +9,9 @@
 namespace halftruck {
 
 struct AxleEquilibrium {
-    double load_n;                 // W_i, the body weight on this axle
-    double spring_compression_m;   // d_i0
-    double tire_compression_m;     // e_i0
+    double load_n;                // W_i, the body weight on this axle
+    double spring_compression_m;  // d_i0
+    double tire_compression_m;    // e_i0
 };
 
 struct StaticEquilibrium {
@@ -39,10 +39,10 @@ inline StaticEquilibrium static_equilibrium(const VehicleParams& p, bool nonline
     StaticEquilibrium eq{};
     eq.front.load_n = body_weight * (-p.rear_axle_x_m) / b;
     eq.rear.load_n = body_weight * p.front_axle_x_m / b;
-    eq.front.spring_compression_m =
-        static_spring_compression(p.front_stiffness_npm, p.spring_beta_per_m, eq.front.load_n, nonlinear_spring);
-    eq.rear.spring_compression_m =
-        static_spring_compression(p.rear_stiffness_npm, p.spring_beta_per_m, eq.rear.load_n, nonlinear_spring);
+    eq.front.spring_compression_m = static_spring_compression(p.front_stiffness_npm, p.spring_beta_per_m,
+                                                              eq.front.load_n, nonlinear_spring);
+    eq.rear.spring_compression_m = static_spring_compression(p.rear_stiffness_npm, p.spring_beta_per_m,
+                                                             eq.rear.load_n, nonlinear_spring);
     eq.front.tire_compression_m =
         (eq.front.load_n + p.front_unsprung_mass_kg * p.gravity_mps2) / p.front_tire_stiffness_npm;
     eq.rear.tire_compression_m =

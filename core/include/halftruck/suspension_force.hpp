@@ -18,10 +18,10 @@ T spring_force(T stiffness, T beta_per_m, T compression_m, bool nonlinear) {
 // The damper's law with its constants worked out once (no division per step).
 template <typename T>
 struct DamperLaw {
-    T damping;         // c
-    T alpha_s_per_m;   // alpha; zero makes the law linear
-    T blowoff_rate;    // 1/(2 alpha): compression rate where the force stops rising
-    T blowoff_force;   // c/(4 alpha): the force from there on
+    T damping;        // c
+    T alpha_s_per_m;  // alpha; zero makes the law linear
+    T blowoff_rate;   // 1/(2 alpha): compression rate where the force stops rising
+    T blowoff_force;  // c/(4 alpha): the force from there on
     bool nonlinear;
 
     static DamperLaw make(double damping, double alpha_s_per_m, bool nonlinear) {

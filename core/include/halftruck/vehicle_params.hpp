@@ -44,7 +44,9 @@ struct VehicleParams {
 };
 
 // The paper's Table 2: the default truck.
-constexpr VehicleParams paper_truck() { return VehicleParams{}; }
+constexpr VehicleParams paper_truck() {
+    return VehicleParams{};
+}
 
 // Our damped example truck (spec section 2): body modes damped at about 17 and 20 %.
 constexpr VehicleParams damped_example_truck() {

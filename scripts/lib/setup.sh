@@ -2,7 +2,7 @@
 # Sourced, not run. Every step is idempotent, so a second run costs seconds.
 
 # The Debian packages the host build and its tests need.
-HOST_PACKAGES=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox)
+HOST_PACKAGES=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox clang-format git)
 
 # The libFuzzer targets need clang and its runtime.
 FUZZ_PACKAGES=(clang libclang-rt-14-dev)

@@ -27,6 +27,14 @@ endif()
 add_library(halftruck_core INTERFACE)
 target_include_directories(halftruck_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 
+# A cross build (toolchain/arm-none-eabi.cmake) makes the ECU images and their
+# emulator tests, nothing of the host.
+if(CMAKE_CROSSCOMPILING)
+  enable_testing()
+  add_subdirectory(tests/target)
+  return()
+endif()
+
 add_subdirectory(host-sim)
 if(HALFTRUCK_FUZZ)
   add_subdirectory(tests/fuzz)

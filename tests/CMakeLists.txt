@@ -24,3 +24,12 @@ target_compile_definitions(cli_tests PRIVATE
   HALFTRUCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(cli_tests halftruck)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
+# The golden vectors the emulated ECU compares against: generated from the same
+# core on the host, committed, and checked here to be what the core computes now.
+add_executable(halftruck_target_golden ${CMAKE_CURRENT_SOURCE_DIR}/target/target_golden.cpp)
+target_link_libraries(halftruck_target_golden PRIVATE halftruck_core)
+add_test(NAME target_golden_vectors_up_to_date
+  COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:halftruck_target_golden>
+          -DCOMMITTED=${CMAKE_CURRENT_SOURCE_DIR}/target/golden_vectors.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/target/compare_golden.cmake)

@@ -4,6 +4,9 @@
 # The Debian packages the host build and its tests need.
 HOST_PACKAGES=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox clang-format git)
 
+# The ECU images: the cross compiler with newlib, and QEMU to run them.
+TARGET_PACKAGES=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
+
 # The libFuzzer targets need clang and its runtime.
 FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 

@@ -1,0 +1,56 @@
+// Reset and vector table for the Cortex-M targets: copy .data, clear .bss, turn
+// the FPU on where there is one, run static constructors, call main(), and hand
+// its result to the emulator as the exit status (semihosting).
+#include <cstdint>
+
+#include "semihosting.hpp"
+
+extern "C" {
+extern std::uint32_t _sidata, _sdata, _edata, _sbss, _ebss, _estack;
+extern void (*__init_array_start[])();
+extern void (*__init_array_end[])();
+int main();
+void reset_handler();
+}
+
+namespace {
+
+[[noreturn]] void fault_handler() {
+    halftruck::platform::semihost_write("fault: the target trapped (hard fault or unexpected interrupt)\n");
+    halftruck::platform::semihost_exit(3);
+}
+
+}  // namespace
+
+extern "C" void reset_handler() {
+    for (std::uint32_t *src = &_sidata, *dst = &_sdata; dst < &_edata;) *dst++ = *src++;
+    for (std::uint32_t* dst = &_sbss; dst < &_ebss;) *dst++ = 0;
+#if defined(__ARM_FP)
+    // CPACR: full access to coprocessors 10 and 11 (the FPU).
+    volatile std::uint32_t& cpacr = *reinterpret_cast<volatile std::uint32_t*>(0xE000ED88u);
+    cpacr = cpacr | (0xFu << 20);
+    __asm__ volatile("dsb\n isb" ::: "memory");
+#endif
+    for (auto f = __init_array_start; f < __init_array_end; ++f) (*f)();
+    halftruck::platform::semihost_exit(main());
+}
+
+// Initial stack pointer, reset, then the fifteen system exceptions.
+__attribute__((section(".isr_vector"), used)) void (*const vector_table[16])() = {
+    reinterpret_cast<void (*)()>(&_estack),
+    reset_handler,
+    fault_handler,
+    fault_handler,
+    fault_handler,
+    fault_handler,
+    fault_handler,
+    nullptr,
+    nullptr,
+    nullptr,
+    nullptr,
+    fault_handler,
+    fault_handler,
+    nullptr,
+    fault_handler,
+    fault_handler,
+};

@@ -1,0 +1,18 @@
+# Fails when the linked image defines or needs any allocation or exception symbol.
+execute_process(COMMAND ${NM} -C ${IMAGE} OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${NM} failed on ${IMAGE}")
+endif()
+set(forbidden malloc free calloc realloc _malloc_r _free_r _sbrk sbrk "operator new" "operator delete"
+    __cxa_throw __cxa_allocate_exception __cxa_begin_catch __gxx_personality_v0 _Unwind_Resume __cxa_atexit)
+set(found "")
+foreach(name IN LISTS forbidden)
+  string(REGEX MATCH "[ \t][A-Za-z] ${name}[ (\n]" hit "${symbols}")
+  if(hit)
+    list(APPEND found "${name}")
+  endif()
+endforeach()
+if(found)
+  message(FATAL_ERROR "${IMAGE} contains heap or exception symbols: ${found}")
+endif()
+message(STATUS "${IMAGE}: no heap and no exception symbols")

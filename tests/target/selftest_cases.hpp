@@ -1,0 +1,63 @@
+// The cases the emulated ECU runs and the host computes golden values for:
+// the same code on both sides, so the golden file says what the core computes.
+#pragma once
+
+#include <cstddef>
+
+#include "halftruck/comfort_limit_search.hpp"
+#include "halftruck/ride_simulation.hpp"
+#include "halftruck/run_length.hpp"
+
+namespace halftruck::selftest {
+
+inline constexpr int kTraceEvery = 100;  // one sample of the trace every 100 steps (0.1 s)
+inline constexpr int kTraceMax = 64;
+
+struct TraceCase {
+    const char* name;
+    bool damped_truck;
+    bool half_sine;  // else trapezoid
+    double height_m, length_m, speed_kmh;
+};
+
+// A smooth case (every wheel keeps contact) and a rough one (wheels leave the
+// road, bump stops strike).
+inline constexpr TraceCase kTraceCases[] = {
+    {"damped truck, half-sine 0.06 m x 10 m at 30 km/h", true, true, 0.06, 10.0, 30.0},
+    {"paper truck, half-sine 0.1 m x 1 m at 60 km/h", false, true, 0.1, 1.0, 60.0},
+};
+inline constexpr int kTraceCaseCount = 2;
+
+template <typename T>
+RoadSource<T> road_of(const TraceCase& c) {
+    return c.half_sine ? RoadSource<T>::half_sine(lit<T>(c.height_m), c.length_m, 1.0)
+                       : RoadSource<T>::trapezoid(lit<T>(c.height_m), c.length_m, c.length_m / 3.0, 1.0);
+}
+
+// The comfort-point acceleration every kTraceEvery steps over the spec's default
+// run; returns the number of samples written.
+template <typename T>
+int trace(const TraceCase& c, RideSimulation<T>& sim, double (&out)[kTraceMax]) {
+    const VehicleParams p = c.damped_truck ? damped_example_truck() : paper_truck();
+    const RoadSource<T> road = road_of<T>(c);
+    if (!sim.initialize(p, ModelFeatures::nonlinear(), road, c.speed_kmh / 3.6, 0.001, 0.0).ok()) return -1;
+    const double steps = run_steps(default_duration_s(road, p.wheelbase_m(), c.speed_kmh / 3.6, 0.0), 0.001);
+    int count = 0;
+    for (long n = 0; n <= static_cast<long>(steps) && count < kTraceMax; ++n) {
+        if (n % kTraceEvery == 0) out[count++] = ScalarTraits<T>::to_double(sim.current().comfort_acc_mps2);
+        sim.step();
+    }
+    return count;
+}
+
+// The comfort limit of the gentle hump for the damped truck, in slices of 1000 steps.
+template <typename T, std::size_t Capacity>
+double hump_limit_kmh(ComfortLimitSearch<T, Capacity>& search) {
+    search.start(damped_example_truck(), ModelFeatures::nonlinear(),
+                 RoadSource<T>::half_sine(lit<T>(0.06), 10.0, 1.0), LimitSearchConfig{});
+    while (search.run(1000) == LimitStatus::running) {
+    }
+    return search.status() == LimitStatus::found ? search.limit_kmh() : -1.0;
+}
+
+}  // namespace halftruck::selftest

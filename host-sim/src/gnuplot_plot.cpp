@@ -53,7 +53,8 @@ void write_png_plot(const PlotSpec& spec, const std::string& png_path) {
             data << "\n\n";  // a blank pair of lines separates gnuplot data sets
         }
     }
-    std::string script = "set terminal pngcairo size " + std::to_string(spec.width_px) + "," +
+    // noenhanced: file names' underscores are not subscripts.
+    std::string script = "set terminal pngcairo noenhanced size " + std::to_string(spec.width_px) + "," +
                          std::to_string(spec.height_px) + " font 'Sans,11'\n";
     script += "set output " + quoted(png_path) + "\n";
     script += "set title " + quoted(spec.title) + "\n";

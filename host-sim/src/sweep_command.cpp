@@ -75,7 +75,9 @@ int sweep_command(const std::vector<std::string>& args) {
     }
     if (const auto png = options.value("plot")) {
         PlotSpec plot;
-        plot.title = "RCL against speed: " + road.description() + " (" + model_name(config.features) + ")";
+        const std::string& file = road.source_name();
+        const std::string where = file.empty() ? road.description() : file.substr(file.find_last_of('/') + 1);
+        plot.title = "RCL against speed: " + where + ", " + model_name(config.features) + " model";
         plot.x_label = "speed, km/h";
         plot.y_label = "RCL, dB";
         PlotSeries peak{"peak RCL (running RMS)", {}, {}, "linespoints"};

@@ -22,3 +22,10 @@ set_tests_properties(target_core_selftest PROPERTIES TIMEOUT 300)
 add_test(NAME target_image_has_no_heap_or_exceptions
   COMMAND ${CMAKE_COMMAND} -DNM=arm-none-eabi-nm -DIMAGE=$<TARGET_FILE:core_selftest>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_heap.cmake)
+
+# Instructions per step, measured on the emulator (./scripts/bench runs it with -icount).
+add_executable(core_bench core_bench.cpp ${platform_dir}/startup.cpp)
+target_include_directories(core_bench PRIVATE ${platform_dir} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(core_bench PRIVATE halftruck_core m)
+target_link_options(core_bench PRIVATE -T${platform_dir}/mps2.ld)
+set_target_properties(core_bench PROPERTIES SUFFIX ".elf")

@@ -1,0 +1,81 @@
+// Instructions per model step and per comfort-run step of the float core on the
+// emulated Cortex-M4F. Run under QEMU with -icount shift=0, where virtual time
+// advances one nanosecond per instruction: SysTick counts that time, and a
+// loop of known length calibrates ticks to instructions. Prints figures only.
+#include <cstdint>
+
+#include "halftruck/comfort_run.hpp"
+#include "semihosting.hpp"
+#include "target_text.hpp"
+
+namespace {
+
+using halftruck::platform::semihost_write;
+using halftruck::selftest::Line;
+
+volatile std::uint32_t& syst_csr = *reinterpret_cast<volatile std::uint32_t*>(0xE000E010u);
+volatile std::uint32_t& syst_rvr = *reinterpret_cast<volatile std::uint32_t*>(0xE000E014u);
+volatile std::uint32_t& syst_cvr = *reinterpret_cast<volatile std::uint32_t*>(0xE000E018u);
+
+void systick_start() {
+    syst_rvr = 0x00FFFFFFu;
+    syst_cvr = 0;
+    syst_csr = 5;  // enabled, processor clock, no interrupt
+}
+
+// SysTick counts down from 2^24 - 1; a measured stretch must stay below one wrap.
+std::uint32_t ticks_since(std::uint32_t start) {
+    return (start - syst_cvr) & 0x00FFFFFFu;
+}
+
+// Ticks per instruction: a loop of exactly two instructions per turn (subs, bne).
+double instructions_per_tick() {
+    const std::uint32_t turns = 500000;
+    const std::uint32_t t0 = syst_cvr;
+    std::uint32_t r = turns;
+    __asm__ volatile("1: subs %0, %0, #1\n bne 1b" : "+r"(r)::"cc");
+    return 2.0 * turns / ticks_since(t0);
+}
+
+halftruck::RideSimulation<float> g_sim;
+halftruck::ComfortRun<float, 1000> g_run;
+
+template <typename Step>
+double instructions_per_step(Step&& step, double per_tick) {
+    double ticks = 0.0;
+    const int chunks = 10, per_chunk = 500;
+    for (int c = 0; c < chunks; ++c) {
+        const std::uint32_t t0 = syst_cvr;
+        for (int i = 0; i < per_chunk; ++i) step();
+        ticks += ticks_since(t0);
+    }
+    return ticks * per_tick / (chunks * per_chunk);
+}
+
+}  // namespace
+
+int main() {
+    using namespace halftruck;
+    systick_start();
+    const double per_tick = instructions_per_tick();
+    const auto road = RoadSource<float>::half_sine(0.06f, 10.0, 1.0);
+    g_sim.initialize(damped_example_truck(), ModelFeatures::nonlinear(), road, 30.0 / 3.6, 0.001, 0.0);
+    const double model = instructions_per_step([] { g_sim.step(); }, per_tick);
+    g_run.start(damped_example_truck(), ModelFeatures::nonlinear(), road, 30.0, ComfortRunConfig{});
+    const double scored = instructions_per_step([] { g_run.advance(1); }, per_tick);
+    semihost_write(
+        Line().text("Cortex-M4F, float core, damped truck over a 0.06 m x 10 m hump at 30 km/h\n").c_str());
+    semihost_write(Line()
+                       .text("instructions per model step (RK4, 4 evaluations): ")
+                       .decimal(model, 0)
+                       .text("\n")
+                       .c_str());
+    semihost_write(Line()
+                       .text("instructions per scored step (+ running RMS):       ")
+                       .decimal(scored, 0)
+                       .text("\n")
+                       .c_str());
+    semihost_write(
+        Line().text("(calibration: ").decimal(per_tick, 2).text(" instructions per SysTick tick)\n").c_str());
+    return 0;
+}

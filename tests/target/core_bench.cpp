@@ -38,6 +38,9 @@ double instructions_per_tick() {
 }
 
 halftruck::RideSimulation<float> g_sim;
+// A recorded profile as an ECU holds one: 100 m at 5 cm, a few centimetres of unevenness.
+double g_distance_m[2001];
+float g_elevation_m[2001];
 halftruck::ComfortRun<float, 1000> g_run;
 
 template <typename Step>
@@ -54,27 +57,44 @@ double instructions_per_step(Step&& step, double per_tick) {
 
 }  // namespace
 
+double model_step_cost(const halftruck::ModelFeatures& features, const halftruck::RoadSource<float>& road,
+                       double per_tick) {
+    g_sim.initialize(halftruck::damped_example_truck(), features, road, 30.0 / 3.6, 0.001, 0.0);
+    return instructions_per_step([] { g_sim.step(); }, per_tick);
+}
+
+void report(const char* what, double instructions) {
+    semihost_write(Line().text(what).decimal(instructions, 0).text("\n").c_str());
+}
+
 int main() {
     using namespace halftruck;
     systick_start();
     const double per_tick = instructions_per_tick();
-    const auto road = RoadSource<float>::half_sine(0.06f, 10.0, 1.0);
-    g_sim.initialize(damped_example_truck(), ModelFeatures::nonlinear(), road, 30.0 / 3.6, 0.001, 0.0);
-    const double model = instructions_per_step([] { g_sim.step(); }, per_tick);
-    g_run.start(damped_example_truck(), ModelFeatures::nonlinear(), road, 30.0, ComfortRunConfig{});
-    const double scored = instructions_per_step([] { g_run.advance(1); }, per_tick);
-    semihost_write(
-        Line().text("Cortex-M4F, float core, damped truck over a 0.06 m x 10 m hump at 30 km/h\n").c_str());
-    semihost_write(Line()
-                       .text("instructions per model step (RK4, 4 evaluations): ")
-                       .decimal(model, 0)
-                       .text("\n")
-                       .c_str());
-    semihost_write(Line()
-                       .text("instructions per scored step (+ running RMS):       ")
-                       .decimal(scored, 0)
-                       .text("\n")
-                       .c_str());
+    const auto hump = RoadSource<float>::half_sine(0.06f, 10.0, 1.0);
+    const auto flat = RoadSource<float>::flat();
+    for (int i = 0; i <= 2000; ++i) {
+        g_distance_m[i] = 0.05 * i;
+        g_elevation_m[i] =
+            static_cast<float>(0.01 * ((i * 37) % 17) / 17.0);  // no libm: a sawtooth-like pattern
+    }
+    const auto profile = RoadSource<float>::profile({g_distance_m, 2001}, {g_elevation_m, 2001});
+    semihost_write("Cortex-M4F, float core, damped truck at 30 km/h, instructions per step\n");
+    report("model step, nonlinear, over a 0.06 m x 10 m hump:  ",
+           model_step_cost(ModelFeatures::nonlinear(), hump, per_tick));
+    report("model step, nonlinear, 100 m recorded profile:     ",
+           model_step_cost(ModelFeatures::nonlinear(), profile, per_tick));
+    report("model step, nonlinear, flat road:                  ",
+           model_step_cost(ModelFeatures::nonlinear(), flat, per_tick));
+    ModelFeatures small_angle = ModelFeatures::nonlinear();
+    small_angle.large_angle = false;
+    report("model step, nonlinear but small angle, flat road:  ",
+           model_step_cost(small_angle, flat, per_tick));
+    report("model step, linear, flat road:                     ",
+           model_step_cost(ModelFeatures::linear(), flat, per_tick));
+    g_run.start(damped_example_truck(), ModelFeatures::nonlinear(), hump, 30.0, ComfortRunConfig{});
+    report("scored step (model + running RMS), hump:           ",
+           instructions_per_step([] { g_run.advance(1); }, per_tick));
     semihost_write(
         Line().text("(calibration: ").decimal(per_tick, 2).text(" instructions per SysTick tick)\n").c_str());
     return 0;

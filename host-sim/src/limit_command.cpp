@@ -13,20 +13,17 @@ namespace halftruck::host {
 namespace {
 
 std::vector<OptionSpec> limit_options() {
-    std::vector<OptionSpec> table = truck_and_model_options();
-    for (auto& o : road_options()) table.push_back(o);
-    table.push_back({"dt", true, false, "S", "integration step, s (default 0.001)"});
-    table.push_back({"tau", true, false, "S", "running-RMS window for the RCL, s (default 1)"});
-    const std::vector<OptionSpec> own = {
-        {"from-kmh", true, false, "V", "lowest speed of the search, km/h (default 5)"},
-        {"to-kmh", true, false, "V", "highest speed of the search, km/h (default 150)"},
-        {"step-kmh", true, false, "S", "sweep step, km/h (default 1)"},
-        {"resolution-kmh", true, false, "S", "bisection resolution, km/h (default 0.1)"},
-        {"json", false, false, "", "print one JSON object"},
-        {"help", false, false, "", "show this help"},
-    };
-    table.insert(table.end(), own.begin(), own.end());
-    return table;
+    // No --duration: each run of the search lasts the spec's default.
+    return run_command_options(
+        {
+            {"from-kmh", true, false, "V", "lowest speed of the search, km/h (default 5)"},
+            {"to-kmh", true, false, "V", "highest speed of the search, km/h (default 150)"},
+            {"step-kmh", true, false, "S", "sweep step, km/h (default 1)"},
+            {"resolution-kmh", true, false, "S", "bisection resolution, km/h (default 0.1)"},
+            {"json", false, false, "", "print one JSON object"},
+            {"help", false, false, "", "show this help"},
+        },
+        false);
 }
 
 }  // namespace

@@ -69,7 +69,7 @@ int road_info(const std::vector<std::string>& args) {
     report.add("file", path);
     std::string text;
     char line[512];
-    if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".crg") == 0) {
+    if (is_opencrg_file(path)) {
         const CrgSurface s = read_crg(path);
         const ElevationStats e = stats_of(s.elevation_m);
         report.add("format", "OpenCRG " + s.format);
@@ -121,13 +121,9 @@ int road_info(const std::vector<std::string>& args) {
 }
 
 int road_export(const std::vector<std::string>& args) {
-    const std::vector<OptionSpec> table = {
-        {"track-v", true, false, "V", "OpenCRG: lateral offset of the wheel track, m (default 0)"},
-        {"band", true, false, "V1:V2", "OpenCRG: mean of the long sections from V1 to V2 m"},
-        {"detrend", false, false, "", "remove the grade (least-squares line)"},
-        {"envelope-m", true, false, "L", "average over a tire contact patch of L m"},
-        {"out", true, false, "FILE.csv", "where the profile goes (required)"},
-        {"help", false, false, "", "show this help"}};
+    std::vector<OptionSpec> table = road_file_option_specs();
+    table.push_back({"out", true, false, "FILE.csv", "where the profile goes (required)"});
+    table.push_back({"help", false, false, "", "show this help"});
     if (!args.empty() && args.front() == "--help") {
         std::printf("usage: halftruck road export FILE [options] --out profile.csv\n\n%s",
                     options_help(table).c_str());
@@ -137,12 +133,7 @@ int road_export(const std::vector<std::string>& args) {
     const ParsedOptions options = parse_options("road export", table, {args.begin() + 1, args.end()});
     const auto out = options.value("out");
     if (!out) throw InputError("road export: --out FILE.csv is required");
-    RoadFileOptions file_options;
-    file_options.track_v_m = options.number("track-v");
-    if (const auto band = options.value("band")) file_options.band_v_m = parse_band(*band);
-    file_options.detrend = options.has("detrend");
-    file_options.envelope_m = options.number("envelope-m");
-    const RoadFile f = read_road_file(path, file_options);
+    const RoadFile f = read_road_file(path, road_file_options_from(options));
     write_road_csv(*out, f.profile, "exported by halftruck road export from " + f.description);
     std::printf("wrote %s: %s\n", out->c_str(), f.description.c_str());
     return 0;

@@ -20,6 +20,10 @@ std::string ending_of(const std::string& path) {
 
 }  // namespace
 
+bool is_opencrg_file(const std::string& path) {
+    return ending_of(path) == ".crg";
+}
+
 std::pair<double, double> parse_band(const std::string& text) {
     const auto colon = text.find(':');
     double v1 = 0.0, v2 = 0.0;

@@ -26,6 +26,9 @@ struct RoadFile {
 // OpenCRG options given with a CSV file, and for both --track-v and --band.
 RoadFile read_road_file(const std::string& path, const RoadFileOptions& options);
 
+// By the file's ending, in any letter case, as read_road_file decides.
+bool is_opencrg_file(const std::string& path);
+
 // "V1:V2" as given to --band.
 std::pair<double, double> parse_band(const std::string& text);
 

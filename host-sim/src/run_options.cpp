@@ -23,6 +23,11 @@ std::vector<OptionSpec> road_options() {
          "flat | half-sine:height=H,length=L[,start=X0] | trapezoid:height=H,length=L[,ramp=R][,start=X0]"},
         {"road-file", true, false, "FILE",
          "recorded road: a .csv profile (distance_m,elevation_m) or an OpenCRG .crg"},
+    };
+}
+
+std::vector<OptionSpec> road_file_option_specs() {
+    return {
         {"track-v", true, false, "V",
          "OpenCRG: lateral offset of the wheel track, m (default 0: the reference line)"},
         {"band", true, false, "V1:V2", "OpenCRG: take the mean of the long sections from V1 to V2 m instead"},
@@ -79,11 +84,7 @@ HostRoad road_from(const ParsedOptions& options) {
     const auto spec = options.value("road");
     const auto file = options.value("road-file");
     if (spec && file) throw InputError(options.command + ": give either --road or --road-file, not both");
-    RoadFileOptions file_options;
-    file_options.track_v_m = options.number("track-v");
-    if (const auto band = options.value("band")) file_options.band_v_m = parse_band(*band);
-    file_options.detrend = options.has("detrend");
-    file_options.envelope_m = options.number("envelope-m");
+    const RoadFileOptions file_options = road_file_options_from(options);
     if (!file &&
         (file_options.track_v_m || file_options.band_v_m || file_options.detrend || file_options.envelope_m))
         throw InputError(options.command +
@@ -93,13 +94,26 @@ HostRoad road_from(const ParsedOptions& options) {
     throw InputError(options.command + ": no road: give --road SPEC or --road-file FILE.csv");
 }
 
-std::vector<OptionSpec> step_options() {
-    return {
-        {"dt", true, false, "S", "integration step, s (default 0.001)"},
-        {"tau", true, false, "S", "running-RMS window for the RCL, s (default 1)"},
-        {"duration", true, false, "S",
-         "run time, s (default: until the rear axle has left the road's feature, + 3 s)"},
-    };
+RoadFileOptions road_file_options_from(const ParsedOptions& options) {
+    RoadFileOptions file_options;
+    file_options.track_v_m = options.number("track-v");
+    if (const auto band = options.value("band")) file_options.band_v_m = parse_band(*band);
+    file_options.detrend = options.has("detrend");
+    file_options.envelope_m = options.number("envelope-m");
+    return file_options;
+}
+
+std::vector<OptionSpec> run_command_options(const std::vector<OptionSpec>& own, bool with_duration) {
+    std::vector<OptionSpec> table = truck_and_model_options();
+    for (auto& o : road_options()) table.push_back(o);
+    for (auto& o : road_file_option_specs()) table.push_back(o);
+    table.push_back({"dt", true, false, "S", "integration step, s (default 0.001)"});
+    table.push_back({"tau", true, false, "S", "running-RMS window for the RCL, s (default 1)"});
+    if (with_duration)
+        table.push_back({"duration", true, false, "S",
+                         "run time, s (default: until the rear axle has left the road's feature, + 3 s)"});
+    table.insert(table.end(), own.begin(), own.end());
+    return table;
 }
 
 RideRunConfig ride_config_from(const ParsedOptions& options) {

@@ -13,7 +13,11 @@
 namespace halftruck::host {
 
 std::vector<OptionSpec> truck_and_model_options();
+// --road and --road-file.
 std::vector<OptionSpec> road_options();
+// --track-v, --band, --detrend, --envelope-m: how a recorded road file is read.
+std::vector<OptionSpec> road_file_option_specs();
+RoadFileOptions road_file_options_from(const ParsedOptions& options);
 
 // --model linear|nonlinear (default nonlinear), then each --feature NAME=on|off over it.
 ModelFeatures features_from(const ParsedOptions& options);
@@ -24,8 +28,9 @@ VehicleParams params_from(const ParsedOptions& options);
 // Exactly one of --road SPEC and --road-file FILE.
 HostRoad road_from(const ParsedOptions& options);
 
-// --dt and --tau (and --duration when the table has it).
-std::vector<OptionSpec> step_options();
+// The table of a command that runs the truck: truck and model, road, road file,
+// --dt, --tau, --duration if asked, then the command's own options.
+std::vector<OptionSpec> run_command_options(const std::vector<OptionSpec>& own, bool with_duration);
 // Truck, model, --dt, --tau, --duration; the speed is left at 0.
 RideRunConfig ride_config_from(const ParsedOptions& options);
 

@@ -16,17 +16,14 @@ namespace halftruck::host {
 namespace {
 
 std::vector<OptionSpec> simulate_options() {
-    std::vector<OptionSpec> table = truck_and_model_options();
-    for (auto& o : road_options()) table.push_back(o);
-    for (auto& o : step_options()) table.push_back(o);
-    const std::vector<OptionSpec> own = {
-        {"speed-kmh", true, false, "V", "constant speed, km/h (required)"},
-        {"out", true, false, "FILE.csv", "write one row per step"},
-        {"json", false, false, "", "print one JSON object instead of the text summary"},
-        {"help", false, false, "", "show this help"},
-    };
-    table.insert(table.end(), own.begin(), own.end());
-    return table;
+    return run_command_options(
+        {
+            {"speed-kmh", true, false, "V", "constant speed, km/h (required)"},
+            {"out", true, false, "FILE.csv", "write one row per step"},
+            {"json", false, false, "", "print one JSON object instead of the text summary"},
+            {"help", false, false, "", "show this help"},
+        },
+        true);
 }
 
 JsonObject features_json(const ModelFeatures& f) {

@@ -17,21 +17,18 @@ namespace halftruck::host {
 namespace {
 
 std::vector<OptionSpec> sweep_options() {
-    std::vector<OptionSpec> table = truck_and_model_options();
-    for (auto& o : road_options()) table.push_back(o);
-    for (auto& o : step_options()) table.push_back(o);
-    const std::vector<OptionSpec> own = {
-        {"from-kmh", true, false, "A", "first speed, km/h (required)"},
-        {"to-kmh", true, false, "B", "last speed, km/h (required)"},
-        {"step-kmh", true, false, "S", "speed step, km/h (required)"},
-        {"out", true, false, "FILE.csv",
-         "write speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class"},
-        {"plot", true, false, "FILE.png", "draw RCL against speed with the 113 dB limit (needs gnuplot)"},
-        {"json", false, false, "", "print one JSON object instead of the table"},
-        {"help", false, false, "", "show this help"},
-    };
-    table.insert(table.end(), own.begin(), own.end());
-    return table;
+    return run_command_options(
+        {
+            {"from-kmh", true, false, "A", "first speed, km/h (required)"},
+            {"to-kmh", true, false, "B", "last speed, km/h (required)"},
+            {"step-kmh", true, false, "S", "speed step, km/h (required)"},
+            {"out", true, false, "FILE.csv",
+             "write speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class"},
+            {"plot", true, false, "FILE.png", "draw RCL against speed with the 113 dB limit (needs gnuplot)"},
+            {"json", false, false, "", "print one JSON object instead of the table"},
+            {"help", false, false, "", "show this help"},
+        },
+        true);
 }
 
 double required(const ParsedOptions& options, const char* name) {

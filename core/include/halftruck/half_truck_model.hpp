@@ -77,7 +77,6 @@ public:
         gravity_ = lit<T>(p.gravity_mps2);
         comfort_x_m_ = lit<T>(p.comfort_point_x_m);
         comfort_z_m_ = lit<T>(p.comfort_point_z_m);
-        wheelbase_m_ = lit<T>(p.wheelbase_m());
         ok_ = true;
         return check;
     }
@@ -122,7 +121,7 @@ public:
     const ModelFeatures& features() const { return features_; }
     const VehicleParams& params() const { return params_; }
     const StaticEquilibrium& equilibrium() const { return equilibrium_; }
-    T wheelbase_m() const { return wheelbase_m_; }
+    T wheelbase_m() const { return lit<T>(params_.wheelbase_m()); }
 
 private:
     static AxleCoefficients<T> axle(const VehicleParams& p, const AxleEquilibrium& eq, double x_m,
@@ -185,7 +184,6 @@ private:
     T gravity_ = lit<T>(0.0);
     T comfort_x_m_ = lit<T>(0.0);
     T comfort_z_m_ = lit<T>(0.0);
-    T wheelbase_m_ = lit<T>(0.0);
 };
 
 }  // namespace halftruck

@@ -34,8 +34,17 @@ LimitResult find_comfort_limit(const HostRoad& road, const RideRunConfig& base, 
     probe.duration_s = -1.0;
     plan_ride(road, probe);  // every input error, with its message, before the search
 
-    return base.scalar == Scalar::single_precision ? search_in<float>(road, base, sweep)
-                                                   : search_in<double>(road, base, sweep);
+    HostSaturations::reset();
+    switch (base.scalar) {
+        case Scalar::single_precision:
+            return search_in<float>(road, base, sweep);
+        case Scalar::fixed_point:
+            road.check_fits_fixed_point();
+            return search_in<HostFixed>(road, base, sweep);
+        case Scalar::double_precision:
+            break;
+    }
+    return search_in<double>(road, base, sweep);
 }
 
 template <typename T>
@@ -59,6 +68,7 @@ LimitResult search_in(const HostRoad& road, const RideRunConfig& base, const Swe
     r.first_over_kmh = search->first_over_kmh();
     r.runs = search->runs();
     r.steps = search->steps();
+    r.saturations = HostSaturations::count();
     r.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return r;
 }

@@ -1,5 +1,5 @@
 // The comfort speed limit of a host road, by the core's ComfortLimitSearch run
-// to completion in double precision.
+// to completion in the scalar asked for.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +17,7 @@ struct LimitResult {
     double first_over_kmh = 0.0;
     std::uint64_t runs = 0;
     std::uint64_t steps = 0;
+    std::uint64_t saturations = 0;  // fixed point only
     double elapsed_s = 0.0;
 };
 

@@ -1,5 +1,7 @@
 #include "host_road.hpp"
 
+#include <cmath>
+
 #include "halftruck/scalar_traits.hpp"
 #include "input_error.hpp"
 #include "input_text.hpp"
@@ -22,7 +24,19 @@ HostRoad HostRoad::from_profile(RoadProfile profile, const std::string& source_n
     // Relative to the first sample before narrowing, as the core takes them: a
     // float keeps millimetres near a survey's 200 m elevation only poorly.
     const double base = road.profile_.elevation_m.front();
-    for (double z : road.profile_.elevation_m) road.elevation_f_.push_back(static_cast<float>(z - base));
+    const auto& z = road.profile_.elevation_m;
+    using FixedLength = Quantities<HostFixed>::length;
+    for (std::size_t i = 0; i < z.size(); ++i) {
+        const double rise = z[i] - base;
+        road.elevation_f_.push_back(static_cast<float>(rise));
+        if (std::fabs(rise) > road.largest_rise_m_) {
+            road.largest_rise_m_ = std::fabs(rise);
+            road.largest_rise_x_m_ = road.profile_.distance_m[i];
+        }
+        // Out-of-range values are refused by check_fits_fixed_point before a run.
+        road.elevation_q_.push_back(in_range<FixedLength>(rise) ? FixedLength::from_double(rise)
+                                                                : FixedLength());
+    }
     road.source_name_ = source_name;
     const auto& x = road.profile_.distance_m;
     road.description_ = !description.empty() ? description
@@ -39,7 +53,8 @@ HostRoad HostRoad::from_file(const std::string& path, const RoadFileOptions& opt
 
 template <typename T>
 static RoadSource<T> obstacle(const RoadSpec& spec) {
-    const auto t = [](double v) { return ScalarTraits<T>::from_double(v); };
+    using L = typename Quantities<T>::length;
+    const auto t = [](double v) { return ScalarTraits<L>::from_double(v); };
     switch (spec.kind) {
         // Along the road in the position type, the height in T.
         case RoadKind::half_sine:
@@ -63,6 +78,28 @@ RoadSource<float> HostRoad::source<float>() const {
     if (kind_ != RoadKind::profile) return obstacle<float>(spec_);
     return RoadSource<float>::profile({profile_.distance_m.data(), profile_.distance_m.size()},
                                       {elevation_f_.data(), elevation_f_.size()});
+}
+
+template <>
+RoadSource<HostFixed> HostRoad::source<HostFixed>() const {
+    if (kind_ != RoadKind::profile) return obstacle<HostFixed>(spec_);
+    return RoadSource<HostFixed>::profile({profile_.distance_m.data(), profile_.distance_m.size()},
+                                          {elevation_q_.data(), elevation_q_.size()});
+}
+
+void HostRoad::check_fits_fixed_point() const {
+    using FixedLength = Quantities<HostFixed>::length;
+    const double height = kind_ == RoadKind::profile ? largest_rise_m_ : std::fabs(spec_.height_m);
+    if (in_range<FixedLength>(height) && height <= 0.5 * FixedLength::kMax) return;
+    const std::string where =
+        kind_ == RoadKind::profile
+            ? "road '" + source_name_ + "': the elevation at x = " + text::format_number(largest_rise_x_m_) +
+                  " m lies " + text::format_number(height) + " m from the first sample's"
+            : "road height " + text::format_number(height) + " m";
+    throw InputError(where + ", beyond the fixed-point range of +-" +
+                     text::format_number(0.5 * FixedLength::kMax) +
+                     " m (half the length format's range, the rest is headroom for the motion; "
+                     "see docs/fixed-point.md); use --scalar double or float, or --detrend");
 }
 
 const char* HostRoad::kind_name() const {

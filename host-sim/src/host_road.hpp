@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "halftruck/road_source.hpp"
+#include "host_fixed.hpp"
 #include "road_csv.hpp"
 #include "road_file.hpp"
 #include "road_spec.hpp"
@@ -28,12 +29,17 @@ public:
     const RoadSpec& spec() const { return spec_; }
     const RoadProfile& profile() const { return profile_; }
     const std::string& source_name() const { return source_name_; }
+    // InputError when the road does not fit the fixed-point length format.
+    void check_fits_fixed_point() const;
 
 private:
     RoadKind kind_ = RoadKind::flat;
     RoadSpec spec_{};
     RoadProfile profile_{};
     std::vector<float> elevation_f_;  // the elevations in float, for float runs (distances stay double)
+    std::vector<Quantities<HostFixed>::length> elevation_q_;  // and in fixed point
+    double largest_rise_m_ = 0.0;  // largest |elevation - first elevation|, for the fixed-point range
+    double largest_rise_x_m_ = 0.0;
     std::string source_name_;
     std::string description_;
 };
@@ -42,5 +48,7 @@ template <>
 RoadSource<double> HostRoad::source<double>() const;
 template <>
 RoadSource<float> HostRoad::source<float>() const;
+template <>
+RoadSource<HostFixed> HostRoad::source<HostFixed>() const;
 
 }  // namespace halftruck::host

@@ -68,6 +68,7 @@ int limit_command(const std::vector<std::string>& args) {
         report.add("elapsed_s", r.elapsed_s);
         report.add("model", model_name(config.features));
         report.add("scalar", scalar_name(config.scalar));
+        if (config.scalar == Scalar::fixed_point) report.add("saturations", r.saturations);
         report.add("road", road.description());
         report.add("tau_s", config.tau_s);
         report.add("dt_s", config.dt_s);
@@ -95,6 +96,9 @@ int limit_command(const std::vector<std::string>& args) {
     std::printf("%s, %s model; %llu runs, %llu steps, %.3f s\n", road.description().c_str(),
                 model_name(config.features).c_str(), static_cast<unsigned long long>(r.runs),
                 static_cast<unsigned long long>(r.steps), r.elapsed_s);
+    if (config.scalar == Scalar::fixed_point)
+        std::printf("fixed point: %llu saturations%s\n", static_cast<unsigned long long>(r.saturations),
+                    r.saturations ? " (results clipped at a format's range: not to be trusted)" : "");
     return 0;
 }
 

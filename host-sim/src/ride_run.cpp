@@ -74,27 +74,35 @@ RideRunInfo plan_ride(const HostRoad& road, const RideRunConfig& config) {
 }
 
 const char* scalar_name(Scalar s) {
-    return s == Scalar::single_precision ? "float" : "double";
+    switch (s) {
+        case Scalar::single_precision:
+            return "float";
+        case Scalar::fixed_point:
+            return "fixed";
+        case Scalar::double_precision:
+            break;
+    }
+    return "double";
 }
 
 Scalar parse_scalar(const std::string& text) {
     if (text == "double") return Scalar::double_precision;
     if (text == "float") return Scalar::single_precision;
-    throw InputError("--scalar " + text::quote(text) +
-                     ": expected 'double' or 'float' (the fixed-point build is not in the tool yet)");
+    if (text == "fixed") return Scalar::fixed_point;
+    throw InputError("--scalar " + text::quote(text) + ": expected 'double', 'float' or 'fixed'");
 }
 
 namespace {
 
 template <typename T>
 StateRate<double> widened(const StateRate<T>& r) {
-    const auto d = [](T v) { return ScalarTraits<T>::to_double(v); };
+    const auto d = [](auto v) { return as_double(v); };
     return {d(r.z), d(r.theta), d(r.zf), d(r.zr), d(r.vz), d(r.vtheta), d(r.vzf), d(r.vzr)};
 }
 
 template <typename T>
 AxleForces<double> widened(const AxleForces<T>& f) {
-    const auto d = [](T v) { return ScalarTraits<T>::to_double(v); };
+    const auto d = [](auto v) { return as_double(v); };
     return {d(f.spring),
             d(f.damper),
             d(f.bump_stop),
@@ -106,7 +114,7 @@ AxleForces<double> widened(const AxleForces<T>& f) {
 
 template <typename T>
 RideSample sample_of(const ComfortRun<T, kHostRmsCapacity>& run) {
-    const auto d = [](T v) { return ScalarTraits<T>::to_double(v); };
+    const auto d = [](auto v) { return as_double(v); };
     const RideSimulation<T>& sim = run.simulation();
     const VehicleState<T>& y = sim.state();
     const ModelEvaluation<T>& e = sim.current();
@@ -127,7 +135,7 @@ RideSample sample_of(const ComfortRun<T, kHostRmsCapacity>& run) {
 }
 
 template <typename T>
-void run_in(const HostRoad& road, const RideRunConfig& config, const RideRunInfo& info,
+void run_in(const HostRoad& road, const RideRunConfig& config, RideRunInfo& info,
             const SampleSink& on_sample) {
     // The running-RMS ring is 1 MiB: on the heap, not the stack.
     auto run = std::make_unique<ComfortRun<T, kHostRmsCapacity>>();
@@ -144,16 +152,26 @@ void run_in(const HostRoad& road, const RideRunConfig& config, const RideRunInfo
         run->advance(1);
         on_sample(sample_of(*run));
     }
+    info.saturations = HostSaturations::count();
 }
 
 }  // namespace
 
 RideRunInfo run_ride(const HostRoad& road, const RideRunConfig& config, const SampleSink& on_sample) {
-    const RideRunInfo info = plan_ride(road, config);
-    if (config.scalar == Scalar::single_precision)
-        run_in<float>(road, config, info, on_sample);
-    else
-        run_in<double>(road, config, info, on_sample);
+    RideRunInfo info = plan_ride(road, config);
+    HostSaturations::reset();
+    switch (config.scalar) {
+        case Scalar::single_precision:
+            run_in<float>(road, config, info, on_sample);
+            break;
+        case Scalar::fixed_point:
+            road.check_fits_fixed_point();
+            run_in<HostFixed>(road, config, info, on_sample);
+            break;
+        case Scalar::double_precision:
+            run_in<double>(road, config, info, on_sample);
+            break;
+    }
     return info;
 }
 

@@ -19,9 +19,9 @@ namespace halftruck::host {
 inline constexpr std::size_t kHostRmsCapacity = std::size_t{1} << 17;
 
 // The scalars the host can run the core in.
-enum class Scalar { double_precision, single_precision };
+enum class Scalar { double_precision, single_precision, fixed_point };
 const char* scalar_name(Scalar s);
-// "double" or "float"; InputError naming the option otherwise.
+// "double", "float" or "fixed"; InputError naming the option otherwise.
 Scalar parse_scalar(const std::string& text);
 
 struct RideRunConfig {
@@ -52,6 +52,7 @@ struct RideRunInfo {
     std::uint64_t steps = 0;
     double duration_s = 0.0;
     double start_m = 0.0;
+    std::uint64_t saturations = 0;  // fixed point: results that hit a format's rail
 };
 
 constexpr double kmh_to_mps(double kmh) {

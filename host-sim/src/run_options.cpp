@@ -13,7 +13,7 @@ std::vector<OptionSpec> truck_and_model_options() {
          "switch one non-linear feature: large_angle, spring, damper, bump_stop, tire_liftoff"},
         {"truck", true, false, "paper|damped", "built-in truck data (default paper: the paper's Table 2)"},
         {"params", true, false, "FILE", "parameter file (key = value) over the truck's data"},
-        {"scalar", true, false, "double|float", "the scalar the core runs in (default double)"},
+        {"scalar", true, false, "double|float|fixed", "the scalar the core runs in (default double)"},
     };
 }
 

@@ -80,6 +80,10 @@ void print_text(const RideRunConfig& config, const HostRoad& road, const RideRun
     std::printf("bump stop pressed front / rear   %.3f / %.3f s\n",
                 static_cast<double>(s.front.bump_stop_samples) * config.dt_s,
                 static_cast<double>(s.rear.bump_stop_samples) * config.dt_s);
+    if (config.scalar == Scalar::fixed_point)
+        std::printf("fixed-point saturations          %llu%s\n",
+                    static_cast<unsigned long long>(info.saturations),
+                    info.saturations ? " (results clipped at a format's range: not to be trusted)" : "");
 }
 
 }  // namespace
@@ -114,6 +118,7 @@ int simulate_command(const std::vector<std::string>& args) {
         JsonObject report;
         report.add("model", model_name(config.features));
         report.add("scalar", scalar_name(config.scalar));
+        if (config.scalar == Scalar::fixed_point) report.add("saturations", info.saturations);
         report.add("features", features_json(config.features));
         report.add("road", road_json(road));
         report.add("speed_kmh", config.speed_kmh);

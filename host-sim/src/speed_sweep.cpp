@@ -51,6 +51,7 @@ std::vector<SweepPoint> run_sweep(const HostRoad& road, const RideRunConfig& bas
             point.overall_rcl_db = s.overall_rcl_db;
         });
         point.steps = info.steps;
+        point.saturations = info.saturations;
         points.push_back(point);
         if (progress) progress(points.size(), speeds.size());
     }

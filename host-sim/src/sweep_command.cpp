@@ -104,6 +104,11 @@ int sweep_command(const std::vector<std::string>& args) {
         JsonObject report;
         report.add("model", model_name(config.features));
         report.add("scalar", scalar_name(config.scalar));
+        if (config.scalar == Scalar::fixed_point) {
+            std::uint64_t saturations = 0;
+            for (const auto& p : points) saturations += p.saturations;
+            report.add("saturations", saturations);
+        }
         report.add("road", road.description());
         report.add("tau_s", config.tau_s);
         report.add("dt_s", config.dt_s);

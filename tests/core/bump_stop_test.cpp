@@ -83,11 +83,11 @@ TEST(BumpStop, SwitchedOffItNeverActs) {
 
 // Force-law level (suspension_force.hpp).
 TEST(BumpStop, ForceLaw) {
-    EXPECT_EQ(bump_stop_force(1e6, 0.08, 0.0), 0.0);
-    EXPECT_EQ(bump_stop_force(1e6, 0.08, 0.08), 0.0);
-    EXPECT_EQ(bump_stop_force(1e6, 0.08, -0.2), 0.0);  // rebound: never pulls
+    EXPECT_EQ(bump_stop_force<double>(1e6, 0.08, 0.0), 0.0);
+    EXPECT_EQ(bump_stop_force<double>(1e6, 0.08, 0.08), 0.0);
+    EXPECT_EQ(bump_stop_force<double>(1e6, 0.08, -0.2), 0.0);  // rebound: never pulls
     // 1e6 * 0.02 = 2e4; the subtraction 0.1 - 0.08 carries a few ulps of 0.1: 1e-9 relative.
-    EXPECT_NEAR(bump_stop_force(1e6, 0.08, 0.1), 2e4, 2e4 * 1e-9);
+    EXPECT_NEAR(bump_stop_force<double>(1e6, 0.08, 0.1), 2e4, 2e4 * 1e-9);
 }
 
 }  // namespace

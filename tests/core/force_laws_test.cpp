@@ -21,8 +21,8 @@ constexpr double kRel = 1e-12;
 TEST(Damper, ReboundExceedsCompression) {
     const auto law = DamperLaw<double>::make(kC, kAlpha, true);
     for (double v : {0.01, 0.1, 0.5, 1.0, 1.3, 2.0, 5.0}) {
-        const double compression = damper_force(law, v);
-        const double rebound = damper_force(law, -v);
+        const double compression = damper_force<double>(law, v);
+        const double rebound = damper_force<double>(law, -v);
         EXPECT_GT(compression, 0.0) << v;
         EXPECT_LT(rebound, 0.0) << v;
         EXPECT_GT(std::fabs(rebound), std::fabs(compression)) << v;
@@ -31,8 +31,8 @@ TEST(Damper, ReboundExceedsCompression) {
     }
     // The linear law is odd: no asymmetry when the switch is off.
     const auto linear = DamperLaw<double>::make(kC, kAlpha, false);
-    EXPECT_EQ(damper_force(linear, -0.7), -damper_force(linear, 0.7));
-    EXPECT_EQ(damper_force(linear, 0.7), kC * 0.7);
+    EXPECT_EQ(damper_force<double>(linear, -0.7), -damper_force<double>(linear, 0.7));
+    EXPECT_EQ(damper_force<double>(linear, 0.7), kC * 0.7);
 }
 
 TEST(Damper, BlowOffAboveHalfOverAlpha) {
@@ -41,18 +41,18 @@ TEST(Damper, BlowOffAboveHalfOverAlpha) {
     const double plateau = kC / (4.0 * kAlpha);
     // Up to the blow-off rate, c v (1 - alpha v).
     for (double v : {0.2, 0.8, 1.2})
-        EXPECT_NEAR(damper_force(law, v), kC * v * (1.0 - kAlpha * v), kRel * kC);
+        EXPECT_NEAR(damper_force<double>(law, v), kC * v * (1.0 - kAlpha * v), kRel * kC);
     // Above it, constant c / (4 alpha): the force never falls as the rate grows.
     for (double v : {rate * (1.0 + 1e-9), 1.5, 3.0, 100.0})
-        EXPECT_NEAR(damper_force(law, v), plateau, kRel * plateau);
+        EXPECT_NEAR(damper_force<double>(law, v), plateau, kRel * plateau);
     // Continuous at the blow-off rate: the parabola's vertex meets the plateau. Just below
     // it the parabola is flat, so a 1e-6 step in rate changes the force by ~c alpha 1e-12.
-    EXPECT_NEAR(damper_force(law, rate), plateau, kRel * plateau);
-    EXPECT_NEAR(damper_force(law, rate * (1.0 - 1e-6)), plateau, 1e-9 * plateau);
+    EXPECT_NEAR(damper_force<double>(law, rate), plateau, kRel * plateau);
+    EXPECT_NEAR(damper_force<double>(law, rate * (1.0 - 1e-6)), plateau, 1e-9 * plateau);
     // Monotone non-decreasing in compression.
-    double previous = damper_force(law, -3.0);
+    double previous = damper_force<double>(law, -3.0);
     for (double v = -3.0; v <= 3.0; v += 0.01) {
-        const double d = damper_force(law, v);
+        const double d = damper_force<double>(law, v);
         EXPECT_GE(d, previous) << v;
         previous = d;
     }
@@ -60,12 +60,12 @@ TEST(Damper, BlowOffAboveHalfOverAlpha) {
 
 TEST(Spring, HardensInCompressionOnly) {
     for (double d : {1e-4, 0.01, 0.05, 0.2}) {
-        EXPECT_GT(spring_force(kK, kBeta, d, true), kK * d) << d;
-        EXPECT_NEAR(spring_force(kK, kBeta, d, true), kK * d * (1.0 + kBeta * d), kRel * kK * d) << d;
+        EXPECT_GT(spring_force<double>(kK, kBeta, d, true), kK * d) << d;
+        EXPECT_NEAR(spring_force<double>(kK, kBeta, d, true), kK * d * (1.0 + kBeta * d), kRel * kK * d) << d;
     }
-    for (double d : {-1e-4, -0.01, -0.2}) EXPECT_EQ(spring_force(kK, kBeta, d, true), kK * d) << d;
-    EXPECT_EQ(spring_force(kK, kBeta, 0.0, true), 0.0);
-    EXPECT_EQ(spring_force(kK, kBeta, 0.05, false), kK * 0.05);
+    for (double d : {-1e-4, -0.01, -0.2}) EXPECT_EQ(spring_force<double>(kK, kBeta, d, true), kK * d) << d;
+    EXPECT_EQ(spring_force<double>(kK, kBeta, 0.0, true), 0.0);
+    EXPECT_EQ(spring_force<double>(kK, kBeta, 0.05, false), kK * 0.05);
 }
 
 TEST(Spring, SlopeIsContinuousThroughTheFreeLength) {
@@ -73,8 +73,10 @@ TEST(Spring, SlopeIsContinuousThroughTheFreeLength) {
     // on the compression side, so they differ by k beta eps = 1.35e-3 N/m at eps = 1e-8:
     // they agree to 1e-8 relative of k. (A kink as small as a 1e-6 change of slope fails.)
     const double eps = 1e-8;
-    const double right = (spring_force(kK, kBeta, eps, true) - spring_force(kK, kBeta, 0.0, true)) / eps;
-    const double left = (spring_force(kK, kBeta, 0.0, true) - spring_force(kK, kBeta, -eps, true)) / eps;
+    const double right =
+        (spring_force<double>(kK, kBeta, eps, true) - spring_force<double>(kK, kBeta, 0.0, true)) / eps;
+    const double left =
+        (spring_force<double>(kK, kBeta, 0.0, true) - spring_force<double>(kK, kBeta, -eps, true)) / eps;
     EXPECT_NEAR(right, kK, 1e-7 * kK);  // rounding of a quotient over 1e-8: ~1e-8 relative
     EXPECT_NEAR(left, kK, 1e-7 * kK);
     EXPECT_NEAR(right - left, 0.0, 1e-7 * kK);

@@ -100,8 +100,10 @@ RoadPoint<double> interpolate(const std::vector<double>& x, const std::vector<do
     if (!(at < x.back())) return {r.back() - r.front(), 0.0};
     std::size_t lo = 0;
     while (x[lo + 1] <= at) ++lo;
-    const double slope = (r[lo + 1] - r[lo]) / (x[lo + 1] - x[lo]);
-    return {r[lo] - r.front() + slope * (at - x[lo]), slope};
+    // The core's arithmetic: the rise times the fraction of the segment covered.
+    const double dx = x[lo + 1] - x[lo];
+    const double rise = r[lo + 1] - r[lo];
+    return {r[lo] - r.front() + rise * ((at - x[lo]) / dx), rise / dx};
 }
 
 // Evenly spaced samples (found by index), nearly even ones (within the core's 1e-9 of

@@ -71,12 +71,12 @@ TEST(TireLiftoff, BilateralTirePullsOnTheSameBump) {
 // Force-law level (tire_contact.hpp): in contact the unilateral law is the bilateral
 // one clipped at zero; out of contact it is zero whatever the rate.
 TEST(TireLiftoff, ForceLaw) {
-    EXPECT_EQ(tire_force(3e6, 1e3, 0.01, 0.5, true), tire_force(3e6, 1e3, 0.01, 0.5, false));
-    EXPECT_EQ(tire_force(3e6, 1e3, 0.001, -10.0, true), 0.0);  // unloading faster than it can push
-    EXPECT_LT(tire_force(3e6, 1e3, 0.001, -10.0, false), 0.0);
-    EXPECT_EQ(tire_force(3e6, 1e3, 0.0, 5.0, true), 0.0);  // e = 0: off the road even if approaching
-    EXPECT_EQ(tire_force(3e6, 1e3, -0.01, 50.0, true), 0.0);
-    EXPECT_LT(tire_force(3e6, 1e3, -0.01, 0.0, false), 0.0);
+    EXPECT_EQ(tire_force<double>(3e6, 1e3, 0.01, 0.5, true), tire_force<double>(3e6, 1e3, 0.01, 0.5, false));
+    EXPECT_EQ(tire_force<double>(3e6, 1e3, 0.001, -10.0, true), 0.0);  // unloading faster than it can push
+    EXPECT_LT(tire_force<double>(3e6, 1e3, 0.001, -10.0, false), 0.0);
+    EXPECT_EQ(tire_force<double>(3e6, 1e3, 0.0, 5.0, true), 0.0);  // e = 0: off the road even if approaching
+    EXPECT_EQ(tire_force<double>(3e6, 1e3, -0.01, 50.0, true), 0.0);
+    EXPECT_LT(tire_force<double>(3e6, 1e3, -0.01, 0.0, false), 0.0);
 }
 
 }  // namespace

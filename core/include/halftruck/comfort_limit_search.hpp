@@ -18,10 +18,10 @@ struct LimitSearchConfig {
     ComfortRunConfig run{};
 };
 
-template <typename T, std::size_t RmsCapacity>
+template <typename S, std::size_t RmsCapacity>
 class ComfortLimitSearch {
 public:
-    LimitStatus start(const VehicleParams& params, const ModelFeatures& features, const RoadSource<T>& road,
+    LimitStatus start(const VehicleParams& params, const ModelFeatures& features, const RoadSource<S>& road,
                       const LimitSearchConfig& config) {
         params_ = params;
         features_ = features;
@@ -56,7 +56,7 @@ public:
     std::uint64_t runs() const { return runs_; }
     std::uint64_t steps() const { return steps_; }
     ComfortRunStatus run_status() const { return run_status_; }
-    const ComfortRun<T, RmsCapacity>& current_run() const { return run_; }
+    const ComfortRun<S, RmsCapacity>& current_run() const { return run_; }
 
 private:
     void start_run() {
@@ -66,10 +66,10 @@ private:
 
     VehicleParams params_{};
     ModelFeatures features_{};
-    RoadSource<T> road_ = RoadSource<T>::flat();
+    RoadSource<S> road_ = RoadSource<S>::flat();
     ComfortRunConfig run_config_{};
     SpeedLimitSweep sweep_{};
-    ComfortRun<T, RmsCapacity> run_{};
+    ComfortRun<S, RmsCapacity> run_{};
     ComfortRunStatus run_status_ = ComfortRunStatus::ok;
     std::uint64_t runs_ = 0;
     std::uint64_t steps_ = 0;

@@ -32,11 +32,14 @@ enum class ComfortRunStatus {
 
 inline constexpr double kMaxRunSteps = 2e9;  // a bound on one run's work
 
-template <typename T, std::size_t RmsCapacity>
+template <typename S, std::size_t RmsCapacity>
 class ComfortRun {
 public:
+    using G = typename Quantities<S>::accel;
+    using Sq = typename Quantities<S>::square;
+
     ComfortRunStatus start(const VehicleParams& params, const ModelFeatures& features,
-                           const RoadSource<T>& road, double speed_kmh, const ComfortRunConfig& config) {
+                           const RoadSource<S>& road, double speed_kmh, const ComfortRunConfig& config) {
         finished_ = true;
         exceeded_ = false;
         const double speed_mps = speed_kmh / 3.6;
@@ -56,10 +59,10 @@ public:
         const double ratio = duration / config.dt_s;
         if (!is_finite(ratio) || ratio > kMaxRunSteps) return ComfortRunStatus::too_long;
         total_steps_ = static_cast<std::uint64_t>(run_steps(duration, config.dt_s));
-        limit_sum_ = lit<T>(mean_square_at_db(config.limit_db) * static_cast<double>(rms_.window_entries()));
+        limit_sum_ = lit<Sq>(mean_square_at_db(config.limit_db) * static_cast<double>(rms_.window_entries()));
         stop_at_limit_ = config.stop_at_limit;
-        peak_sum_ = lit<T>(0.0);
-        overall_sum_ = lit<T>(0.0);
+        peak_sum_ = lit<Sq>(0.0);
+        overall_sum_ = lit<Sq>(0.0);
         samples_ = 0;
         speed_kmh_ = speed_kmh;
         finished_ = false;
@@ -85,20 +88,16 @@ public:
     std::uint64_t total_steps() const { return total_steps_; }
     std::uint64_t steps_done() const { return sim_.steps(); }
     const SimSetup& sim_setup() const { return sim_setup_; }
-    const RideSimulation<T>& simulation() const { return sim_; }
-    const RunningRms<T, RmsCapacity>& running_rms() const { return rms_; }
+    const RideSimulation<S>& simulation() const { return sim_; }
+    const RunningRms<S, RmsCapacity>& running_rms() const { return rms_; }
 
     // Largest running RMS so far, as a level. (An early-stopped run reports the
     // level where it stopped: at least the limit.)
-    double peak_rcl_db() const { return db_of(ScalarTraits<T>::to_double(peak_sum_) / window()); }
+    double peak_rcl_db() const { return db_of(as_double(peak_sum_) / window()); }
     // RMS over every sample of the run so far.
-    double overall_rcl_db() const {
-        return db_of(ScalarTraits<T>::to_double(overall_sum_) / static_cast<double>(samples_));
-    }
+    double overall_rcl_db() const { return db_of(as_double(overall_sum_) / static_cast<double>(samples_)); }
     // The running RMS now, as a level.
-    double running_rcl_db() const {
-        return db_of(ScalarTraits<T>::to_double(rms_.sum_of_squares()) / window());
-    }
+    double running_rcl_db() const { return db_of(as_double(rms_.sum_of_squares()) / window()); }
 
 private:
     static double db_of(double mean_square) {
@@ -107,21 +106,21 @@ private:
     double window() const { return static_cast<double>(rms_.window_entries()); }
 
     void take_sample() {
-        const T acc = sim_.current().comfort_acc_mps2;
-        overall_sum_ = overall_sum_ + acc * acc;
+        const G acc = sim_.current().comfort_acc_mps2;
+        overall_sum_ = overall_sum_ + square_of<Sq>(acc);
         ++samples_;
         if (!rms_.push(acc)) return;
-        const T sum = rms_.sum_of_squares();
+        const Sq sum = rms_.sum_of_squares();
         if (sum > peak_sum_) peak_sum_ = sum;
         if (sum > limit_sum_) exceeded_ = true;
     }
 
-    RideSimulation<T> sim_{};
-    RunningRms<T, RmsCapacity> rms_{};
+    RideSimulation<S> sim_{};
+    RunningRms<S, RmsCapacity> rms_{};
     SimSetup sim_setup_{};
-    T limit_sum_ = lit<T>(0.0);
-    T peak_sum_ = lit<T>(0.0);
-    T overall_sum_ = lit<T>(0.0);
+    Sq limit_sum_ = lit<Sq>(0.0);
+    Sq peak_sum_ = lit<Sq>(0.0);
+    Sq overall_sum_ = lit<Sq>(0.0);
     std::uint64_t total_steps_ = 0;
     std::uint64_t samples_ = 0;
     double speed_kmh_ = 0.0;

@@ -129,6 +129,7 @@ struct ScalarTraits<Fixed<F, O>> {
     static constexpr const char* name = "fixed";
     // Double for now: an FPU-less target will want a 64-bit integer position.
     using position = double;
+    static constexpr double max_value = T::kMax;
     static T from_double(double v) { return T::from_double(v); }
     static constexpr double to_double(T v) { return v.to_double(); }
     static T sin(T v) {

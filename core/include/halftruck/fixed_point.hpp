@@ -18,6 +18,15 @@ struct SaturateOnOverflow {
     static void overflow(const char* /*operation*/, double /*a*/, double /*b*/) {}
 };
 
+// Saturate and count: Counter::add() is called at each saturation. The counter
+// belongs to the caller (a host harness, an ECU's diagnostic memory): the core
+// itself keeps no state outside its objects.
+template <typename Counter>
+struct CountSaturations {
+    static constexpr bool traps = false;
+    static void overflow(const char* /*operation*/, double /*a*/, double /*b*/) { Counter::add(); }
+};
+
 // Trap (for tests): Handler::overflow(operation, a, b) is called at the first
 // overflow, with the operation and its operands, and must not return normally
 // (a test's handler prints and aborts, so the place is on the stack).
@@ -56,6 +65,27 @@ public:
         }
         const double rounded = scaled < 0.0 ? scaled - 0.5 : scaled + 0.5;  // then truncate toward zero
         return Fixed(static_cast<std::int32_t>(rounded));
+    }
+
+    // A 64-bit value with frac_bits fraction bits (a product, or another
+    // format's raw value), rounded to nearest into this format.
+    static Fixed from_wide_raw(std::int64_t value, int frac_bits, const char* operation) {
+        const bool negative = value < 0;
+        const std::uint64_t magnitude =
+            negative ? 0 - static_cast<std::uint64_t>(value) : static_cast<std::uint64_t>(value);
+        const double as_double =
+            static_cast<double>(value) / static_cast<double>(std::uint64_t{1} << frac_bits);
+        if (frac_bits >= FracBits) {
+            const int shift = frac_bits - FracBits;
+            const std::uint64_t half = shift > 0 ? std::uint64_t{1} << (shift - 1) : 0;
+            // magnitude + half cannot wrap: magnitude <= 2^63 and half < 2^62.
+            return from_magnitude_of(shift > 0 ? (magnitude + half) >> shift : magnitude, negative, operation,
+                                     as_double);
+        }
+        const int shift = FracBits - frac_bits;
+        if (magnitude > (static_cast<std::uint64_t>(kMaxRaw) >> shift))
+            return overflowed(operation, as_double, 0.0, negative ? -1 : 1);
+        return from_magnitude_of(magnitude << shift, negative, operation, as_double);
     }
 
     constexpr double to_double() const { return static_cast<double>(raw_) / kScale; }
@@ -116,6 +146,13 @@ private:
         if (wide > kMaxRaw) return overflowed(operation, a.to_double(), b.to_double(), 1);
         if (wide < -std::int64_t{kMaxRaw}) return overflowed(operation, a.to_double(), b.to_double(), -1);
         return Fixed(static_cast<std::int32_t>(wide));
+    }
+
+    static Fixed from_magnitude_of(std::uint64_t magnitude, bool negative, const char* operation, double v) {
+        if (magnitude > static_cast<std::uint64_t>(kMaxRaw))
+            return overflowed(operation, v, 0.0, negative ? -1 : 1);
+        const auto value = static_cast<std::int32_t>(magnitude);
+        return Fixed(negative ? -value : value);
     }
 
     static Fixed from_magnitude(std::uint64_t magnitude, bool negative, const char* operation, Fixed a,

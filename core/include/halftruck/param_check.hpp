@@ -13,6 +13,7 @@ enum class ParamStatus {
     not_positive,
     negative,
     cg_not_between_axles,
+    outside_scalar_range,  // a folded coefficient does not fit the model's scalar
 };
 
 struct ParamCheck {
@@ -35,6 +36,9 @@ constexpr const char* describe(ParamStatus s) {
             return "must be finite and not negative";
         case ParamStatus::cg_not_between_axles:
             return "the CG must lie strictly between the axles (rear_axle_x_m < 0 < front_axle_x_m)";
+        case ParamStatus::outside_scalar_range:
+            return "gives a model coefficient outside the range of the scalar in use (see "
+                   "docs/fixed-point.md)";
     }
     return "unknown";
 }

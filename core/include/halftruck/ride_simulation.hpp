@@ -43,13 +43,16 @@ struct SimSetup {
     constexpr bool ok() const { return status == SimStatus::ok; }
 };
 
-template <typename T>
+template <typename S>
 class RideSimulation {
 public:
-    using P = Position<T>;
+    using P = Position<S>;
+    using Q = Quantities<S>;
+    using V = typename Q::velocity;
+    using H = typename Q::time;
 
     // Starts at rest in static equilibrium with the front axle at start_m.
-    SimSetup initialize(const VehicleParams& params, const ModelFeatures& features, const RoadSource<T>& road,
+    SimSetup initialize(const VehicleParams& params, const ModelFeatures& features, const RoadSource<S>& road,
                         double speed_mps, double dt_s, double start_m) {
         ready_ = false;
         SimSetup setup{};
@@ -67,21 +70,25 @@ public:
             setup.status = SimStatus::step_not_positive;
             return setup;
         }
-        if (!is_finite(speed_mps) || speed_mps < 0.0 || !is_finite(start_m)) {
+        if (!in_range<V>(speed_mps) || speed_mps < 0.0 || !is_finite(start_m)) {
             setup.status = SimStatus::speed_not_valid;
             return setup;
         }
         road_ = road;
         dt_s_ = dt_s;
-        h_ = lit<T>(dt_s);
-        half_h_ = lit<T>(0.5 * dt_s);
-        sixth_h_ = lit<T>(dt_s / 6.0);
-        speed_mps_ = lit<T>(speed_mps);
+        if (!in_range<H>(dt_s)) {
+            setup.status = SimStatus::step_not_positive;
+            return setup;
+        }
+        h_ = lit<H>(dt_s);
+        half_h_ = lit<H>(0.5 * dt_s);
+        sixth_h_ = lit<H>(dt_s / 6.0);
+        speed_mps_ = lit<V>(speed_mps);
         speed_position_ = P(speed_mps);
         dt_position_ = P(dt_s);
         wheelbase_position_ = P(params.wheelbase_m());
         front_x_m_ = P(start_m);
-        state_ = VehicleState<T>{};
+        state_ = VehicleState<S>{};
         steps_ = 0;
         current_ = evaluate(state_, front_x_m_);
         ready_ = true;
@@ -90,70 +97,58 @@ public:
 
     // The speed is held constant within a step; it may change between steps.
     // The tire damping sees v r'(x), so the cached evaluation is redone.
-    void set_speed_mps(T speed_mps) {
+    void set_speed_mps(V speed_mps) {
         if (speed_mps == speed_mps_) return;
         speed_mps_ = speed_mps;
-        speed_position_ = P(ScalarTraits<T>::to_double(speed_mps));
+        speed_position_ = P(as_double(speed_mps));
         if (ready_) current_ = evaluate(state_, front_x_m_);
     }
 
     void step() {
         if (!ready_) return;
-        const StateRate<T>& k1 = current_.rate;
+        const StateRate<S>& k1 = current_.rate;
         // Positions advance in the position type, from the speed as given, so
         // every scalar puts the truck at the same place on the road.
         const P step_m = dt_position_ * speed_position_;
         const P mid_x = front_x_m_ + P(0.5) * step_m;
         const P end_x = front_x_m_ + step_m;
-        const StateRate<T> k2 = evaluate(advanced(state_, k1, half_h_), mid_x).rate;
-        const StateRate<T> k3 = evaluate(advanced(state_, k2, half_h_), mid_x).rate;
-        const StateRate<T> k4 = evaluate(advanced(state_, k3, h_), end_x).rate;
-        StateRate<T> k{};
-        k.z = weighted(k1.z, k2.z, k3.z, k4.z);
-        k.theta = weighted(k1.theta, k2.theta, k3.theta, k4.theta);
-        k.zf = weighted(k1.zf, k2.zf, k3.zf, k4.zf);
-        k.zr = weighted(k1.zr, k2.zr, k3.zr, k4.zr);
-        k.vz = weighted(k1.vz, k2.vz, k3.vz, k4.vz);
-        k.vtheta = weighted(k1.vtheta, k2.vtheta, k3.vtheta, k4.vtheta);
-        k.vzf = weighted(k1.vzf, k2.vzf, k3.vzf, k4.vzf);
-        k.vzr = weighted(k1.vzr, k2.vzr, k3.vzr, k4.vzr);
-        state_ = advanced(state_, k, sixth_h_);
+        const StateRate<S> k2 = evaluate(advanced(state_, k1, half_h_), mid_x).rate;
+        const StateRate<S> k3 = evaluate(advanced(state_, k2, half_h_), mid_x).rate;
+        const StateRate<S> k4 = evaluate(advanced(state_, k3, h_), end_x).rate;
+        state_ = rk4_combined(state_, sixth_h_, k1, k2, k3, k4);
         front_x_m_ = end_x;
         ++steps_;
         current_ = evaluate(state_, front_x_m_);
     }
 
     bool ready() const { return ready_; }
-    const VehicleState<T>& state() const { return state_; }
+    const VehicleState<S>& state() const { return state_; }
     // Forces, rates and the comfort-point acceleration at the current state.
-    const ModelEvaluation<T>& current() const { return current_; }
+    const ModelEvaluation<S>& current() const { return current_; }
     P front_x_m() const { return front_x_m_; }
     P rear_x_m() const { return front_x_m_ - wheelbase_position_; }
-    T speed_mps() const { return speed_mps_; }
+    V speed_mps() const { return speed_mps_; }
     std::uint64_t steps() const { return steps_; }
     double time_s() const { return static_cast<double>(steps_) * dt_s_; }
     double dt_s() const { return dt_s_; }
-    const HalfTruckModel<T>& model() const { return model_; }
-    const RoadSource<T>& road() const { return road_; }
-    RoadPoint<T> road_front() const { return road_.at(front_x_m_); }
-    RoadPoint<T> road_rear() const { return road_.at(rear_x_m()); }
+    const HalfTruckModel<S>& model() const { return model_; }
+    const RoadSource<S>& road() const { return road_; }
+    RoadPoint<S> road_front() const { return road_.at(front_x_m_); }
+    RoadPoint<S> road_rear() const { return road_.at(rear_x_m()); }
 
 private:
-    ModelEvaluation<T> evaluate(const VehicleState<T>& y, P front_x) const {
+    ModelEvaluation<S> evaluate(const VehicleState<S>& y, P front_x) const {
         return model_.evaluate(y, road_.at(front_x), road_.at(front_x - wheelbase_position_), speed_mps_);
     }
 
-    // k1 + 2 k2 + 2 k3 + k4; the h/6 is applied by the caller.
-    static T weighted(T a, T b, T c, T d) { return a + lit<T>(2.0) * (b + c) + d; }
-
-    HalfTruckModel<T> model_{};
-    RoadSource<T> road_ = RoadSource<T>::flat();
-    VehicleState<T> state_{};
-    ModelEvaluation<T> current_{};
-    T h_ = lit<T>(0.0);
-    T half_h_ = lit<T>(0.0);
-    T sixth_h_ = lit<T>(0.0);
-    T speed_mps_ = lit<T>(0.0);
+    HalfTruckModel<S> model_{};
+    RoadSource<S> road_ = RoadSource<S>::flat();
+    VehicleState<S> state_{};
+    ModelEvaluation<S> current_{};
+    H h_ = lit<H>(0.0);
+    H half_h_ = lit<H>(0.0);
+    H sixth_h_ = lit<H>(0.0);
+    V speed_mps_ = lit<V>(0.0);
     P front_x_m_ = P(0);
     P speed_position_ = P(0);  // the speed, in the position type
     P dt_position_ = P(0);     // the step, in the position type

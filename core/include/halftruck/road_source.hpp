@@ -4,15 +4,16 @@
 
 #include <cstddef>
 
+#include "halftruck/quantities.hpp"
 #include "halftruck/scalar_traits.hpp"
 #include "halftruck/span.hpp"
 
 namespace halftruck {
 
-template <typename T>
+template <typename S>
 struct RoadPoint {
-    T elevation_m;
-    T slope;  // dr/dx, dimensionless
+    typename Quantities<S>::length elevation_m;
+    typename Quantities<S>::coefficient slope;  // dr/dx, dimensionless
 };
 
 enum class RoadKind { flat, half_sine, trapezoid, profile };
@@ -53,16 +54,19 @@ constexpr const char* describe(RoadStatus s) {
 // Everything measured along the road (x, an obstacle's start, length and ramp,
 // a profile's distances) is in the scalar's position type P, and every decision
 // about where on the road a wheel is gets taken there: so a float build puts a
-// wheel on the same side of each corner as a double build. Heights, slopes and
-// the values in between are in T.
-template <typename T>
+// wheel on the same side of each corner as a double build. Heights are lengths
+// of the scalar family S, slopes its coefficients.
+template <typename S>
 class RoadSource {
 public:
-    using P = Position<T>;
+    using P = Position<S>;
+    using L = typename Quantities<S>::length;
+    using C = typename Quantities<S>::coefficient;
+    using R = typename Quantities<S>::ratio;
 
     static constexpr RoadSource flat() { return RoadSource(RoadKind::flat); }
 
-    static constexpr RoadSource half_sine(T height_m, P length_m, P start_m) {
+    static constexpr RoadSource half_sine(L height_m, P length_m, P start_m) {
         RoadSource r(RoadKind::half_sine);
         r.height_m_ = height_m;
         r.length_m_ = length_m;
@@ -70,7 +74,7 @@ public:
         return r;
     }
 
-    static constexpr RoadSource trapezoid(T height_m, P length_m, P ramp_m, P start_m) {
+    static constexpr RoadSource trapezoid(L height_m, P length_m, P ramp_m, P start_m) {
         RoadSource r(RoadKind::trapezoid);
         r.height_m_ = height_m;
         r.length_m_ = length_m;
@@ -82,7 +86,7 @@ public:
     // Samples stay owned by the caller and must outlive the road.
     // Evenly spaced samples (to 1e-9 of the spacing) are found by index, others
     // by binary search: both bounded, the first O(1).
-    static RoadSource profile(Span<const P> distance_m, Span<const T> elevation_m) {
+    static RoadSource profile(Span<const P> distance_m, Span<const L> elevation_m) {
         RoadSource r(RoadKind::profile);
         r.distance_m_ = distance_m;
         r.elevation_m_ = elevation_m;
@@ -132,7 +136,7 @@ public:
         return RoadStatus::ok;
     }
 
-    RoadPoint<T> at(P x_m) const {
+    RoadPoint<S> at(P x_m) const {
         switch (kind_) {
             case RoadKind::flat:
                 break;
@@ -143,7 +147,7 @@ public:
             case RoadKind::profile:
                 return profile_at(x_m);
         }
-        return {lit<T>(0.0), lit<T>(0.0)};
+        return {lit<L>(0.0), lit<C>(0.0)};
     }
 
     // Where the road's features begin and end: for an obstacle its extent, for a
@@ -158,7 +162,7 @@ public:
     }
 
     RoadKind kind() const { return kind_; }
-    T height_m() const { return height_m_; }
+    L height_m() const { return height_m_; }
     P length_m() const { return length_m_; }
     P ramp_m() const { return ramp_m_; }
     P start_m() const { return start_m_; }
@@ -167,34 +171,42 @@ public:
 private:
     explicit constexpr RoadSource(RoadKind kind) : kind_(kind) {}
 
-    static bool finite(T v) { return is_finite(ScalarTraits<T>::to_double(v)); }
-
-    static T narrow(P v) { return lit<T>(static_cast<double>(v)); }
-
-    RoadPoint<T> half_sine_at(P x_m) const {
-        const P u = x_m - start_m_;
-        if (u < P(0) || u > length_m_) return {lit<T>(0.0), lit<T>(0.0)};
-        const T k = lit<T>(3.14159265358979323846 / static_cast<double>(length_m_));  // wavenumber, rad/m
-        const T phase = k * narrow(u);
-        return {height_m_ * ScalarTraits<T>::sin(phase), height_m_ * k * ScalarTraits<T>::cos(phase)};
+    template <typename Q>
+    static bool finite(Q v) {
+        return is_finite(ScalarTraits<Q>::to_double(v));
     }
 
-    RoadPoint<T> trapezoid_at(P x_m) const {
+    RoadPoint<S> half_sine_at(P x_m) const {
         const P u = x_m - start_m_;
-        const T zero = lit<T>(0.0);
-        if (u < P(0) || u > length_m_) return {zero, zero};
+        if (u < P(0) || u > length_m_) return {lit<L>(0.0), lit<C>(0.0)};
+        // The phase in the position type: exact where the wheel is, whatever S.
+        const double k = 3.14159265358979323846 / static_cast<double>(length_m_);  // wavenumber, rad/m
+        R sin_phase, cos_phase;
+        sin_cos(lit<R>(k * static_cast<double>(u)), sin_phase, cos_phase);
+        return {mul<L>(height_m_, sin_phase), mul<C>(mul<C>(height_m_, lit<C>(k)), cos_phase)};
+    }
+
+    RoadPoint<S> trapezoid_at(P x_m) const {
+        const P u = x_m - start_m_;
+        const L zero = lit<L>(0.0);
+        if (u < P(0) || u > length_m_) return {zero, lit<C>(0.0)};
         // A zero ramp is a rectangular step: the edges are jumps, stepped through.
-        const T ramp = narrow(ramp_m_);
-        if (u < ramp_m_) return {height_m_ * narrow(u) / ramp, height_m_ / ramp};
-        if (u > length_m_ - ramp_m_) return {height_m_ * narrow(length_m_ - u) / ramp, -height_m_ / ramp};
-        return {height_m_, zero};
+        if (u < ramp_m_) return {mul<L>(height_m_, lit<R>(static_cast<double>(u / ramp_m_))), ramp_slope()};
+        if (u > length_m_ - ramp_m_)
+            return {mul<L>(height_m_, lit<R>(static_cast<double>((length_m_ - u) / ramp_m_))), -ramp_slope()};
+        return {height_m_, lit<C>(0.0)};
     }
 
-    RoadPoint<T> profile_at(P x_m) const {
+    // h / R, worked out where the ramp is (only ramps have a slope).
+    C ramp_slope() const {
+        return lit<C>(ScalarTraits<L>::to_double(height_m_) / static_cast<double>(ramp_m_));
+    }
+
+    RoadPoint<S> profile_at(P x_m) const {
         const std::size_t n = distance_m_.size();
-        const T base = elevation_m_[0];  // elevations are relative to the first sample
-        if (!(x_m > distance_m_[0])) return {lit<T>(0.0), lit<T>(0.0)};
-        if (!(x_m < distance_m_[n - 1])) return {elevation_m_[n - 1] - base, lit<T>(0.0)};
+        const L base = elevation_m_[0];  // elevations are relative to the first sample
+        if (!(x_m > distance_m_[0])) return {lit<L>(0.0), lit<C>(0.0)};
+        if (!(x_m < distance_m_[n - 1])) return {elevation_m_[n - 1] - base, lit<C>(0.0)};
         std::size_t lo = 0;
         std::size_t hi = n - 1;
         if (inverse_spacing_ > 0.0) {
@@ -215,19 +227,21 @@ private:
             else
                 hi = mid;
         }
-        const T dx = lit<T>(static_cast<double>(distance_m_[hi] - distance_m_[lo]));
-        const T slope = (elevation_m_[hi] - elevation_m_[lo]) / dx;
-        const T along = lit<T>(static_cast<double>(x_m - distance_m_[lo]));
-        return {elevation_m_[lo] - base + slope * along, slope};
+        // Where between the samples, and the slope, in the position type.
+        const double dx = static_cast<double>(distance_m_[hi] - distance_m_[lo]);
+        const L rise = elevation_m_[hi] - elevation_m_[lo];
+        const double fraction = static_cast<double>(x_m - distance_m_[lo]) / dx;
+        const C slope = lit<C>(ScalarTraits<L>::to_double(rise) / dx);
+        return {elevation_m_[lo] - base + mul<L>(rise, lit<R>(fraction)), slope};
     }
 
     RoadKind kind_;
-    T height_m_ = lit<T>(0.0);
+    L height_m_ = lit<L>(0.0);
     P length_m_ = P(0);
     P ramp_m_ = P(0);
     P start_m_ = P(0);
     Span<const P> distance_m_{};
-    Span<const T> elevation_m_{};
+    Span<const L> elevation_m_{};
     double inverse_spacing_ = 0.0;  // 1 / spacing of evenly spaced samples, else 0
 };
 

@@ -12,14 +12,14 @@ inline constexpr double kObstacleLeadM = 1.0;       // obstacle start ahead of t
 inline constexpr double kFlatRoadDurationS = 10.0;  // a flat road has no end: our choice
 
 // Where the front axle starts on this road.
-template <typename T>
-double default_start_m(const RoadSource<T>& road) {
+template <typename S>
+double default_start_m(const RoadSource<S>& road) {
     return road.kind() == RoadKind::profile ? static_cast<double>(road.begin_m()) : 0.0;
 }
 
 // Seconds, or a negative value when the truck would never get there (speed 0).
-template <typename T>
-double default_duration_s(const RoadSource<T>& road, double wheelbase_m, double speed_mps, double start_m) {
+template <typename S>
+double default_duration_s(const RoadSource<S>& road, double wheelbase_m, double speed_mps, double start_m) {
     if (road.kind() == RoadKind::flat) return kFlatRoadDurationS;
     const double rear_clear_front_x = static_cast<double>(road.end_m()) + wheelbase_m;
     const double distance_m = rear_clear_front_x - start_m;

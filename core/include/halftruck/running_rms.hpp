@@ -11,15 +11,21 @@
 
 #include <cstddef>
 
+#include "halftruck/quantities.hpp"
 #include "halftruck/scalar_traits.hpp"
 
 namespace halftruck {
 
-template <typename T, std::size_t Capacity>
+// Samples are accelerations of the scalar family S, squares and their sums its
+// square type (64-bit in fixed point).
+template <typename S, std::size_t Capacity>
 class RunningRms {
     static_assert(Capacity > 0, "a window needs at least one sample");
 
 public:
+    using G = typename Quantities<S>::accel;
+    using Sq = typename Quantities<S>::square;
+
     // window_entries = tau / (h * block_samples): how many entries the window
     // holds, 1..Capacity. With block_samples > 1 (decimation, to save memory on an
     // ECU) each entry is the mean square of that many consecutive samples.
@@ -28,39 +34,38 @@ public:
         ready_ = window_entries >= 1 && window_entries <= Capacity && block_samples >= 1;
         window_ = ready_ ? window_entries : 1;
         block_ = ready_ ? block_samples : 1;
-        block_scale_ = lit<T>(1.0 / static_cast<double>(block_));
         reset();
         return ready_;
     }
 
     // Back to an empty (all-zero) window.
     void reset() {
-        for (std::size_t i = 0; i < window_; ++i) squares_[i] = lit<T>(0.0);
+        for (std::size_t i = 0; i < window_; ++i) squares_[i] = lit<Sq>(0.0);
         next_ = 0;
-        sum_ = lit<T>(0.0);
-        fresh_ = lit<T>(0.0);
+        sum_ = lit<Sq>(0.0);
+        fresh_ = lit<Sq>(0.0);
         count_ = 0;
-        block_sum_ = lit<T>(0.0);
+        block_sum_ = lit<Sq>(0.0);
         block_fill_ = 0;
     }
 
     // One sample of acceleration. Returns true when the window moved (every
     // sample, or at the end of each block when decimating).
-    bool push(T acc) {
+    bool push(G acc) {
         if (block_ == 1) {
-            push_square(acc * acc);
+            push_square(square_of<Sq>(acc));
             return ready_;
         }
-        block_sum_ = block_sum_ + acc * acc;
+        block_sum_ = block_sum_ + square_of<Sq>(acc);
         if (++block_fill_ < block_) return false;
-        push_square(block_sum_ * block_scale_);
-        block_sum_ = lit<T>(0.0);
+        push_square(divided_by(block_sum_, block_));
+        block_sum_ = lit<Sq>(0.0);
         block_fill_ = 0;
         return ready_;
     }
 
     // One squared sample, or the mean square of a block of samples.
-    void push_square(T square) {
+    void push_square(Sq square) {
         if (!ready_) return;
         sum_ = sum_ + square - squares_[next_];
         fresh_ = fresh_ + square;
@@ -69,15 +74,16 @@ public:
         if (++next_ == window_) {
             next_ = 0;
             sum_ = fresh_;
-            fresh_ = lit<T>(0.0);
+            fresh_ = lit<Sq>(0.0);
         }
     }
 
     // Sum of the squares in the window: compare it against a squared limit
     // times the window length, with no square root or logarithm per sample.
-    T sum_of_squares() const { return max_of(sum_, lit<T>(0.0)); }
-    T mean_square() const { return sum_of_squares() / scalar_count(window_); }
-    T rms() const { return ScalarTraits<T>::sqrt(mean_square()); }
+    Sq sum_of_squares() const { return max_of(sum_, lit<Sq>(0.0)); }
+    Sq mean_square() const { return divided_by(sum_of_squares(), window_); }
+    // As a double: for reports; the ECU compares sums of squares instead.
+    double rms() const { return __builtin_sqrt(as_double(mean_square())); }
 
     std::size_t window_entries() const { return window_; }
     std::size_t block_samples() const { return block_; }
@@ -86,18 +92,15 @@ public:
     static constexpr std::size_t capacity() { return Capacity; }
 
 private:
-    static T scalar_count(std::size_t n) { return lit<T>(static_cast<double>(n)); }
-
-    T squares_[Capacity] = {};
+    Sq squares_[Capacity] = {};
     std::size_t window_ = 1;
     std::size_t block_ = 1;
     std::size_t block_fill_ = 0;
-    T block_sum_ = lit<T>(0.0);
-    T block_scale_ = lit<T>(1.0);
+    Sq block_sum_ = lit<Sq>(0.0);
     std::size_t next_ = 0;
     std::size_t count_ = 0;
-    T sum_ = lit<T>(0.0);
-    T fresh_ = lit<T>(0.0);
+    Sq sum_ = lit<Sq>(0.0);
+    Sq fresh_ = lit<Sq>(0.0);
     bool ready_ = false;
 };
 

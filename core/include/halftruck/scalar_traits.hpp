@@ -16,6 +16,7 @@ template <>
 struct ScalarTraits<double> {
     static constexpr const char* name = "double";
     using position = double;
+    static constexpr double max_value = 1.7976931348623157e308;
     static constexpr double from_double(double v) { return v; }
     static constexpr double to_double(double v) { return v; }
     static double sin(double v) { return __builtin_sin(v); }
@@ -28,6 +29,7 @@ template <>
 struct ScalarTraits<float> {
     static constexpr const char* name = "float";
     using position = double;
+    static constexpr double max_value = 3.4028234663852886e38;
     static constexpr float from_double(double v) { return static_cast<float>(v); }
     static constexpr double to_double(float v) { return static_cast<double>(v); }
     static float sin(float v) { return __builtin_sinf(v); }

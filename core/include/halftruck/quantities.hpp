@@ -1,0 +1,145 @@
+// The types the core computes in, one per kind of physical quantity, for each
+// scalar family. For double and float every quantity is that scalar. For fixed
+// point one 32-bit format cannot hold the model: a 1 ms step moves a wheel by
+// micrometres, while tire forces per unsprung mass reach 10^2 to 10^3 m/s^2 and
+// tire stiffness per mass 5*10^3 1/s^2. So each quantity has its own format
+// (docs/fixed-point.md gives the ranges and why), and the arithmetic between
+// formats names its result: mul<Out>(a, b), to<Out>(a). For double and float
+// those are the plain operators, so one algorithm serves every scalar.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "halftruck/fixed_math.hpp"
+#include "halftruck/fixed_point.hpp"
+#include "halftruck/fixed_sum.hpp"
+#include "halftruck/scalar_traits.hpp"
+
+namespace halftruck {
+
+// The fixed-point family, with its overflow policy (saturate, count, trap).
+template <typename Overflow = SaturateOnOverflow>
+struct FixedScalar {
+    using overflow_policy = Overflow;
+};
+
+// double and float: every quantity is the scalar.
+template <typename S>
+struct Quantities {
+    using length = S;       // m: displacements, travels, levers, road heights
+    using ratio = S;        // rad and plain numbers of order one: angles, sin, cos
+    using velocity = S;     // m/s and rad/s, the truck's speed included
+    using accel = S;        // m/s^2 and rad/s^2; forces per mass
+    using stiffness = S;    // 1/s^2: stiffness per mass
+    using coefficient = S;  // 1/s, 1/m, s/m, mass ratios, road slope
+    using time = S;         // s: the step and its fractions
+    using square = S;       // (m/s^2)^2 and their sums
+};
+
+// Fraction bits and so range and resolution of each fixed-point quantity.
+template <typename O>
+struct Quantities<FixedScalar<O>> {
+    using length = Fixed<27, O>;       // +-16 m, 7.5e-9 m
+    using ratio = Fixed<28, O>;        // +-8, 3.7e-9
+    using velocity = Fixed<25, O>;     // +-64 m/s (230 km/h), 3.0e-8 m/s
+    using accel = Fixed<19, O>;        // +-4096 m/s^2, 1.9e-6 m/s^2
+    using stiffness = Fixed<17, O>;    // +-16384 1/s^2, 7.6e-6
+    using coefficient = Fixed<22, O>;  // +-512, 2.4e-7
+    using time = Fixed<30, O>;         // +-2 s, 9.3e-10 s
+    using square = FixedSum<24, O>;    // +-5.5e11 (m/s^2)^2, 6.0e-8
+};
+
+template <typename O>
+struct ScalarTraits<FixedScalar<O>> {
+    static constexpr const char* name = "fixed";
+    // Double for now: an FPU-less target will want a 64-bit integer position.
+    using position = double;
+};
+
+template <int F, typename O>
+struct ScalarTraits<FixedSum<F, O>> {
+    static constexpr double max_value = FixedSum<F, O>::kMax;
+    static FixedSum<F, O> from_double(double v) { return FixedSum<F, O>::from_double(v); }
+    static constexpr double to_double(FixedSum<F, O> v) { return v.to_double(); }
+};
+
+// Any quantity as a double (for reports and host-side checks).
+template <typename Q>
+constexpr double as_double(Q v) {
+    return ScalarTraits<Q>::to_double(v);
+}
+
+// Whether a value lies inside a quantity's range (checked before converting, so
+// the check itself never saturates).
+template <typename Q>
+constexpr bool in_range(double v) {
+    return is_finite(v) && v <= ScalarTraits<Q>::max_value && v >= -ScalarTraits<Q>::max_value;
+}
+
+// a * b in the format Out.
+template <typename Out, typename A, typename B>
+constexpr Out mul(A a, B b) {
+    return a * b;
+}
+template <typename Out, int FA, int FB, typename O>
+Out mul(Fixed<FA, O> a, Fixed<FB, O> b) {
+    return Out::from_wide_raw(std::int64_t{a.raw()} * b.raw(), FA + FB, "*");  // |.| < 2^62
+}
+
+// a in the format Out.
+template <typename Out, typename A>
+constexpr Out to(A a) {
+    return a;
+}
+template <typename Out, int F, typename O>
+Out to(Fixed<F, O> a) {
+    return Out::from_wide_raw(a.raw(), F, "convert");
+}
+
+// a * a as a square.
+template <typename Sq, typename A>
+Sq square_of(A a) {
+    return mul<Sq>(a, a);
+}
+
+// A sum divided by a count.
+template <typename S>
+S divided_by(S sum, std::size_t count) {
+    return sum / static_cast<S>(count);
+}
+template <int F, typename O>
+FixedSum<F, O> divided_by(FixedSum<F, O> sum, std::size_t count) {
+    return sum.divided_by(count);
+}
+
+// Sine and cosine of one angle.
+template <typename R>
+void sin_cos(R angle, R& s, R& c) {
+    s = ScalarTraits<R>::sin(angle);
+    c = ScalarTraits<R>::cos(angle);
+}
+template <int F, typename O>
+void sin_cos(Fixed<F, O> angle, Fixed<F, O>& s, Fixed<F, O>& c) {
+    fixed_detail::sin_cos(angle, s, c);  // one range reduction for both
+}
+
+// The Runge-Kutta update y + h6 (k1 + 2 (k2 + k3) + k4). Fixed point sums the
+// slopes in 64 bits, so the weighted sum may exceed the slope's format.
+template <typename Y, typename H, typename K>
+Y rk4_update(Y y, H h6, K k1, K k2, K k3, K k4) {
+    return y + h6 * (k1 + K(2) * (k2 + k3) + k4);
+}
+template <int FY, int FH, int FK, typename O>
+Fixed<FY, O> rk4_update(Fixed<FY, O> y, Fixed<FH, O> h6, Fixed<FK, O> k1, Fixed<FK, O> k2, Fixed<FK, O> k3,
+                        Fixed<FK, O> k4) {
+    // Each raw slope is below 2^31, so the sum is below 6 * 2^31 < 2^34, and h6
+    // (a fraction of a second in Q30) is below 2^29: the product is below 2^63.
+    const std::int64_t sum = std::int64_t{k1.raw()} + 2 * (std::int64_t{k2.raw()} + k3.raw()) + k4.raw();
+    const std::int64_t h = h6.raw();
+    const bool fits = h >= 0 && h < (std::int64_t{1} << 29);
+    if (!fits) return y + Fixed<FY, O>::from_wide_raw(INT64_MAX, 0, "rk4 step too long");
+    return y + Fixed<FY, O>::from_wide_raw(sum * h, FH + FK, "rk4");
+}
+
+}  // namespace halftruck

@@ -4,6 +4,8 @@ list(REMOVE_ITEM HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 add_library(halftruck_host STATIC ${HOST_SOURCES})
 target_include_directories(halftruck_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(halftruck_host PUBLIC halftruck_core)
+# Where `halftruck parity` finds the bundled Belgian-block track by default.
+target_compile_definitions(halftruck_host PRIVATE HALFTRUCK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 add_executable(halftruck src/main.cpp)
 target_link_libraries(halftruck PRIVATE halftruck_host)

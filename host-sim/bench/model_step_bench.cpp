@@ -1,10 +1,12 @@
-// How fast the model steps: steps per second of the core in double (and float),
-// for both variants, over a bump (wheels leave the road) and a recorded profile.
+// How fast the model steps: steps per second of the core in double, float and
+// fixed point, for both variants, over a bump (wheels leave the road) and a
+// recorded profile.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <vector>
 
+#include "halftruck/quantities.hpp"
 #include "halftruck/ride_simulation.hpp"
 
 namespace {
@@ -50,8 +52,25 @@ void BM_NonlinearHalfSineFloat(benchmark::State& state) {
     run_steps<float>(state, ModelFeatures::nonlinear(), RoadSource<float>::half_sine(0.2f, 1.0, 1.0), 30.0);
 }
 
+// Fixed point as an ECU without an FPU runs it (saturating; no counter to feed).
+using Fixed = halftruck::FixedScalar<>;
+void BM_NonlinearHalfSineFixed(benchmark::State& state) {
+    run_steps<Fixed>(
+        state, ModelFeatures::nonlinear(),
+        RoadSource<Fixed>::half_sine(halftruck::lit<halftruck::Quantities<Fixed>::length>(0.2), 1.0, 1.0),
+        30.0);
+}
+void BM_LinearHalfSineFixed(benchmark::State& state) {
+    run_steps<Fixed>(
+        state, ModelFeatures::linear(),
+        RoadSource<Fixed>::half_sine(halftruck::lit<halftruck::Quantities<Fixed>::length>(0.2), 1.0, 1.0),
+        30.0);
+}
+
 BENCHMARK(BM_NonlinearHalfSine)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NonlinearHalfSineFloat)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NonlinearHalfSineFixed)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LinearHalfSineFixed)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LinearHalfSine)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NonlinearProfile)->Unit(benchmark::kMillisecond);
 

@@ -17,7 +17,8 @@ void usage(std::FILE* to) {
                  "  sweep      peak and overall RCL at each speed of a range\n"
                  "  limit      the comfort speed limit of a road (peak RCL <= 113 dB)\n"
                  "  paper      the paper's cases, ours beside its: docs/paper.md and plots\n"
-                 "  road       road files: info, export a wheel track, ISO 8608 random roads\n\n"
+                 "  road       road files: info, export a wheel track, ISO 8608 random roads\n"
+                 "  parity     float and fixed point against double on the parity cases\n\n"
                  "'halftruck COMMAND --help' lists a command's options.\n");
 }
 
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
         if (command == "limit") return halftruck::host::limit_command(args);
         if (command == "paper") return halftruck::host::paper_command(args);
         if (command == "road") return halftruck::host::road_command(args);
+        if (command == "parity") return halftruck::host::parity_command(args);
         if (command == "--help" || command == "help") {
             usage(stdout);
             return 0;

@@ -1,0 +1,94 @@
+// --scalar fixed in the run commands, and `halftruck parity`, as a user sees them.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "cli_runner.hpp"
+
+namespace halftruck::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kBump = " --road half-sine:height=0.1,length=1 --truck damped";
+
+TEST(FixedPointCli, SimulateReportsTheScalarAndZeroSaturations) {
+    const CliResult fixed = run_halftruck("simulate" + kBump + " --speed-kmh 60 --scalar fixed --json");
+    ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
+    EXPECT_THAT(fixed.out, HasSubstr("\"scalar\": \"fixed\""));
+    EXPECT_EQ(json_number(fixed.out, "saturations"), 0.0);
+    const CliResult wide = run_halftruck("simulate" + kBump + " --speed-kmh 60 --json");
+    ASSERT_EQ(wide.exit_code, 0) << wide.err;
+    EXPECT_THAT(wide.out, ::testing::Not(HasSubstr("saturations")));  // only fixed point can saturate
+    // Within the parity bar of the peak.
+    const double peak = json_number(wide.out, "peak_acc_mps2");
+    EXPECT_NEAR(json_number(fixed.out, "peak_acc_mps2"), peak, 0.01 * peak);
+}
+
+TEST(FixedPointCli, AnExtremeStepSaysItSaturatedInJsonAndText) {
+    const std::string step =
+        "simulate --road trapezoid:height=1,length=5,ramp=0 --speed-kmh 150 --scalar fixed";
+    const CliResult json = run_halftruck(step + " --json");
+    ASSERT_EQ(json.exit_code, 0) << json.err;
+    EXPECT_GT(json_number(json.out, "saturations"), 0.0);
+    const CliResult text = run_halftruck(step);
+    EXPECT_THAT(text.out, HasSubstr("not to be trusted"));
+}
+
+TEST(FixedPointCli, LimitInFixedMatchesDouble) {
+    const std::string hump = "limit --road half-sine:height=0.06,length=10 --truck damped --json";
+    const CliResult fixed = run_halftruck(hump + " --scalar fixed");
+    const CliResult wide = run_halftruck(hump);
+    ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
+    EXPECT_NEAR(json_number(fixed.out, "limit_kmh"), json_number(wide.out, "limit_kmh"), 0.5);
+    EXPECT_EQ(json_number(fixed.out, "saturations"), 0.0);
+}
+
+TEST(FixedPointCli, SweepInFixedCountsSaturations) {
+    const CliResult r =
+        run_halftruck("sweep" + kBump + " --from-kmh 30 --to-kmh 50 --step-kmh 10 --scalar fixed --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(json_number(r.out, "saturations"), 0.0);
+}
+
+TEST(FixedPointCli, ATruckOutsideTheFormatsIsRefusedByName) {
+    const std::string dir = scratch_dir();
+    write_text(dir + "/stiff.params", "front_tire_stiffness_npm = 2e7\n");
+    const CliResult r = run_halftruck("simulate" + kBump + " --speed-kmh 60 --scalar fixed --params " + dir +
+                                      "/stiff.params");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_THAT(r.err, HasSubstr("front_tire_stiffness_npm"));
+    EXPECT_THAT(r.err, HasSubstr("range of the scalar"));
+}
+
+TEST(FixedPointCli, ARoadBeyondTheLengthFormatIsRefused) {
+    const std::string dir = scratch_dir();
+    write_text(dir + "/hill.csv", "distance_m,elevation_m\n0,0\n100,20\n200,0\n");
+    const CliResult r =
+        run_halftruck("simulate --road-file " + dir + "/hill.csv --speed-kmh 60 --scalar fixed");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_THAT(r.err, HasSubstr("fixed-point range"));
+    EXPECT_THAT(r.err, HasSubstr("x = 100 m"));
+}
+
+TEST(FixedPointCli, UnknownScalarIsNamed) {
+    const CliResult r = run_halftruck("simulate" + kBump + " --speed-kmh 60 --scalar half");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_THAT(r.err, HasSubstr("--scalar 'half'")) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("'fixed'"));
+}
+
+TEST(ParityCli, JsonHasEveryFigureForFloatAndFixed) {
+    const CliResult r = run_halftruck("parity --no-limits --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const char* key : {"peak_acc_error", "peak_rcl_error_db", "sample_acc_error", "saturations"})
+        EXPECT_THAT(r.out, HasSubstr(std::string("\"") + key + "\"")) << key;
+    EXPECT_EQ(json_number(r.out, "cases"), 58.0);
+    EXPECT_THAT(r.out, HasSubstr("\"limit_error_kmh\": null"));  // not run: said so, not zero
+    EXPECT_THAT(r.out, HasSubstr("\"fixed\""));
+}
+
+}  // namespace
+}  // namespace halftruck::test

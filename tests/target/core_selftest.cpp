@@ -28,23 +28,23 @@ int check_trace(int c, double tolerance_ppm) {
     using namespace halftruck::selftest;
     double got[kTraceMax] = {};
     const int count = trace(kTraceCases[c], g_sim, got);
-    if (count != kGoldenCount[c]) {
+    if (count != kGoldenCountFloat[c]) {
         semihost_write(Line()
                            .text("FAIL ")
                            .text(kTraceCases[c].name)
                            .text(": sample count ")
                            .integer(count)
                            .text(", host ")
-                           .integer(kGoldenCount[c])
+                           .integer(kGoldenCountFloat[c])
                            .text("\n")
                            .c_str());
         return 1;
     }
     double peak = 0.0, worst = 0.0;
     for (int i = 0; i < count; ++i)
-        peak = magnitude(kGoldenTrace[c][i]) > peak ? magnitude(kGoldenTrace[c][i]) : peak;
+        peak = magnitude(kGoldenTraceFloat[c][i]) > peak ? magnitude(kGoldenTraceFloat[c][i]) : peak;
     for (int i = 0; i < count; ++i) {
-        const double e = magnitude(got[i] - kGoldenTrace[c][i]) / peak * 1e6;
+        const double e = magnitude(got[i] - kGoldenTraceFloat[c][i]) / peak * 1e6;
         worst = e > worst ? e : worst;
     }
     const bool ok = worst <= tolerance_ppm;
@@ -67,13 +67,13 @@ int main() {
     semihost_write("halftruck core self-test, float on Cortex-M4F\n");
     int failures = check_trace(0, 10.0) + check_trace(1, 20000.0);  // 1e-5 and 2 % of the peak
     const double limit = hump_limit_kmh(g_search);
-    const bool limit_ok = limit == kGoldenHumpLimitKmh;
+    const bool limit_ok = limit == kGoldenHumpLimitKmhFloat;
     semihost_write(Line()
                        .text(limit_ok ? "ok   " : "FAIL ")
                        .text("comfort limit of the gentle hump: ")
                        .decimal(limit, 4)
                        .text(" km/h (host ")
-                       .decimal(kGoldenHumpLimitKmh, 4)
+                       .decimal(kGoldenHumpLimitKmhFloat, 4)
                        .text(")\n")
                        .c_str());
     failures += limit_ok ? 0 : 1;

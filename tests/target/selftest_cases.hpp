@@ -5,10 +5,14 @@
 #include <cstddef>
 
 #include "halftruck/comfort_limit_search.hpp"
+#include "halftruck/quantities.hpp"
 #include "halftruck/ride_simulation.hpp"
 #include "halftruck/run_length.hpp"
 
 namespace halftruck::selftest {
+
+// The fixed-point family the targets run: saturating (an ECU has no one to trap to).
+using TargetFixed = FixedScalar<SaturateOnOverflow>;
 
 inline constexpr int kTraceEvery = 100;  // one sample of the trace every 100 steps (0.1 s)
 inline constexpr int kTraceMax = 64;
@@ -28,33 +32,36 @@ inline constexpr TraceCase kTraceCases[] = {
 };
 inline constexpr int kTraceCaseCount = 2;
 
-template <typename T>
-RoadSource<T> road_of(const TraceCase& c) {
-    return c.half_sine ? RoadSource<T>::half_sine(lit<T>(c.height_m), c.length_m, 1.0)
-                       : RoadSource<T>::trapezoid(lit<T>(c.height_m), c.length_m, c.length_m / 3.0, 1.0);
+template <typename S>
+RoadSource<S> road_of(const TraceCase& c) {
+    using L = typename Quantities<S>::length;
+    return c.half_sine ? RoadSource<S>::half_sine(lit<L>(c.height_m), c.length_m, 1.0)
+                       : RoadSource<S>::trapezoid(lit<L>(c.height_m), c.length_m, c.length_m / 3.0, 1.0);
 }
 
 // The comfort-point acceleration every kTraceEvery steps over the spec's default
-// run; returns the number of samples written.
-template <typename T>
-int trace(const TraceCase& c, RideSimulation<T>& sim, double (&out)[kTraceMax]) {
+// run; returns the number of samples written. A fixed-point sample is exact in
+// double (a 32-bit raw value over a power of two), so fixed traces compare bit for bit.
+template <typename S>
+int trace(const TraceCase& c, RideSimulation<S>& sim, double (&out)[kTraceMax]) {
     const VehicleParams p = c.damped_truck ? damped_example_truck() : paper_truck();
-    const RoadSource<T> road = road_of<T>(c);
+    const RoadSource<S> road = road_of<S>(c);
     if (!sim.initialize(p, ModelFeatures::nonlinear(), road, c.speed_kmh / 3.6, 0.001, 0.0).ok()) return -1;
     const double steps = run_steps(default_duration_s(road, p.wheelbase_m(), c.speed_kmh / 3.6, 0.0), 0.001);
     int count = 0;
     for (long n = 0; n <= static_cast<long>(steps) && count < kTraceMax; ++n) {
-        if (n % kTraceEvery == 0) out[count++] = ScalarTraits<T>::to_double(sim.current().comfort_acc_mps2);
+        if (n % kTraceEvery == 0) out[count++] = as_double(sim.current().comfort_acc_mps2);
         sim.step();
     }
     return count;
 }
 
 // The comfort limit of the gentle hump for the damped truck, in slices of 1000 steps.
-template <typename T, std::size_t Capacity>
-double hump_limit_kmh(ComfortLimitSearch<T, Capacity>& search) {
+template <typename S, std::size_t Capacity>
+double hump_limit_kmh(ComfortLimitSearch<S, Capacity>& search) {
     search.start(damped_example_truck(), ModelFeatures::nonlinear(),
-                 RoadSource<T>::half_sine(lit<T>(0.06), 10.0, 1.0), LimitSearchConfig{});
+                 RoadSource<S>::half_sine(lit<typename Quantities<S>::length>(0.06), 10.0, 1.0),
+                 LimitSearchConfig{});
     while (search.run(1000) == LimitStatus::running) {
     }
     return search.status() == LimitStatus::found ? search.limit_kmh() : -1.0;

@@ -1,31 +1,48 @@
-# Self-tests of the core on the emulated ECU (QEMU's MPS2 boards), and a check
-# that the linked image holds no allocation or exception machinery.
+# The images the emulated ECU (QEMU's MPS2 boards) runs: the core's self-test
+# and the benchmark; a check of each linked image that it holds no allocation
+# or exception machinery.
 set(platform_dir ${PROJECT_SOURCE_DIR}/platform/cortex-m)
 
-add_executable(core_selftest core_selftest.cpp ${platform_dir}/startup.cpp)
-target_include_directories(core_selftest PRIVATE ${platform_dir} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(core_selftest PRIVATE halftruck_core m)
-target_link_options(core_selftest PRIVATE -T${platform_dir}/mps2.ld -Wl,-Map=$<TARGET_FILE:core_selftest>.map)
-set_target_properties(core_selftest PROPERTIES SUFFIX ".elf")
+# The core's scalar on the target. Only float runs on the target today; the
+# fixed-point core (issue 5) will make `fixed` the Cortex-M3's.
+set(HALFTRUCK_TARGET_SCALAR "float" CACHE STRING "The core's scalar on the target: float or fixed")
+set_property(CACHE HALFTRUCK_TARGET_SCALAR PROPERTY STRINGS float fixed)
+if(HALFTRUCK_TARGET_SCALAR STREQUAL "fixed")
+  message(FATAL_ERROR "HALFTRUCK_TARGET_SCALAR=fixed: the fixed-point core is not yet available on the "
+                      "target (the model does not run in Fixed<F> yet); use float")
+elseif(NOT HALFTRUCK_TARGET_SCALAR STREQUAL "float")
+  message(FATAL_ERROR "HALFTRUCK_TARGET_SCALAR must be float or fixed, not '${HALFTRUCK_TARGET_SCALAR}'")
+endif()
+string(TOUPPER "${HALFTRUCK_TARGET_SCALAR}" scalar_upper)
 
 if(HALFTRUCK_CPU STREQUAL "cortex-m4f")
   set(qemu_machine mps2-an386)
+  set(cpu_name "Cortex-M4F")
 else()
   set(qemu_machine mps2-an385)
+  set(cpu_name "Cortex-M3")
 endif()
+set(qemu_run qemu-system-arm -M ${qemu_machine} -nographic -monitor none -serial none
+             -semihosting-config enable=on,target=native)
 
-add_test(NAME target_core_selftest
-  COMMAND qemu-system-arm -M ${qemu_machine} -nographic -monitor none -serial none
-          -semihosting-config enable=on,target=native -kernel $<TARGET_FILE:core_selftest>)
+# One image: the sources, the startup code, the MPS2 linker script.
+function(halftruck_target_image name)
+  add_executable(${name} ${ARGN} ${platform_dir}/startup.cpp)
+  target_include_directories(${name} PRIVATE ${platform_dir} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE halftruck_core m)
+  target_compile_definitions(${name} PRIVATE HALFTRUCK_TARGET_SCALAR_${scalar_upper}=1
+                                             HALFTRUCK_TARGET_CPU_NAME="${cpu_name}")
+  target_link_options(${name} PRIVATE -T${platform_dir}/mps2.ld -Wl,-Map=$<TARGET_FILE:${name}>.map)
+  set_target_properties(${name} PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${platform_dir}/mps2.ld)
+  add_test(NAME ${name}_has_no_heap_or_exceptions
+    COMMAND ${CMAKE_COMMAND} -DNM=arm-none-eabi-nm -DIMAGE=$<TARGET_FILE:${name}>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_heap.cmake)
+endfunction()
+
+# The core against the host's golden values.
+halftruck_target_image(core_selftest core_selftest.cpp)
+add_test(NAME target_core_selftest COMMAND ${qemu_run} -kernel $<TARGET_FILE:core_selftest>)
 set_tests_properties(target_core_selftest PROPERTIES TIMEOUT 300)
 
-add_test(NAME target_image_has_no_heap_or_exceptions
-  COMMAND ${CMAKE_COMMAND} -DNM=arm-none-eabi-nm -DIMAGE=$<TARGET_FILE:core_selftest>
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_heap.cmake)
-
-# Instructions per step, measured on the emulator (./scripts/bench runs it with -icount).
-add_executable(core_bench core_bench.cpp ${platform_dir}/startup.cpp)
-target_include_directories(core_bench PRIVATE ${platform_dir} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(core_bench PRIVATE halftruck_core m)
-target_link_options(core_bench PRIVATE -T${platform_dir}/mps2.ld)
-set_target_properties(core_bench PROPERTIES SUFFIX ".elf")
+# Instructions per step (./scripts/bench runs it with -icount shift=0).
+halftruck_target_image(core_bench core_bench.cpp)

@@ -1,11 +1,13 @@
-// Instructions per model step and per comfort-run step of the float core on the
-// emulated Cortex-M4F. Run under QEMU with -icount shift=0, where virtual time
-// advances one nanosecond per instruction: SysTick counts that time, and a
-// loop of known length calibrates ticks to instructions. Prints figures only.
+// Instructions per model step and per comfort-run step of the core on the
+// emulated ECU (Cortex-M4F or Cortex-M3). Run under QEMU with -icount
+// shift=0, where virtual time advances one nanosecond per instruction: SysTick
+// counts that time, and a loop of known length calibrates ticks to
+// instructions. Prints figures only.
 #include <cstdint>
 
 #include "halftruck/comfort_run.hpp"
 #include "semihosting.hpp"
+#include "target_config.hpp"
 #include "target_text.hpp"
 
 namespace {
@@ -37,11 +39,12 @@ double instructions_per_tick() {
     return 2.0 * turns / ticks_since(t0);
 }
 
-halftruck::RideSimulation<float> g_sim;
+using halftruck::selftest::TargetScalar;
+halftruck::RideSimulation<TargetScalar> g_sim;
 // A recorded profile as an ECU holds one: 100 m at 5 cm, a few centimetres of unevenness.
 double g_distance_m[2001];
-float g_elevation_m[2001];
-halftruck::ComfortRun<float, 1000> g_run;
+TargetScalar g_elevation_m[2001];
+halftruck::ComfortRun<TargetScalar, 1000> g_run;
 
 template <typename Step>
 double instructions_per_step(Step&& step, double per_tick) {
@@ -57,8 +60,8 @@ double instructions_per_step(Step&& step, double per_tick) {
 
 }  // namespace
 
-double model_step_cost(const halftruck::ModelFeatures& features, const halftruck::RoadSource<float>& road,
-                       double per_tick) {
+double model_step_cost(const halftruck::ModelFeatures& features,
+                       const halftruck::RoadSource<TargetScalar>& road, double per_tick) {
     g_sim.initialize(halftruck::damped_example_truck(), features, road, 30.0 / 3.6, 0.001, 0.0);
     return instructions_per_step([] { g_sim.step(); }, per_tick);
 }
@@ -71,15 +74,20 @@ int main() {
     using namespace halftruck;
     systick_start();
     const double per_tick = instructions_per_tick();
-    const auto hump = RoadSource<float>::half_sine(0.06f, 10.0, 1.0);
-    const auto flat = RoadSource<float>::flat();
+    const auto hump = RoadSource<TargetScalar>::half_sine(lit<TargetScalar>(0.06), 10.0, 1.0);
+    const auto flat = RoadSource<TargetScalar>::flat();
     for (int i = 0; i <= 2000; ++i) {
         g_distance_m[i] = 0.05 * i;
         g_elevation_m[i] =
-            static_cast<float>(0.01 * ((i * 37) % 17) / 17.0);  // no libm: a sawtooth-like pattern
+            static_cast<TargetScalar>(0.01 * ((i * 37) % 17) / 17.0);  // no libm: a sawtooth-like pattern
     }
-    const auto profile = RoadSource<float>::profile({g_distance_m, 2001}, {g_elevation_m, 2001});
-    semihost_write("Cortex-M4F, float core, damped truck at 30 km/h, instructions per step\n");
+    const auto profile = RoadSource<TargetScalar>::profile({g_distance_m, 2001}, {g_elevation_m, 2001});
+    semihost_write(Line()
+                       .text(selftest::kTargetCpuName)
+                       .text(", ")
+                       .text(selftest::kTargetScalarName)
+                       .text(" core, damped truck at 30 km/h, instructions per step\n")
+                       .c_str());
     report("model step, nonlinear, over a 0.06 m x 10 m hump:  ",
            model_step_cost(ModelFeatures::nonlinear(), hump, per_tick));
     report("model step, nonlinear, 100 m recorded profile:     ",

@@ -1,5 +1,6 @@
-// The core on the emulated Cortex-M4F, in float: the host's golden runs again,
-// compared sample by sample. The result is the emulator's exit status.
+// The core on the emulated ECU (Cortex-M4F or Cortex-M3), in float: the host's
+// golden runs again, compared sample by sample. The result is the emulator's
+// exit status.
 //
 // Tolerances: both sides round every float operation the same way (IEEE single,
 // no fused multiply-add: -std=c++17 turns contraction off); only sinf and cosf
@@ -10,6 +11,7 @@
 #include "golden_vectors.hpp"
 #include "selftest_cases.hpp"
 #include "semihosting.hpp"
+#include "target_config.hpp"
 #include "target_text.hpp"
 
 namespace {
@@ -17,8 +19,9 @@ namespace {
 using halftruck::platform::semihost_write;
 
 // Static: the simulation and the search live in .bss, as they would in firmware.
-halftruck::RideSimulation<float> g_sim;
-halftruck::ComfortLimitSearch<float, 1000> g_search;
+using halftruck::selftest::TargetScalar;
+halftruck::RideSimulation<TargetScalar> g_sim;
+halftruck::ComfortLimitSearch<TargetScalar, 1000> g_search;
 
 double magnitude(double v) {
     return v < 0 ? -v : v;
@@ -64,7 +67,13 @@ int check_trace(int c, double tolerance_ppm) {
 
 int main() {
     using namespace halftruck::selftest;
-    semihost_write("halftruck core self-test, float on Cortex-M4F\n");
+    semihost_write(Line()
+                       .text("halftruck core self-test, ")
+                       .text(kTargetScalarName)
+                       .text(" on ")
+                       .text(kTargetCpuName)
+                       .text("\n")
+                       .c_str());
     int failures = check_trace(0, 10.0) + check_trace(1, 20000.0);  // 1e-5 and 2 % of the peak
     const double limit = hump_limit_kmh(g_search);
     const bool limit_ok = limit == kGoldenHumpLimitKmh;

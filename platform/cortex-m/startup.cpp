@@ -1,12 +1,14 @@
-// Reset and vector table for the Cortex-M targets: copy .data, clear .bss, turn
-// the FPU on where there is one, run static constructors, call main(), and hand
-// its result to the emulator as the exit status (semihosting).
+// Reset and vector table for the Cortex-M targets: paint the stack (for its
+// high-water mark, stack_paint.hpp), copy .data, clear .bss, turn the FPU on
+// where there is one, run static constructors, call main(), and hand its result
+// to the emulator as the exit status (semihosting).
 #include <cstdint>
 
 #include "semihosting.hpp"
+#include "stack_paint.hpp"
 
 extern "C" {
-extern std::uint32_t _sidata, _sdata, _edata, _sbss, _ebss, _estack;
+extern std::uint32_t _sidata, _sdata, _edata, _sbss, _ebss;
 extern void (*__init_array_start[])();
 extern void (*__init_array_end[])();
 int main();
@@ -23,6 +25,7 @@ namespace {
 }  // namespace
 
 extern "C" void reset_handler() {
+    halftruck::platform::paint_stack();
     for (std::uint32_t *src = &_sidata, *dst = &_sdata; dst < &_edata;) *dst++ = *src++;
     for (std::uint32_t* dst = &_sbss; dst < &_ebss;) *dst++ = 0;
 #if defined(__ARM_FP)

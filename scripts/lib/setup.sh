@@ -4,8 +4,9 @@
 # The Debian packages the host build and its tests need.
 HOST_PACKAGES=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox clang-format git)
 
-# The ECU images: the cross compiler with newlib, and QEMU to run them.
-TARGET_PACKAGES=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
+# The ECU images: the cross compiler with newlib, QEMU to run them, and Python
+# for the footprint and stack-usage reports (scripts/lib/*.py).
+TARGET_PACKAGES=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm python3)
 
 # The libFuzzer targets need clang and its runtime.
 FUZZ_PACKAGES=(clang libclang-rt-14-dev)

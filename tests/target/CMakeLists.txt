@@ -1,6 +1,6 @@
 # The images the emulated ECU (QEMU's MPS2 boards) runs: the core's self-test
 # and the benchmark; a check of each linked image that it holds no allocation
-# or exception machinery.
+# or exception machinery; and what the stack-usage report reads.
 set(platform_dir ${PROJECT_SOURCE_DIR}/platform/cortex-m)
 
 # The core's scalar on the target. Only float runs on the target today; the
@@ -25,13 +25,15 @@ endif()
 set(qemu_run qemu-system-arm -M ${qemu_machine} -nographic -monitor none -serial none
              -semihosting-config enable=on,target=native)
 
-# One image: the sources, the startup code, the MPS2 linker script.
+# One image: the sources, the startup code, the MPS2 linker script; per-function
+# stack frames (.su) and call graphs (.ci) beside the objects for stack_usage.py.
 function(halftruck_target_image name)
   add_executable(${name} ${ARGN} ${platform_dir}/startup.cpp)
   target_include_directories(${name} PRIVATE ${platform_dir} ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE halftruck_core m)
   target_compile_definitions(${name} PRIVATE HALFTRUCK_TARGET_SCALAR_${scalar_upper}=1
                                              HALFTRUCK_TARGET_CPU_NAME="${cpu_name}")
+  target_compile_options(${name} PRIVATE -fstack-usage -fcallgraph-info=su)
   target_link_options(${name} PRIVATE -T${platform_dir}/mps2.ld -Wl,-Map=$<TARGET_FILE:${name}>.map)
   set_target_properties(${name} PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${platform_dir}/mps2.ld)
   add_test(NAME ${name}_has_no_heap_or_exceptions
@@ -39,7 +41,7 @@ function(halftruck_target_image name)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_heap.cmake)
 endfunction()
 
-# The core against the host's golden values.
+# The core against the host's golden values; its stack high-water mark.
 halftruck_target_image(core_selftest core_selftest.cpp)
 add_test(NAME target_core_selftest COMMAND ${qemu_run} -kernel $<TARGET_FILE:core_selftest>)
 set_tests_properties(target_core_selftest PROPERTIES TIMEOUT 300)

@@ -1,12 +1,13 @@
 // Instructions per model step and per comfort-run step of the core on the
-// emulated ECU (Cortex-M4F or Cortex-M3). Run under QEMU with -icount
-// shift=0, where virtual time advances one nanosecond per instruction: SysTick
-// counts that time, and a loop of known length calibrates ticks to
-// instructions. Prints figures only.
+// emulated ECU (Cortex-M4F or Cortex-M3), and the stack's high-water mark. Run
+// under QEMU with -icount shift=0, where virtual time advances one nanosecond
+// per instruction: SysTick counts that time, and a loop of known length
+// calibrates ticks to instructions. Prints figures only.
 #include <cstdint>
 
 #include "halftruck/comfort_run.hpp"
 #include "semihosting.hpp"
+#include "stack_paint.hpp"
 #include "target_config.hpp"
 #include "target_text.hpp"
 
@@ -105,5 +106,12 @@ int main() {
            instructions_per_step([] { g_run.advance(1); }, per_tick));
     semihost_write(
         Line().text("(calibration: ").decimal(per_tick, 2).text(" instructions per SysTick tick)\n").c_str());
+    semihost_write(Line()
+                       .text("stack: ")
+                       .integer(static_cast<std::int64_t>(platform::stack_used_bytes()))
+                       .text(" bytes used at most, of ")
+                       .integer(static_cast<std::int64_t>(platform::stack_size_bytes()))
+                       .text("\n")
+                       .c_str());
     return 0;
 }

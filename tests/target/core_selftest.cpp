@@ -1,6 +1,6 @@
 // The core on the emulated ECU (Cortex-M4F or Cortex-M3), in float: the host's
-// golden runs again, compared sample by sample. The result is the emulator's
-// exit status.
+// golden runs again, compared sample by sample; then the stack's high-water
+// mark against its size. The result is the emulator's exit status.
 //
 // Tolerances: both sides round every float operation the same way (IEEE single,
 // no fused multiply-add: -std=c++17 turns contraction off); only sinf and cosf
@@ -11,6 +11,7 @@
 #include "golden_vectors.hpp"
 #include "selftest_cases.hpp"
 #include "semihosting.hpp"
+#include "stack_report.hpp"
 #include "target_config.hpp"
 #include "target_text.hpp"
 
@@ -18,10 +19,15 @@ namespace {
 
 using halftruck::platform::semihost_write;
 
-// Static: the simulation and the search live in .bss, as they would in firmware.
+// Static: the simulation and the search live in static storage, as they would in
+// firmware (in .data: their members have initial values).
 using halftruck::selftest::TargetScalar;
 halftruck::RideSimulation<TargetScalar> g_sim;
 halftruck::ComfortLimitSearch<TargetScalar, 1000> g_search;
+
+// The self-test fails if its deepest stack use comes closer than this to the
+// stack's bottom (the linker script's __stack_size).
+constexpr std::size_t kStackMarginBytes = 512;
 
 double magnitude(double v) {
     return v < 0 ? -v : v;
@@ -86,6 +92,7 @@ int main() {
                        .text(")\n")
                        .c_str());
     failures += limit_ok ? 0 : 1;
+    failures += report_stack(kStackMarginBytes) ? 0 : 1;
     semihost_write(failures == 0 ? "PASS\n" : "FAILED\n");
     return failures;
 }

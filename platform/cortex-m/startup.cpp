@@ -13,6 +13,7 @@ extern void (*__init_array_start[])();
 extern void (*__init_array_end[])();
 int main();
 void reset_handler();
+void systick_handler();
 }
 
 namespace {
@@ -23,6 +24,11 @@ namespace {
 }
 
 }  // namespace
+
+// An image without a tick (systick.cpp) treats a SysTick exception as a fault.
+extern "C" __attribute__((weak)) void systick_handler() {
+    fault_handler();
+}
 
 extern "C" void reset_handler() {
     halftruck::platform::paint_stack();
@@ -55,5 +61,5 @@ __attribute__((section(".isr_vector"), used)) void (*const vector_table[16])() =
     fault_handler,
     nullptr,
     fault_handler,
-    fault_handler,
+    systick_handler,
 };

@@ -1,6 +1,6 @@
-# The images the emulated ECU (QEMU's MPS2 boards) runs: the core's self-test
-# and the benchmark; a check of each linked image that it holds no allocation
-# or exception machinery; and what the stack-usage report reads.
+# The images the emulated ECU (QEMU's MPS2 boards) runs: the core's self-test,
+# the benchmark and the tick; a check of each linked image that it holds
+# no allocation or exception machinery; and what the stack-usage report reads.
 set(platform_dir ${PROJECT_SOURCE_DIR}/platform/cortex-m)
 
 # The core's scalar on the target. Only float runs on the target today; the
@@ -48,3 +48,8 @@ set_tests_properties(target_core_selftest PROPERTIES TIMEOUT 300)
 
 # Instructions per step (./scripts/bench runs it with -icount shift=0).
 halftruck_target_image(core_bench core_bench.cpp)
+
+# The 1 kHz tick in virtual time.
+halftruck_target_image(systick_test systick_test.cpp ${platform_dir}/systick.cpp)
+add_test(NAME target_systick COMMAND ${qemu_run} -icount shift=0,sleep=off -kernel $<TARGET_FILE:systick_test>)
+set_tests_properties(target_systick PROPERTIES TIMEOUT 120)

@@ -1,5 +1,5 @@
 # The images the emulated ECU (QEMU's MPS2 boards) runs: the core's self-test,
-# the benchmark and the tick; a check of each linked image that it holds
+# the benchmark, the tick and the fixed-rate loop; a check of each linked image that it holds
 # no allocation or exception machinery; and what the stack-usage report reads.
 set(platform_dir ${PROJECT_SOURCE_DIR}/platform/cortex-m)
 
@@ -49,7 +49,12 @@ set_tests_properties(target_core_selftest PROPERTIES TIMEOUT 300)
 # Instructions per step (./scripts/bench runs it with -icount shift=0).
 halftruck_target_image(core_bench core_bench.cpp)
 
-# The 1 kHz tick in virtual time.
+# The 1 kHz tick, and the fixed-rate loop on it, in virtual time.
 halftruck_target_image(systick_test systick_test.cpp ${platform_dir}/systick.cpp)
 add_test(NAME target_systick COMMAND ${qemu_run} -icount shift=0,sleep=off -kernel $<TARGET_FILE:systick_test>)
 set_tests_properties(target_systick PROPERTIES TIMEOUT 120)
+
+halftruck_target_image(fixed_rate_loop_test fixed_rate_loop_test.cpp ${platform_dir}/systick.cpp)
+add_test(NAME target_fixed_rate_loop
+  COMMAND ${qemu_run} -icount shift=0,sleep=off -kernel $<TARGET_FILE:fixed_rate_loop_test>)
+set_tests_properties(target_fixed_rate_loop PROPERTIES TIMEOUT 120)

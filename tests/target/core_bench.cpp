@@ -47,6 +47,15 @@ double g_distance_m[2001];
 TargetScalar g_elevation_m[2001];
 halftruck::ComfortRun<TargetScalar, 1000> g_run;
 
+// The steps measured, each compiled on its own (noinline), so that its code,
+// and so its count, does not depend on what main() around it looks like.
+[[gnu::noinline]] void model_step() {
+    g_sim.step();
+}
+[[gnu::noinline]] void scored_step() {
+    g_run.advance(1);
+}
+
 template <typename Step>
 double instructions_per_step(Step&& step, double per_tick) {
     double ticks = 0.0;
@@ -64,7 +73,7 @@ double instructions_per_step(Step&& step, double per_tick) {
 double model_step_cost(const halftruck::ModelFeatures& features,
                        const halftruck::RoadSource<TargetScalar>& road, double per_tick) {
     g_sim.initialize(halftruck::damped_example_truck(), features, road, 30.0 / 3.6, 0.001, 0.0);
-    return instructions_per_step([] { g_sim.step(); }, per_tick);
+    return instructions_per_step(model_step, per_tick);
 }
 
 void report(const char* what, double instructions) {
@@ -103,7 +112,7 @@ int main() {
            model_step_cost(ModelFeatures::linear(), flat, per_tick));
     g_run.start(damped_example_truck(), ModelFeatures::nonlinear(), hump, 30.0, ComfortRunConfig{});
     report("scored step (model + running RMS), hump:           ",
-           instructions_per_step([] { g_run.advance(1); }, per_tick));
+           instructions_per_step(scored_step, per_tick));
     semihost_write(
         Line().text("(calibration: ").decimal(per_tick, 2).text(" instructions per SysTick tick)\n").c_str());
     semihost_write(Line()

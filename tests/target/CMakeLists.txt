@@ -3,14 +3,11 @@
 # no allocation or exception machinery; and what the stack-usage report reads.
 set(platform_dir ${PROJECT_SOURCE_DIR}/platform/cortex-m)
 
-# The core's scalar on the target. Only float runs on the target today; the
-# fixed-point core (issue 5) will make `fixed` the Cortex-M3's.
+# The core's scalar on the target: float on the Cortex-M4F (its FPU), fixed point
+# on the Cortex-M3 (none).
 set(HALFTRUCK_TARGET_SCALAR "float" CACHE STRING "The core's scalar on the target: float or fixed")
 set_property(CACHE HALFTRUCK_TARGET_SCALAR PROPERTY STRINGS float fixed)
-if(HALFTRUCK_TARGET_SCALAR STREQUAL "fixed")
-  message(FATAL_ERROR "HALFTRUCK_TARGET_SCALAR=fixed: the fixed-point core is not yet available on the "
-                      "target (the model does not run in Fixed<F> yet); use float")
-elseif(NOT HALFTRUCK_TARGET_SCALAR STREQUAL "float")
+if(NOT HALFTRUCK_TARGET_SCALAR STREQUAL "float" AND NOT HALFTRUCK_TARGET_SCALAR STREQUAL "fixed")
   message(FATAL_ERROR "HALFTRUCK_TARGET_SCALAR must be float or fixed, not '${HALFTRUCK_TARGET_SCALAR}'")
 endif()
 string(TOUPPER "${HALFTRUCK_TARGET_SCALAR}" scalar_upper)
@@ -33,7 +30,11 @@ function(halftruck_target_image name)
   target_link_libraries(${name} PRIVATE halftruck_core m)
   target_compile_definitions(${name} PRIVATE HALFTRUCK_TARGET_SCALAR_${scalar_upper}=1
                                              HALFTRUCK_TARGET_CPU_NAME="${cpu_name}")
-  target_compile_options(${name} PRIVATE -fstack-usage -fcallgraph-info=su)
+  # The Cortex-M3 at -O2 (after CMake's -O3: the last wins): as fast per fixed-point
+  # step (within 3 %) and a third less flash (the self-test: 45 KiB, 69 at -O3). The
+  # M4F keeps -O3: its float step is 20 % faster there, and its images fit.
+  target_compile_options(${name} PRIVATE $<$<STREQUAL:${HALFTRUCK_CPU},cortex-m3>:-O2> -fstack-usage
+                                         -fcallgraph-info=su)
   target_link_options(${name} PRIVATE -T${platform_dir}/mps2.ld -Wl,-Map=$<TARGET_FILE:${name}>.map)
   set_target_properties(${name} PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${platform_dir}/mps2.ld)
   add_test(NAME ${name}_has_no_heap_or_exceptions

@@ -44,7 +44,7 @@ using halftruck::selftest::TargetScalar;
 halftruck::RideSimulation<TargetScalar> g_sim;
 // A recorded profile as an ECU holds one: 100 m at 5 cm, a few centimetres of unevenness.
 double g_distance_m[2001];
-TargetScalar g_elevation_m[2001];
+halftruck::Quantities<TargetScalar>::length g_elevation_m[2001];
 halftruck::ComfortRun<TargetScalar, 1000> g_run;
 
 // The steps measured, each compiled on its own (noinline), so that its code,
@@ -84,12 +84,12 @@ int main() {
     using namespace halftruck;
     systick_start();
     const double per_tick = instructions_per_tick();
-    const auto hump = RoadSource<TargetScalar>::half_sine(lit<TargetScalar>(0.06), 10.0, 1.0);
+    const auto hump = RoadSource<TargetScalar>::half_sine(selftest::target_length(0.06), 10.0, 1.0);
     const auto flat = RoadSource<TargetScalar>::flat();
     for (int i = 0; i <= 2000; ++i) {
         g_distance_m[i] = 0.05 * i;
         g_elevation_m[i] =
-            static_cast<TargetScalar>(0.01 * ((i * 37) % 17) / 17.0);  // no libm: a sawtooth-like pattern
+            selftest::target_length(0.01 * ((i * 37) % 17) / 17.0);  // no libm: a sawtooth-like pattern
     }
     const auto profile = RoadSource<TargetScalar>::profile({g_distance_m, 2001}, {g_elevation_m, 2001});
     semihost_write(Line()

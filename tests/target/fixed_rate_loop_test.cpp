@@ -46,9 +46,10 @@ struct ModelApp {
     bool ok = false;
     void initialize() {
         using T = halftruck::selftest::TargetScalar;
-        ok = sim.initialize(halftruck::damped_example_truck(), halftruck::ModelFeatures::nonlinear(),
-                            halftruck::RoadSource<T>::half_sine(halftruck::lit<T>(0.06), 10.0, 1.0),
-                            30.0 / 3.6, 0.001, 0.0)
+        ok = sim.initialize(
+                    halftruck::damped_example_truck(), halftruck::ModelFeatures::nonlinear(),
+                    halftruck::RoadSource<T>::half_sine(halftruck::selftest::target_length(0.06), 10.0, 1.0),
+                    30.0 / 3.6, 0.001, 0.0)
                  .ok();
     }
     void step() { sim.step(); }

@@ -36,22 +36,35 @@ constexpr std::int64_t mul_q30(std::int64_t a, std::int64_t b) {
     return shift_round(a * b, kQ);
 }
 
+// The same for values below 2 in magnitude (they fit 32 bits): one 32x32->64
+// multiply, which a Cortex-M3 does in one instruction, where 64x64 needs a call.
+constexpr std::int64_t mul_q30_small(std::int64_t a, std::int64_t b) {
+    return shift_round(std::int64_t{static_cast<std::int32_t>(a)} * static_cast<std::int32_t>(b), kQ);
+}
+
+// 1/n in Q30, rounded: the series' divisions become multiplications.
+constexpr std::int64_t inverse_q30(std::int64_t n) {
+    return (kOne + n / 2) / n;
+}
+
 // sin and cos of x in Q30, |x| <= pi/4 + a little: Taylor terms through x^9 and
 // x^10, whose next terms are below 2^-30 there.
+// Every operand is below 1 in magnitude (|x| < 0.8, x2 < 0.65, each bracket in
+// (0, 1]), so every product is one 32x32->64 multiply.
 constexpr void sin_cos_q30(std::int64_t x, std::int64_t& s, std::int64_t& c) {
-    const std::int64_t x2 = mul_q30(x, x);
+    const std::int64_t x2 = mul_q30_small(x, x);
     // Horner, with 1/(k(k+1)) factors: sin = x(1 - x2/6(1 - x2/20(1 - x2/42(1 - x2/72))))
-    std::int64_t p = kOne - x2 / 72;
-    p = kOne - mul_q30(x2, p) / 42;
-    p = kOne - mul_q30(x2, p) / 20;
-    p = kOne - mul_q30(x2, p) / 6;
-    s = mul_q30(x, p);
+    std::int64_t p = kOne - mul_q30_small(x2, inverse_q30(72));
+    p = kOne - mul_q30_small(mul_q30_small(x2, p), inverse_q30(42));
+    p = kOne - mul_q30_small(mul_q30_small(x2, p), inverse_q30(20));
+    p = kOne - mul_q30_small(mul_q30_small(x2, p), inverse_q30(6));
+    s = mul_q30_small(x, p);
     // cos = 1 - x2/2(1 - x2/12(1 - x2/30(1 - x2/56(1 - x2/90))))
-    std::int64_t q = kOne - x2 / 90;
-    q = kOne - mul_q30(x2, q) / 56;
-    q = kOne - mul_q30(x2, q) / 30;
-    q = kOne - mul_q30(x2, q) / 12;
-    c = kOne - mul_q30(x2, q) / 2;
+    std::int64_t q = kOne - mul_q30_small(x2, inverse_q30(90));
+    q = kOne - mul_q30_small(mul_q30_small(x2, q), inverse_q30(56));
+    q = kOne - mul_q30_small(mul_q30_small(x2, q), inverse_q30(30));
+    q = kOne - mul_q30_small(mul_q30_small(x2, q), inverse_q30(12));
+    c = kOne - shift_round(mul_q30_small(x2, q), 1);
 }
 
 template <int F, typename O>
@@ -65,7 +78,7 @@ void sin_cos(Fixed<F, O> angle, Fixed<F, O>& sin_out, Fixed<F, O>& cos_out) {
     const std::int64_t turns = std::int64_t{angle.raw()} * kTwoOverPi;
     const std::int64_t quadrant = shift_round(turns, F + kQ);                    // nearest whole quarter turn
     const std::int64_t rest = turns - quadrant * (std::int64_t{1} << (F + kQ));  // |rest| <= 1/2 quarter turn
-    const std::int64_t x = mul_q30(shift_round(rest, F), kHalfPi);               // back to radians, Q30
+    const std::int64_t x = mul_q30_small(shift_round(rest, F), kHalfPi);         // back to radians, Q30
     std::int64_t s = 0, c = 0;
     sin_cos_q30(x, s, c);
     const int q = static_cast<int>(quadrant & 3);  // two's complement & 3 is the quadrant mod 4

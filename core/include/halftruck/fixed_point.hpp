@@ -73,19 +73,23 @@ public:
         const bool negative = value < 0;
         const std::uint64_t magnitude =
             negative ? 0 - static_cast<std::uint64_t>(value) : static_cast<std::uint64_t>(value);
-        const double as_double =
-            static_cast<double>(value) / static_cast<double>(std::uint64_t{1} << frac_bits);
+        std::uint64_t result = 0;
         if (frac_bits >= FracBits) {
             const int shift = frac_bits - FracBits;
-            const std::uint64_t half = shift > 0 ? std::uint64_t{1} << (shift - 1) : 0;
             // magnitude + half cannot wrap: magnitude <= 2^63 and half < 2^62.
-            return from_magnitude_of(shift > 0 ? (magnitude + half) >> shift : magnitude, negative, operation,
-                                     as_double);
+            result = shift > 0 ? (magnitude + (std::uint64_t{1} << (shift - 1))) >> shift : magnitude;
+        } else {
+            const int shift = FracBits - frac_bits;
+            result = magnitude > (static_cast<std::uint64_t>(kMaxRaw) >> shift) ? ~std::uint64_t{0}
+                                                                                : magnitude << shift;
         }
-        const int shift = FracBits - frac_bits;
-        if (magnitude > (static_cast<std::uint64_t>(kMaxRaw) >> shift))
-            return overflowed(operation, as_double, 0.0, negative ? -1 : 1);
-        return from_magnitude_of(magnitude << shift, negative, operation, as_double);
+        if (result > static_cast<std::uint64_t>(kMaxRaw)) {
+            // The operand as a double only here: an FPU-less ECU pays for it only on overflow.
+            const double v = static_cast<double>(value) / static_cast<double>(std::uint64_t{1} << frac_bits);
+            return overflowed(operation, v, 0.0, negative ? -1 : 1);
+        }
+        const auto r = static_cast<std::int32_t>(result);
+        return Fixed(negative ? -r : r);
     }
 
     constexpr double to_double() const { return static_cast<double>(raw_) / kScale; }
@@ -146,13 +150,6 @@ private:
         if (wide > kMaxRaw) return overflowed(operation, a.to_double(), b.to_double(), 1);
         if (wide < -std::int64_t{kMaxRaw}) return overflowed(operation, a.to_double(), b.to_double(), -1);
         return Fixed(static_cast<std::int32_t>(wide));
-    }
-
-    static Fixed from_magnitude_of(std::uint64_t magnitude, bool negative, const char* operation, double v) {
-        if (magnitude > static_cast<std::uint64_t>(kMaxRaw))
-            return overflowed(operation, v, 0.0, negative ? -1 : 1);
-        const auto value = static_cast<std::int32_t>(magnitude);
-        return Fixed(negative ? -value : value);
     }
 
     static Fixed from_magnitude(std::uint64_t magnitude, bool negative, const char* operation, Fixed a,

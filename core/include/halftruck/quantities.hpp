@@ -87,6 +87,30 @@ Out mul(Fixed<FA, O> a, Fixed<FB, O> b) {
     return Out::from_wide_raw(std::int64_t{a.raw()} * b.raw(), FA + FB, "*");  // |.| < 2^62
 }
 
+// a / b in the format Out (b must not be zero; fixed point saturates if it is).
+template <typename Out, typename A, typename B>
+constexpr Out div(A a, B b) {
+    return a / b;
+}
+template <typename Out, int FA, int FB, typename O>
+Out div(Fixed<FA, O> a, Fixed<FB, O> b) {
+    // a 2^(Fo + FB - FA) / b, rounded to nearest: the numerator's shift is at most
+    // 30 + 30 bits on a magnitude below 2^31, so it is formed in 64 bits only when
+    // it fits; otherwise the quotient cannot fit Out either.
+    constexpr int shift = Out::kFracBits + FB - FA;
+    static_assert(shift >= 0 && shift <= 32, "div: formats too far apart");
+    if (b.raw() == 0) return Out::from_wide_raw(a.raw() >= 0 ? INT64_MAX : -INT64_MAX, 0, "/0");
+    const bool negative = (a.raw() < 0) != (b.raw() < 0);
+    const auto mag = [](std::int32_t v) {
+        return v < 0 ? static_cast<std::uint64_t>(-std::int64_t{v}) : static_cast<std::uint64_t>(v);
+    };
+    const std::uint64_t num = mag(a.raw()) << shift;  // < 2^63
+    const std::uint64_t den = mag(b.raw());
+    const std::uint64_t q = (num + den / 2) / den;
+    const std::int64_t signed_q = negative ? -static_cast<std::int64_t>(q) : static_cast<std::int64_t>(q);
+    return Out::from_wide_raw(signed_q, Out::kFracBits, "/");
+}
+
 // a in the format Out.
 template <typename Out, typename A>
 constexpr Out to(A a) {

@@ -71,6 +71,15 @@ public:
         r.height_m_ = height_m;
         r.length_m_ = length_m;
         r.start_m_ = start_m;
+        // The wavenumber and h k once, here: no double arithmetic per evaluation
+        // (an M4F's FPU is single precision, an M3 has none).
+        const double k = static_cast<double>(length_m) > 0.0
+                             ? 3.14159265358979323846 / static_cast<double>(length_m)
+                             : 0.0;
+        r.wavenumber_ = in_range<C>(k) ? lit<C>(k) : lit<C>(0.0);
+        r.slope_scale_ = in_range<C>(k * ScalarTraits<L>::to_double(height_m))
+                             ? lit<C>(k * ScalarTraits<L>::to_double(height_m))
+                             : lit<C>(0.0);
         return r;
     }
 
@@ -80,6 +89,12 @@ public:
         r.length_m_ = length_m;
         r.ramp_m_ = ramp_m;
         r.start_m_ = start_m;
+        const double slope = static_cast<double>(ramp_m) > 0.0
+                                 ? ScalarTraits<L>::to_double(height_m) / static_cast<double>(ramp_m)
+                                 : 0.0;
+        r.slope_scale_ = in_range<C>(slope) ? lit<C>(slope) : lit<C>(0.0);
+        r.ramp_length_ =
+            in_range<L>(static_cast<double>(ramp_m)) ? lit<L>(static_cast<double>(ramp_m)) : lit<L>(0.0);
         return r;
     }
 
@@ -176,14 +191,29 @@ private:
         return is_finite(ScalarTraits<Q>::to_double(v));
     }
 
+    // An obstacle's local coordinate (metres from its start, at most its length)
+    // in the model's length type: the one conversion out of the position type.
+    L local(P u) const { return lit<L>(static_cast<double>(u)); }
+
+    // Spans up to 8 m (half the fixed-point length range) are worked out in the
+    // model's types; longer ones (rare: a long hump, sparse samples) in the
+    // position type, which holds any length.
+    static constexpr bool fits_length(P span_m) { return span_m <= P(8); }
+
+    R ramp_fraction(P u) const {
+        if (fits_length(ramp_m_)) return div<R>(local(u), ramp_length_);
+        return lit<R>(static_cast<double>(u / ramp_m_));
+    }
+
     RoadPoint<S> half_sine_at(P x_m) const {
         const P u = x_m - start_m_;
         if (u < P(0) || u > length_m_) return {lit<L>(0.0), lit<C>(0.0)};
-        // The phase in the position type: exact where the wheel is, whatever S.
-        const double k = 3.14159265358979323846 / static_cast<double>(length_m_);  // wavenumber, rad/m
         R sin_phase, cos_phase;
-        sin_cos(lit<R>(k * static_cast<double>(u)), sin_phase, cos_phase);
-        return {mul<L>(height_m_, sin_phase), mul<C>(mul<C>(height_m_, lit<C>(k)), cos_phase)};
+        const R phase = fits_length(length_m_)
+                            ? mul<R>(wavenumber_, local(u))
+                            : lit<R>(3.14159265358979323846 * static_cast<double>(u / length_m_));
+        sin_cos(phase, sin_phase, cos_phase);
+        return {mul<L>(height_m_, sin_phase), mul<C>(slope_scale_, cos_phase)};
     }
 
     RoadPoint<S> trapezoid_at(P x_m) const {
@@ -191,15 +221,9 @@ private:
         const L zero = lit<L>(0.0);
         if (u < P(0) || u > length_m_) return {zero, lit<C>(0.0)};
         // A zero ramp is a rectangular step: the edges are jumps, stepped through.
-        if (u < ramp_m_) return {mul<L>(height_m_, lit<R>(static_cast<double>(u / ramp_m_))), ramp_slope()};
-        if (u > length_m_ - ramp_m_)
-            return {mul<L>(height_m_, lit<R>(static_cast<double>((length_m_ - u) / ramp_m_))), -ramp_slope()};
+        if (u < ramp_m_) return {mul<L>(height_m_, ramp_fraction(u)), slope_scale_};
+        if (u > length_m_ - ramp_m_) return {mul<L>(height_m_, ramp_fraction(length_m_ - u)), -slope_scale_};
         return {height_m_, lit<C>(0.0)};
-    }
-
-    // h / R, worked out where the ramp is (only ramps have a slope).
-    C ramp_slope() const {
-        return lit<C>(ScalarTraits<L>::to_double(height_m_) / static_cast<double>(ramp_m_));
     }
 
     RoadPoint<S> profile_at(P x_m) const {
@@ -227,16 +251,25 @@ private:
             else
                 hi = mid;
         }
-        // Where between the samples, and the slope, in the position type.
-        const double dx = static_cast<double>(distance_m_[hi] - distance_m_[lo]);
+        // Differences of positions in the position type, the rest in the model's.
+        const P span = distance_m_[hi] - distance_m_[lo];
         const L rise = elevation_m_[hi] - elevation_m_[lo];
-        const double fraction = static_cast<double>(x_m - distance_m_[lo]) / dx;
-        const C slope = lit<C>(ScalarTraits<L>::to_double(rise) / dx);
-        return {elevation_m_[lo] - base + mul<L>(rise, lit<R>(fraction)), slope};
+        if (!fits_length(span)) {
+            const double dx = static_cast<double>(span);
+            const R fraction = lit<R>(static_cast<double>(x_m - distance_m_[lo]) / dx);
+            return {elevation_m_[lo] - base + mul<L>(rise, fraction),
+                    lit<C>(ScalarTraits<L>::to_double(rise) / dx)};
+        }
+        const L dx = lit<L>(static_cast<double>(span));
+        const L along = lit<L>(static_cast<double>(x_m - distance_m_[lo]));
+        return {elevation_m_[lo] - base + mul<L>(rise, div<R>(along, dx)), div<C>(rise, dx)};
     }
 
     RoadKind kind_;
     L height_m_ = lit<L>(0.0);
+    C wavenumber_ = lit<C>(0.0);   // half-sine: pi / length, rad/m
+    C slope_scale_ = lit<C>(0.0);  // half-sine: h pi / length; trapezoid: h / ramp
+    L ramp_length_ = lit<L>(0.0);  // trapezoid: the ramp in the length type
     P length_m_ = P(0);
     P ramp_m_ = P(0);
     P start_m_ = P(0);

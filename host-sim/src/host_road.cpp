@@ -75,6 +75,8 @@ const char* HostRoad::kind_name() const {
             return "trapezoid";
         case RoadKind::profile:
             return "profile";
+        case RoadKind::route:
+            return "route";
     }
     return "unknown";
 }

@@ -113,6 +113,8 @@ std::string describe_road(const RoadSpec& spec) {
                    m("ramp", spec.ramp_m) + m("start", spec.start_m);
         case RoadKind::profile:
             return "recorded profile";
+        case RoadKind::route:
+            return "compact route";
     }
     return "unknown road";
 }

@@ -30,6 +30,7 @@ public:
         run_config_.stop_at_limit = true;  // an exceeding run has said all it can
         runs_ = 0;
         steps_ = 0;
+        over_front_x_m_ = Position<T>(0);
         run_status_ = ComfortRunStatus::ok;
         if (sweep_.start(config.sweep) == LimitStatus::running) start_run();
         return sweep_.status();
@@ -44,6 +45,7 @@ public:
             steps_ += taken;
             if (!run_.finished()) continue;
             ++runs_;
+            if (run_.exceeded()) over_front_x_m_ = run_.simulation().front_x_m();
             if (sweep_.report(run_.exceeded(), run_.peak_rcl_db()) == LimitStatus::running) start_run();
         }
         return sweep_.status();
@@ -53,6 +55,10 @@ public:
     double limit_kmh() const { return sweep_.limit_kmh(); }
     double rcl_at_limit_db() const { return sweep_.rcl_at_limit_db(); }
     double first_over_kmh() const { return sweep_.first_over_kmh(); }
+    // Where the front axle was when the last run over the limit first went over
+    // (once found or below range: the run at first_over_kmh). Tells a monitor
+    // where on a long road the limit comes from.
+    Position<T> over_front_x_m() const { return over_front_x_m_; }
     std::uint64_t runs() const { return runs_; }
     std::uint64_t steps() const { return steps_; }
     ComfortRunStatus run_status() const { return run_status_; }
@@ -73,6 +79,7 @@ private:
     ComfortRunStatus run_status_ = ComfortRunStatus::ok;
     std::uint64_t runs_ = 0;
     std::uint64_t steps_ = 0;
+    Position<T> over_front_x_m_ = Position<T>(0);
 };
 
 }  // namespace halftruck

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 
+#include "halftruck/compact_route.hpp"
 #include "halftruck/scalar_traits.hpp"
 #include "halftruck/span.hpp"
 
@@ -15,7 +16,7 @@ struct RoadPoint {
     T slope;  // dr/dx, dimensionless
 };
 
-enum class RoadKind { flat, half_sine, trapezoid, profile };
+enum class RoadKind { flat, half_sine, trapezoid, profile, route };
 
 enum class RoadStatus {
     ok,
@@ -26,6 +27,8 @@ enum class RoadStatus {
     profile_too_short,  // fewer than two samples
     profile_not_finite,
     profile_not_increasing,
+    route_invalid,              // see check_route()
+    route_window_out_of_range,  // must satisfy begin <= from < to <= end
 };
 
 constexpr const char* describe(RoadStatus s) {
@@ -46,6 +49,10 @@ constexpr const char* describe(RoadStatus s) {
             return "a profile sample is not a finite number";
         case RoadStatus::profile_not_increasing:
             return "profile distances must be strictly increasing";
+        case RoadStatus::route_invalid:
+            return "the route's table or header is not valid";
+        case RoadStatus::route_window_out_of_range:
+            return "the route window must lie inside the route, from before to";
     }
     return "unknown";
 }
@@ -101,6 +108,19 @@ public:
         return r;
     }
 
+    // A window [from, to] of a compact route (caller-owned, must outlive the
+    // road): inside it the route relative to its height at `from`, flat outside,
+    // as a profile file cut to that stretch. The whole route: begin to end.
+    static RoadSource route(const CompactRoute* route, P from_m, P to_m) {
+        RoadSource r(RoadKind::route);
+        r.route_ = route;
+        r.start_m_ = from_m;
+        r.length_m_ = to_m - from_m;
+        if (route != nullptr && check_route(*route) == RouteStatus::ok)
+            r.route_reference_m_ = route_height_at(*route, from_m).elevation_m;
+        return r;
+    }
+
     // Checks once, at set-up, what at() relies on; O(samples), never per step.
     RoadStatus check() const {
         switch (kind_) {
@@ -128,6 +148,8 @@ public:
                 }
                 return RoadStatus::ok;
             }
+            case RoadKind::route:
+                return route_check();
         }
         return RoadStatus::ok;
     }
@@ -142,12 +164,14 @@ public:
                 return trapezoid_at(x_m);
             case RoadKind::profile:
                 return profile_at(x_m);
+            case RoadKind::route:
+                return route_at(x_m);
         }
         return {lit<T>(0.0), lit<T>(0.0)};
     }
 
     // Where the road's features begin and end: for an obstacle its extent, for a
-    // profile its first and last sample, for a flat road zero.
+    // profile its first and last sample, for a route its window, for a flat road zero.
     P begin_m() const {
         if (kind_ == RoadKind::profile) return distance_m_[0];
         return kind_ == RoadKind::flat ? P(0) : start_m_;
@@ -157,6 +181,8 @@ public:
         return kind_ == RoadKind::flat ? P(0) : start_m_ + length_m_;
     }
 
+    // Starts the truck at begin_m() (recorded roads) rather than before an obstacle.
+    bool recorded() const { return kind_ == RoadKind::profile || kind_ == RoadKind::route; }
     RoadKind kind() const { return kind_; }
     T height_m() const { return height_m_; }
     P length_m() const { return length_m_; }
@@ -221,6 +247,25 @@ private:
         return {elevation_m_[lo] - base + slope * along, slope};
     }
 
+    RoadStatus route_check() const {
+        if (route_ == nullptr || check_route(*route_) != RouteStatus::ok) return RoadStatus::route_invalid;
+        const P from = start_m_;
+        const P to = start_m_ + length_m_;
+        const double slack = 1e-9 * route_->spacing_m;  // a window computed from sample indices
+        if (!is_finite(static_cast<double>(from)) || !is_finite(static_cast<double>(to)) || !(from < to) ||
+            static_cast<double>(from) < route_->begin_m - slack ||
+            static_cast<double>(to) > route_->end_m() + slack)
+            return RoadStatus::route_window_out_of_range;
+        return RoadStatus::ok;
+    }
+
+    RoadPoint<T> route_at(P x_m) const {
+        if (!(x_m > start_m_)) return {lit<T>(0.0), lit<T>(0.0)};
+        const bool beyond = !(x_m < start_m_ + length_m_);
+        const RouteHeight h = route_height_at(*route_, beyond ? start_m_ + length_m_ : x_m);
+        return {lit<T>(h.elevation_m - route_reference_m_), lit<T>(beyond ? 0.0 : h.slope)};
+    }
+
     RoadKind kind_;
     T height_m_ = lit<T>(0.0);
     P length_m_ = P(0);
@@ -228,7 +273,9 @@ private:
     P start_m_ = P(0);
     Span<const P> distance_m_{};
     Span<const T> elevation_m_{};
-    double inverse_spacing_ = 0.0;  // 1 / spacing of evenly spaced samples, else 0
+    double inverse_spacing_ = 0.0;         // 1 / spacing of evenly spaced samples, else 0
+    const CompactRoute* route_ = nullptr;  // route: the table; its window is start_m_, length_m_
+    double route_reference_m_ = 0.0;       // route: the height at the window's start
 };
 
 }  // namespace halftruck

@@ -14,7 +14,7 @@ inline constexpr double kFlatRoadDurationS = 10.0;  // a flat road has no end: o
 // Where the front axle starts on this road.
 template <typename T>
 double default_start_m(const RoadSource<T>& road) {
-    return road.kind() == RoadKind::profile ? static_cast<double>(road.begin_m()) : 0.0;
+    return road.recorded() ? static_cast<double>(road.begin_m()) : 0.0;
 }
 
 // Seconds, or a negative value when the truck would never get there (speed 0).

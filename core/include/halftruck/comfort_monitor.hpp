@@ -1,0 +1,302 @@
+// The comfort monitor: the one object the ECU's task calls, once per tick.
+// initialize() once; step(inputs) each tick returns the outputs. Each tick:
+//  1. the clock: time since the last tick, and whether the tick came late;
+//  2. the inputs' plausibility (input_faults.hpp): the speed to go on, faults;
+//  3. the truck's position: the odometer when given, else the speed integrated;
+//  4. the digital twin: the model over the route at the measured speed, as many
+//     1 ms steps as the tick holds, feeding a running RMS: the predicted RCL;
+//  5. the look-ahead (lookahead_limits.hpp): the rest of the tick's budget of
+//     model steps searches the windows ahead; the limit ahead is the lowest over
+//     the windows from the rear axle to the end of the look-ahead;
+//  6. the warning (comfort_warning.hpp) from the speed against that limit and
+//     from the measured RCL.
+// Memory is fixed by the template parameters; work per tick by the budget.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "halftruck/comfort_warning.hpp"
+#include "halftruck/compact_route.hpp"
+#include "halftruck/input_faults.hpp"
+#include "halftruck/lookahead_limits.hpp"
+#include "halftruck/monitor_calibration.hpp"
+#include "halftruck/monitor_signals.hpp"
+#include "halftruck/ride_comfort.hpp"
+#include "halftruck/ride_simulation.hpp"
+#include "halftruck/running_rms.hpp"
+
+namespace halftruck {
+
+enum class MonitorStatus {
+    ok,
+    invalid_calibration,  // see MonitorSetup::calibration_field
+    invalid_params,       // see MonitorSetup::params
+    invalid_route,        // see MonitorSetup::route and ::road
+    window_not_fitting,   // rms_tau_s / (dt * block) is not 1..RmsCapacity
+    search_not_starting,  // a window's limit search refused its set-up
+    not_initialized,
+};
+
+constexpr const char* describe(MonitorStatus s) {
+    switch (s) {
+        case MonitorStatus::ok:
+            return "ok";
+        case MonitorStatus::invalid_calibration:
+            return "a calibration value is out of range";
+        case MonitorStatus::invalid_params:
+            return "invalid vehicle parameters";
+        case MonitorStatus::invalid_route:
+            return "invalid route";
+        case MonitorStatus::window_not_fitting:
+            return "the running-RMS window does not fit the monitor's capacity";
+        case MonitorStatus::search_not_starting:
+            return "the look-ahead limit search cannot start";
+        case MonitorStatus::not_initialized:
+            return "not initialised";
+    }
+    return "unknown";
+}
+
+struct MonitorSetup {
+    MonitorStatus status = MonitorStatus::not_initialized;
+    const char* calibration_field = nullptr;
+    ParamCheck params{};
+    RouteStatus route = RouteStatus::ok;
+    RoadStatus road = RoadStatus::ok;
+    constexpr bool ok() const { return status == MonitorStatus::ok; }
+};
+
+// The ECU configuration: a 1 s window of 100 block entries, 16 windows ahead.
+inline constexpr std::size_t kEcuRmsCapacity = 100;
+inline constexpr std::size_t kEcuWindowCapacity = 16;
+
+template <typename T, std::size_t RmsCapacity = kEcuRmsCapacity,
+          std::size_t WindowCapacity = kEcuWindowCapacity>
+class ComfortMonitor {
+public:
+    using P = Position<T>;
+
+    ComfortMonitor() = default;
+    // Its parts point at each other: the monitor stays where it was made.
+    ComfortMonitor(const ComfortMonitor&) = delete;
+    ComfortMonitor& operator=(const ComfortMonitor&) = delete;
+
+    // params are copied; route and calibration are caller-owned (flash) and
+    // must outlive the monitor. A monitor that failed to initialise refuses to
+    // step (its outputs stay at rest, warning off).
+    MonitorSetup initialize(const VehicleParams& params, const ModelFeatures& features,
+                            const CompactRoute& route, const MonitorCalibration& cal) {
+        ready_ = false;
+        setup_ = MonitorSetup{};
+        const auto fail = [this](MonitorStatus s) {
+            setup_.status = s;
+            return setup_;
+        };
+        setup_.calibration_field = check_calibration(cal).field;
+        if (setup_.calibration_field != nullptr) return fail(MonitorStatus::invalid_calibration);
+        setup_.params = check_params(params);
+        if (!setup_.params.ok()) return fail(MonitorStatus::invalid_params);
+        setup_.route = check_route(route);
+        if (setup_.route != RouteStatus::ok) return fail(MonitorStatus::invalid_route);
+        params_ = params;
+        cal_ = &cal;
+        route_ = &route;
+        const RoadSource<T> whole = RoadSource<T>::route(&route, P(route.begin_m), P(route.end_m()));
+        setup_.road = whole.check();
+        if (setup_.road != RoadStatus::ok) return fail(MonitorStatus::invalid_route);
+        const SimSetup sim = twin_.initialize(params_, features, whole, 0.0, cal.model_dt_s, route.begin_m);
+        if (!sim.ok()) return fail(MonitorStatus::invalid_route);
+        const double block = static_cast<double>(cal.rms_block_samples);
+        if (!twin_rms_.initialize(entries(cal.rms_tau_s / (cal.model_dt_s * block)), cal.rms_block_samples) ||
+            !measured_rms_.initialize(entries(cal.rms_tau_s / (cal.tick_period_s * block)),
+                                      cal.rms_block_samples))
+            return fail(MonitorStatus::window_not_fitting);
+        if (!ahead_.initialize(params_, features, route, cal))
+            return fail(MonitorStatus::search_not_starting);
+        faults_.reset(cal);
+        warning_.reset(cal);
+        out_ = MonitorOutputs{};
+        out_.front_x_m = route.begin_m;
+        started_ = false;
+        last_us_ = 0;
+        monitor_us_ = 0;
+        monitor_s_ = 0.0;
+        twin_s_ = 0.0;
+        x_m_ = route.begin_m;
+        measured_samples_ = 0;
+        ready_ = true;
+        setup_.status = MonitorStatus::ok;
+        return setup_;
+    }
+    // The calibration is kept by address: a temporary would dangle.
+    MonitorSetup initialize(const VehicleParams&, const ModelFeatures&, const CompactRoute&,
+                            const MonitorCalibration&&) = delete;
+
+    const MonitorOutputs& step(const MonitorInputs& in) {
+        if (!ready_) return out_;
+        const MonitorCalibration& c = *cal_;
+        // 1. The clock. A clock that goes backwards counts as a late tick, never as negative time.
+        // Monitor time is kept in whole microseconds, so timers land on exact ticks.
+        std::uint64_t elapsed_us = 0;
+        bool late = false;
+        if (started_) {
+            if (in.time_us >= last_us_)
+                elapsed_us = in.time_us - last_us_;
+            else
+                late = true;
+        }
+        const double elapsed_s = static_cast<double>(elapsed_us) * 1e-6;
+        late = late || elapsed_s > c.tick_period_s + c.late_tick_tolerance_s;
+        started_ = true;
+        last_us_ = in.time_us;
+        monitor_us_ += elapsed_us;
+        monitor_s_ = static_cast<double>(monitor_us_) * 1e-6;
+
+        // 2. Inputs.
+        faults_.update(in, monitor_s_, late);
+        const double speed_kmh = faults_.speed_kmh();
+        const double speed_mps = speed_kmh / 3.6;
+
+        // 3. Position along the route.
+        if (in.odometer_valid && is_finite(in.odometer_m) && in.odometer_m > -1e9 && in.odometer_m < 1e9)
+            x_m_ = in.odometer_m;
+        else
+            x_m_ += speed_mps * elapsed_s;
+
+        // 4. The twin, following the position: at the measured speed, corrected
+        // (beyond a 1 mm dead band) when the odometer or a capped tick moved it away.
+        const std::uint32_t budget = c.budget_steps_per_tick;
+        double due = (monitor_s_ - twin_s_) / c.model_dt_s + 1e-6;
+        if (due > 1000.0) {  // more than a second behind (a long pause): let the time go
+            twin_s_ = monitor_s_ - 1000.0 * c.model_dt_s;
+            due = 1000.0;
+        }
+        std::uint32_t n = due >= 1.0 ? static_cast<std::uint32_t>(due) : 0;
+        if (n > budget) n = budget;
+        if (n > 0) {
+            const double span_s = static_cast<double>(n) * c.model_dt_s;
+            twin_s_ += span_s;
+            const double target_m = x_m_ - speed_mps * (monitor_s_ - twin_s_);
+            const double error_m = target_m - (static_cast<double>(twin_.front_x_m()) + speed_mps * span_s);
+            double twin_mps = speed_mps;
+            if (error_m > 1e-3 || error_m < -1e-3) twin_mps = speed_mps + error_m / span_s;
+            if (!(twin_mps > 0.0)) twin_mps = 0.0;
+            if (twin_mps > c.max_speed_kmh / 3.6) twin_mps = c.max_speed_kmh / 3.6;
+            twin_.set_speed_mps(lit<T>(twin_mps));
+            for (std::uint32_t i = 0; i < n; ++i) {
+                twin_.step();
+                twin_rms_.push(twin_.current().comfort_acc_mps2);
+            }
+        }
+
+        // Measured RCL: valid once a whole window of sound samples has come in.
+        if (faults_.acc_sound()) {
+            measured_rms_.push(lit<T>(faults_.acc_mps2()));
+            if (measured_samples_ < measured_window_samples()) ++measured_samples_;
+        } else if (measured_samples_ > 0) {
+            measured_rms_.reset();
+            measured_samples_ = 0;
+        }
+        const bool measured_valid = measured_samples_ >= measured_window_samples();
+
+        // 5. The look-ahead.
+        const double wheelbase_m = params_.wheelbase_m();
+        const std::uint64_t searched = ahead_.work(budget - n, x_m_ - wheelbase_m);
+        double lookahead_m = speed_mps * c.lead_time_s;
+        if (lookahead_m < c.min_lookahead_m) lookahead_m = c.min_lookahead_m;
+        const double most_m = ahead_.max_lookahead_m(wheelbase_m);
+        if (lookahead_m > most_m) lookahead_m = most_m;
+        const LimitAhead limit = ahead_.query(x_m_ - wheelbase_m, x_m_ + lookahead_m);
+
+        // 6. The warning.
+        WarningDemand d;
+        d.speed_kmh = speed_kmh;
+        d.limit_known = limit.known;
+        d.limit_ready = limit.state == LimitState::ready;
+        d.route_over = limit.state == LimitState::none_ahead;
+        d.limit_kmh = limit.limit_kmh;
+        d.rcl_valid = measured_valid;
+        d.rcl_db = measured_valid ? db_of(measured_rms_) : 0.0;
+        d.frozen = !faults_.speed_sound();
+        warning_.update(monitor_s_, d);
+
+        out_.time_us = in.time_us;
+        out_.warning = warning_.on();
+        out_.warning_reason = warning_.reason();
+        out_.speed_kmh = speed_kmh;
+        out_.front_x_m = x_m_;
+        out_.predicted_acc_mps2 = ScalarTraits<T>::to_double(twin_.current().comfort_acc_mps2);
+        out_.predicted_rcl_db = db_of(twin_rms_);
+        out_.limit_state = limit.state;
+        out_.limit_known = limit.known;
+        out_.limit_ahead_kmh = limit.limit_kmh;
+        out_.limit_from_m = limit.from_m;
+        out_.lookahead_m = lookahead_m;
+        out_.measured_rcl_db = d.rcl_db;
+        out_.measured_rcl_valid = measured_valid;
+        out_.fault_bits = faults_.bits();
+        out_.fault_reason = faults_.first();
+        out_.fault = out_.fault_bits != 0;
+        out_.twin_steps_this_tick = n;
+        out_.steps_this_tick = n + static_cast<std::uint32_t>(searched);
+        out_.total_steps += out_.steps_this_tick;
+        out_.windows_searched = ahead_.windows_searched();
+        ++out_.ticks;
+        return out_;
+    }
+
+    const MonitorOutputs& outputs() const { return out_; }
+    const MonitorSetup& setup() const { return setup_; }
+    bool ready() const { return ready_; }
+    const LookaheadLimits<T, RmsCapacity, WindowCapacity>& lookahead() const { return ahead_; }
+    const RideSimulation<T>& twin() const { return twin_; }
+
+    // The highest speed at which the look-ahead keeps up at worst: one hop of
+    // road per worst-case window search at the tick's spare budget.
+    double sustained_speed_kmh() const {
+        if (!ready_) return 0.0;
+        const double spare =
+            static_cast<double>(cal_->budget_steps_per_tick) - cal_->tick_period_s / cal_->model_dt_s;
+        const double hop_m = ahead_.hop_m();
+        const double window_s = static_cast<double>(ahead_.worst_steps()) / spare * cal_->tick_period_s;
+        return 3.6 * hop_m / window_s;
+    }
+
+private:
+    std::size_t measured_window_samples() const {
+        return measured_rms_.window_entries() * measured_rms_.block_samples();
+    }
+
+    static std::size_t entries(double n) {
+        if (!(n >= 0.5) || n > 1e9) return 0;
+        return static_cast<std::size_t>(n + 0.5);
+    }
+
+    static double db_of(const RunningRms<T, RmsCapacity>& rms) {
+        const double ms = ScalarTraits<T>::to_double(rms.mean_square());
+        return ms > 0.0 ? rcl_db_of_mean_square(ms) : -__builtin_huge_val();
+    }
+
+    VehicleParams params_{};
+    const MonitorCalibration* cal_ = &kDefaultMonitorCalibration;
+    const CompactRoute* route_ = nullptr;
+    RideSimulation<T> twin_{};
+    RunningRms<T, RmsCapacity> twin_rms_{};
+    RunningRms<T, RmsCapacity> measured_rms_{};
+    LookaheadLimits<T, RmsCapacity, WindowCapacity> ahead_{};
+    InputFaults faults_{};
+    ComfortWarning warning_{};
+    MonitorOutputs out_{};
+    MonitorSetup setup_{};
+    std::uint64_t last_us_ = 0;
+    std::uint64_t monitor_us_ = 0;  // monotonic time since the first tick
+    double monitor_s_ = 0.0;        // the same in seconds
+    double twin_s_ = 0.0;           // the time the twin has reached
+    double x_m_ = 0.0;              // front axle along the route
+    std::size_t measured_samples_ = 0;
+    bool started_ = false;
+    bool ready_ = false;
+};
+
+}  // namespace halftruck

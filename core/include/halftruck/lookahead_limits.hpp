@@ -1,0 +1,243 @@
+// The comfort limits of the road ahead. The route is cut into windows of
+// window_length_m every window_hop_m (on the sample grid); each window is
+// searched alone for its comfort speed limit (ComfortLimitSearch over the route
+// seen through the window: exactly a profile file cut to that stretch), in
+// bounded slices of model steps. A window's limit does not depend on the truck's
+// speed, so it is searched once, in route order, and kept in a small ring of the
+// windows ahead until the truck has passed it.
+//
+// Where a window's limit applies: a window's limit comes from the place where
+// the run at the first speed over the limit first went over (the front axle at
+// x_over): the cause lies within one RMS window of road and a wheelbase before
+// it, and the rear axle leaves it a wheelbase after. So the limit applies to
+// [x_over - v_over * tau - wheelbase, x_over + wheelbase] (inside the window
+// from its start), not to the whole window: a speed bump does not hold the
+// warning for the rest of a 60 m window. A window with no speed over the limit
+// up to the sweep's top says nothing below that top.
+//
+// Overlapping windows (length > hop) give every obstacle a window that holds it
+// with at least length - hop of road before it: run-up, as the stretch alone has.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "halftruck/comfort_limit_search.hpp"
+#include "halftruck/compact_route.hpp"
+#include "halftruck/monitor_calibration.hpp"
+#include "halftruck/monitor_signals.hpp"
+#include "halftruck/road_source.hpp"
+
+namespace halftruck {
+
+struct LimitAhead {
+    LimitState state = LimitState::not_ready;
+    bool known = false;      // at least one window in the range is searched
+    double limit_kmh = 0.0;  // the lowest that applies there (the sweep's top if none)
+    double from_m = 0.0;     // where it starts to apply
+};
+
+template <typename T, std::size_t RmsCapacity, std::size_t WindowCapacity>
+class LookaheadLimits {
+    static_assert(WindowCapacity >= 3, "the ring holds the window under the truck, the next, and one ahead");
+
+public:
+    using P = Position<T>;
+
+    // The route, params and calibration are caller-owned and must outlive this.
+    // False when a window's search cannot start (see search_status()).
+    bool initialize(const VehicleParams& params, const ModelFeatures& features, const CompactRoute& route,
+                    const MonitorCalibration& cal) {
+        params_ = &params;
+        features_ = features;
+        route_ = &route;
+        config_.sweep = cal.sweep;
+        config_.run.dt_s = cal.model_dt_s;
+        config_.run.tau_s = cal.rms_tau_s;
+        config_.run.block_samples = cal.rms_block_samples;
+        config_.run.limit_db = cal.limit_db;
+        wheelbase_m_ = params.wheelbase_m();
+        const double spacing = route.spacing_m;
+        const std::size_t last = route.count - 1;
+        hop_samples_ = rounded_samples(cal.window_hop_m / spacing);
+        length_samples_ = rounded_samples(cal.window_length_m / spacing);
+        if (length_samples_ < hop_samples_) length_samples_ = hop_samples_;
+        if (length_samples_ > last) length_samples_ = last;
+        core_offset_samples_ = (length_samples_ - hop_samples_) / 2;
+        windows_ =
+            last > length_samples_ ? 1 + (last - length_samples_ + hop_samples_ - 1) / hop_samples_ : 1;
+        oldest_ = 0;
+        next_ = 0;
+        searched_ = 0;
+        searching_ = false;
+        worst_steps_ = worst_window_steps(params.wheelbase_m());
+        // One trial start finds every set-up error before the first tick.
+        const LimitStatus trial = search_.start(params, features, window_road(0), config_);
+        return trial != LimitStatus::invalid;
+    }
+
+    // Drops the windows whose core is behind rear_x_m, then searches ahead for
+    // at most max_steps model steps. Returns the steps taken.
+    std::uint64_t work(std::uint64_t max_steps, double rear_x_m) {
+        while (oldest_ < next_ && window_to_m(oldest_) < rear_x_m &&
+               ring_[oldest_ % WindowCapacity].apply_to_m < rear_x_m)
+            ++oldest_;
+        // The truck got ahead of the search (a slow start, a jump of the odometer): chase it.
+        while (next_ < windows_ && window_to_m(next_) < rear_x_m) {
+            searching_ = false;
+            oldest_ = ++next_;
+        }
+        std::uint64_t taken = 0;
+        while (taken < max_steps && next_ < windows_ && next_ - oldest_ < WindowCapacity) {
+            if (!searching_) {
+                search_.start(*params_, features_, window_road(next_), config_);
+                searching_ = true;
+            }
+            const std::uint64_t before = search_.steps();
+            const LimitStatus s = search_.run(max_steps - taken);
+            taken += search_.steps() - before;
+            if (s == LimitStatus::running) break;
+            store(ring_[next_ % WindowCapacity], s);
+            searching_ = false;
+            ++next_;
+            ++searched_;
+        }
+        return taken;
+    }
+
+    // The lowest limit that applies anywhere in [from_m, to_m]; not_ready when a
+    // window reaching into it is not searched yet.
+    LimitAhead query(double from_m, double to_m) const {
+        LimitAhead a;
+        if (from_m > route_->end_m()) {
+            a.state = LimitState::none_ahead;
+            return a;
+        }
+        a.state = LimitState::ready;
+        a.limit_kmh = config_.sweep.v_hi_kmh;
+        a.from_m = from_m;
+        // Windows before oldest_ are behind from_m; at most WindowCapacity + 1 steps.
+        for (std::size_t k = oldest_; k < windows_ && window_from_m(k) <= to_m; ++k) {
+            if (window_to_m(k) < from_m) continue;
+            if (k >= next_) {
+                a.state = LimitState::not_ready;
+                break;
+            }
+            a.known = true;
+            const Slot& slot = ring_[k % WindowCapacity];
+            if (slot.apply_to_m < from_m || slot.apply_from_m > to_m) continue;
+            if (slot.limit_kmh < a.limit_kmh) {
+                a.limit_kmh = slot.limit_kmh;
+                a.from_m = slot.apply_from_m;
+            }
+        }
+        return a;
+    }
+
+    // The look-ahead the ring can always serve once the search keeps up: the
+    // windows from the one under the rear axle to the one past the end of the
+    // look-ahead, with one being searched.
+    double max_lookahead_m(double wheelbase_m) const {
+        return static_cast<double>(WindowCapacity - 2) * hop_m() - wheelbase_m;
+    }
+
+    // The most model steps one window's search can take: every sweep speed
+    // comfortable and the bisection at the slowest (the runs' default lengths).
+    std::uint64_t worst_steps() const { return worst_steps_; }
+    std::size_t window_count() const { return windows_; }
+    double hop_m() const { return static_cast<double>(hop_samples_) * route_->spacing_m; }
+    double length_m() const { return static_cast<double>(length_samples_) * route_->spacing_m; }
+    std::size_t windows_searched() const { return searched_; }
+    double window_from_m(std::size_t k) const { return sample_m(k * hop_samples_); }
+    double window_to_m(std::size_t k) const { return sample_m(window_end_sample(k)); }
+    double core_from_m(std::size_t k) const {
+        return k == 0 ? route_->begin_m : sample_m(k * hop_samples_ + core_offset_samples_);
+    }
+    double core_to_m(std::size_t k) const {
+        return k + 1 >= windows_ ? route_->end_m()
+                                 : sample_m(k * hop_samples_ + core_offset_samples_ + hop_samples_);
+    }
+    // A searched window's result (k must be in the ring: oldest <= k < next).
+    double window_limit_kmh(std::size_t k) const { return ring_[k % WindowCapacity].limit_kmh; }
+    double window_apply_from_m(std::size_t k) const { return ring_[k % WindowCapacity].apply_from_m; }
+    double window_apply_to_m(std::size_t k) const { return ring_[k % WindowCapacity].apply_to_m; }
+    std::uint64_t window_steps(std::size_t k) const { return ring_[k % WindowCapacity].steps; }
+    LimitStatus window_status(std::size_t k) const { return ring_[k % WindowCapacity].status; }
+    std::size_t next_window() const { return next_; }
+    std::size_t oldest_window() const { return oldest_; }
+
+    RoadSource<T> window_road(std::size_t k) const {
+        return RoadSource<T>::route(route_, P(window_from_m(k)), P(window_to_m(k)));
+    }
+
+private:
+    struct Slot {
+        LimitStatus status = LimitStatus::invalid;
+        double limit_kmh = 0.0;
+        double apply_from_m = 0.0;
+        double apply_to_m = 0.0;
+        std::uint64_t steps = 0;
+    };
+
+    void store(Slot& slot, LimitStatus s) const {
+        const std::size_t k = next_;
+        slot.status = s;
+        slot.steps = search_.steps();
+        slot.limit_kmh = search_.limit_kmh();
+        slot.apply_from_m = window_from_m(k);
+        slot.apply_to_m = window_to_m(k);
+        if (s == LimitStatus::found || s == LimitStatus::below_range) {
+            const double over_m = static_cast<double>(search_.over_front_x_m());
+            const double reach_m = search_.first_over_kmh() / 3.6 * config_.run.tau_s + wheelbase_m_;
+            if (over_m - reach_m > slot.apply_from_m) slot.apply_from_m = over_m - reach_m;
+            slot.apply_to_m = over_m + wheelbase_m_;
+        } else if (s == LimitStatus::invalid) {
+            slot.limit_kmh = 0.0;  // a search that could not run never says "comfortable"
+        }
+    }
+
+    static std::size_t rounded_samples(double n) {
+        if (!(n >= 1.0)) return 1;
+        if (n > 1e9) return 1000000000;
+        return static_cast<std::size_t>(n + 0.5);
+    }
+    double sample_m(std::size_t i) const {
+        return route_->begin_m + route_->spacing_m * static_cast<double>(i);
+    }
+    std::size_t window_end_sample(std::size_t k) const {
+        const std::size_t end = k * hop_samples_ + length_samples_;
+        return end < route_->count - 1 ? end : route_->count - 1;
+    }
+
+    std::uint64_t worst_window_steps(double wheelbase_m) const {
+        const SweepConfig& s = config_.sweep;
+        const double length_m = static_cast<double>(length_samples_) * route_->spacing_m + wheelbase_m;
+        const auto run = [&](double kmh) {
+            return run_steps(length_m / (kmh / 3.6) + kRunTailS, config_.run.dt_s) + 1.0;
+        };
+        double total = 0.0;
+        const double sweeps = (s.v_hi_kmh - s.v_lo_kmh) / s.sweep_step_kmh;
+        for (double i = 0.0; i <= sweeps + 1e-9; i += 1.0) total += run(s.v_lo_kmh + i * s.sweep_step_kmh);
+        for (double gap = s.sweep_step_kmh; gap > s.resolution_kmh; gap *= 0.5) total += run(s.v_lo_kmh);
+        return static_cast<std::uint64_t>(total);
+    }
+
+    const VehicleParams* params_ = nullptr;
+    ModelFeatures features_{};
+    const CompactRoute* route_ = nullptr;
+    LimitSearchConfig config_{};
+    ComfortLimitSearch<T, RmsCapacity> search_{};
+    Slot ring_[WindowCapacity] = {};
+    std::size_t hop_samples_ = 1;
+    std::size_t length_samples_ = 1;
+    std::size_t core_offset_samples_ = 0;
+    std::size_t windows_ = 0;
+    std::size_t oldest_ = 0;  // the first window still in the ring
+    std::size_t next_ = 0;    // the window being searched (or next to be)
+    std::size_t searched_ = 0;
+    std::uint64_t worst_steps_ = 0;
+    double wheelbase_m_ = 0.0;
+    bool searching_ = false;
+};
+
+}  // namespace halftruck

@@ -1,0 +1,112 @@
+// The comfort monitor's calibration: every threshold, margin, budget and window
+// in one constant struct, as calibration data lives in flash (one
+// `constexpr MonitorCalibration` per truck variant). Held in double: these are
+// decisions about time, speed and distance, never model arithmetic.
+#pragma once
+
+#include <cstdint>
+
+#include "halftruck/ride_comfort.hpp"
+#include "halftruck/scalar_traits.hpp"
+#include "halftruck/speed_limit_sweep.hpp"
+
+namespace halftruck {
+
+struct MonitorCalibration {
+    // Timing. The task runs every tick_period_s; the model steps at model_dt_s,
+    // as many steps per tick as the time since the last one holds.
+    double tick_period_s = 0.001;
+    double model_dt_s = 0.001;
+    double late_tick_tolerance_s = 0.0005;  // a tick more than this after its due time is late
+
+    // Comfort estimator: the 1 s running RMS, fed block mean squares of 10 steps
+    // (100 entries a second: the "1 s window at 100 Hz" that fits an ECU's RAM).
+    double rms_tau_s = 1.0;
+    std::uint32_t rms_block_samples = 10;
+    double limit_db = kComfortLimitDb;
+
+    // Warning on speed: on when speed > limit ahead - margin; off only when
+    // speed <= limit ahead - margin - hysteresis. Measured RCL: on above
+    // measured_rcl_on_db, off below it minus its hysteresis.
+    double warning_margin_kmh = 2.0;
+    double warning_hysteresis_kmh = 2.0;
+    double measured_rcl_on_db = kComfortLimitDb;
+    double measured_rcl_hysteresis_db = 1.0;
+    double min_on_s = 2.0;   // a warning once raised stays at least this long
+    double min_off_s = 1.0;  // and once cleared stays off at least this long
+
+    // Look-ahead: the route is cut into windows of window_length_m every
+    // window_hop_m; each is searched alone for its comfort limit. A window stands
+    // for the middle hop of itself (its "core"): the rest is run-up and run-out.
+    double window_length_m = 60.0;
+    double window_hop_m = 30.0;
+    // How far ahead the limit is wanted: lead_time_s at the current speed, at
+    // least min_lookahead_m (see docs/monitor.md for why this is ready in time).
+    double lead_time_s = 4.0;
+    double min_lookahead_m = 20.0;
+    // The search of one window: a coarse sweep from 10 km/h in 10 km/h steps,
+    // then bisection to 0.5 km/h (cheaper than the spec's 1 km/h sweep from 5).
+    SweepConfig sweep{10.0, 130.0, 10.0, 0.5};
+    // Model steps a tick may do in all: the digital twin's first, the look-ahead
+    // search gets the rest.
+    std::uint32_t budget_steps_per_tick = 200;
+
+    // Input faults.
+    bool has_accelerometer = false;     // acc_missing is a fault only when there is one
+    double max_speed_kmh = 150.0;       // above: speed_implausible
+    double max_accel_mps2 = 4.0;        // a laden truck's best acceleration
+    double max_decel_mps2 = 10.0;       // full braking, with some slack
+    double speed_jump_slack_kmh = 1.0;  // on top of the rate: the bus signal's resolution
+    double stale_timeout_s = 2.0;       // the speed frame counter must advance within this
+    double max_abs_acc_mps2 = 30.0;     // a body acceleration beyond 3 g is a sensor fault
+    double recovery_s = 1.0;            // good inputs for this long clear a fault
+};
+
+// The ECU's calibration: the defaults.
+inline constexpr MonitorCalibration kDefaultMonitorCalibration{};
+
+struct CalibrationCheck {
+    const char* field = nullptr;  // the first invalid field, or null
+    constexpr bool ok() const { return field == nullptr; }
+};
+
+// The first field out of its range, by name.
+constexpr CalibrationCheck check_calibration(const MonitorCalibration& c) {
+    const auto positive = [](double v) { return is_finite(v) && v > 0.0; };
+    const auto not_negative = [](double v) { return is_finite(v) && v >= 0.0; };
+    if (!positive(c.tick_period_s) || c.tick_period_s > 1.0) return {"tick_period_s"};
+    if (!positive(c.model_dt_s) || c.model_dt_s > c.tick_period_s) return {"model_dt_s"};
+    if (!not_negative(c.late_tick_tolerance_s)) return {"late_tick_tolerance_s"};
+    if (!positive(c.rms_tau_s)) return {"rms_tau_s"};
+    if (c.rms_block_samples < 1 || c.rms_block_samples > 100000) return {"rms_block_samples"};
+    if (!is_finite(c.limit_db)) return {"limit_db"};
+    if (!not_negative(c.warning_margin_kmh)) return {"warning_margin_kmh"};
+    if (!not_negative(c.warning_hysteresis_kmh)) return {"warning_hysteresis_kmh"};
+    if (!is_finite(c.measured_rcl_on_db)) return {"measured_rcl_on_db"};
+    if (!not_negative(c.measured_rcl_hysteresis_db)) return {"measured_rcl_hysteresis_db"};
+    if (!not_negative(c.min_on_s)) return {"min_on_s"};
+    if (!not_negative(c.min_off_s)) return {"min_off_s"};
+    if (!positive(c.window_length_m) || c.window_length_m > 10000.0) return {"window_length_m"};
+    if (!positive(c.window_hop_m) || c.window_hop_m > c.window_length_m) return {"window_hop_m"};
+    if (!not_negative(c.lead_time_s) || c.lead_time_s > 600.0) return {"lead_time_s"};
+    if (!not_negative(c.min_lookahead_m)) return {"min_lookahead_m"};
+    if (!positive(c.sweep.v_lo_kmh)) return {"sweep.v_lo_kmh"};
+    if (!is_finite(c.sweep.v_hi_kmh) || !(c.sweep.v_hi_kmh > c.sweep.v_lo_kmh)) return {"sweep.v_hi_kmh"};
+    if (!positive(c.sweep.sweep_step_kmh) ||
+        (c.sweep.v_hi_kmh - c.sweep.v_lo_kmh) / c.sweep.sweep_step_kmh > 1000.0)
+        return {"sweep.sweep_step_kmh"};
+    if (!positive(c.sweep.resolution_kmh)) return {"sweep.resolution_kmh"};
+    // The twin needs its steps of a nominal tick, the search at least one more.
+    if (static_cast<double>(c.budget_steps_per_tick) < c.tick_period_s / c.model_dt_s + 1.0)
+        return {"budget_steps_per_tick"};
+    if (!positive(c.max_speed_kmh) || c.max_speed_kmh > 1000.0) return {"max_speed_kmh"};
+    if (!positive(c.max_accel_mps2)) return {"max_accel_mps2"};
+    if (!positive(c.max_decel_mps2)) return {"max_decel_mps2"};
+    if (!not_negative(c.speed_jump_slack_kmh)) return {"speed_jump_slack_kmh"};
+    if (!positive(c.stale_timeout_s)) return {"stale_timeout_s"};
+    if (!positive(c.max_abs_acc_mps2)) return {"max_abs_acc_mps2"};
+    if (!not_negative(c.recovery_s)) return {"recovery_s"};
+    return {};
+}
+
+}  // namespace halftruck

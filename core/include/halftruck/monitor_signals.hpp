@@ -1,0 +1,142 @@
+// What the comfort monitor reads and writes each tick, and the names of its
+// warning and fault reasons (stable strings: they go into logs and JSON).
+// Signals are double: they are the monitor's decisions, not model arithmetic.
+#pragma once
+
+#include <cstdint>
+
+namespace halftruck {
+
+struct MonitorInputs {
+    std::uint64_t time_us = 0;  // the platform's clock at the tick, microseconds
+    // Vehicle speed from the bus: its value, the frame's validity bit, and the
+    // frame counter (a value whose counter has not moved for the stale timeout is stale).
+    double speed_kmh = 0.0;
+    bool speed_valid = false;
+    std::uint32_t speed_frame = 0;
+    // Measured body vertical acceleration, where the truck has a sensor.
+    double acc_mps2 = 0.0;
+    bool acc_valid = false;
+    // Distance along the route, where an odometer gives it; replaces integrating the speed.
+    double odometer_m = 0.0;
+    bool odometer_valid = false;
+};
+
+enum class WarningReason : std::uint8_t { none, limit_ahead, measured_rcl };
+
+constexpr const char* warning_reason_name(WarningReason r) {
+    switch (r) {
+        case WarningReason::none:
+            return "none";
+        case WarningReason::limit_ahead:
+            return "limit_ahead";
+        case WarningReason::measured_rcl:
+            return "measured_rcl";
+    }
+    return "unknown";
+}
+
+// In priority order: the output names the first active one.
+enum class FaultReason : std::uint8_t {
+    none,
+    speed_invalid,      // the frame's validity bit is off
+    speed_not_finite,   // NaN or infinite
+    speed_negative,     // below zero
+    speed_implausible,  // above the calibration's maximum
+    speed_stale,        // the frame counter has not advanced within the timeout
+    speed_jump,         // changed faster than a truck can accelerate or brake
+    tick_late,          // the tick came later than its due time plus the tolerance
+    acc_missing,        // no valid acceleration, on a truck that has the sensor
+    acc_not_finite,
+    acc_implausible,  // beyond the calibration's maximum magnitude
+    count_,
+};
+
+inline constexpr int kFaultReasonCount = static_cast<int>(FaultReason::count_);
+
+constexpr const char* fault_reason_name(FaultReason r) {
+    switch (r) {
+        case FaultReason::none:
+            return "none";
+        case FaultReason::speed_invalid:
+            return "speed_invalid";
+        case FaultReason::speed_not_finite:
+            return "speed_not_finite";
+        case FaultReason::speed_negative:
+            return "speed_negative";
+        case FaultReason::speed_implausible:
+            return "speed_implausible";
+        case FaultReason::speed_stale:
+            return "speed_stale";
+        case FaultReason::speed_jump:
+            return "speed_jump";
+        case FaultReason::tick_late:
+            return "tick_late";
+        case FaultReason::acc_missing:
+            return "acc_missing";
+        case FaultReason::acc_not_finite:
+            return "acc_not_finite";
+        case FaultReason::acc_implausible:
+            return "acc_implausible";
+        case FaultReason::count_:
+            break;
+    }
+    return "unknown";
+}
+
+constexpr std::uint32_t fault_bit(FaultReason r) {
+    return std::uint32_t{1} << static_cast<int>(r);
+}
+
+// Whether the comfort limit ahead is known over the whole look-ahead.
+enum class LimitState : std::uint8_t {
+    not_ready,  // a window in the look-ahead has not been searched yet: never "comfortable"
+    ready,
+    none_ahead,  // past the route's end
+};
+
+constexpr const char* limit_state_name(LimitState s) {
+    switch (s) {
+        case LimitState::not_ready:
+            return "not_ready";
+        case LimitState::ready:
+            return "ready";
+        case LimitState::none_ahead:
+            return "none_ahead";
+    }
+    return "unknown";
+}
+
+struct MonitorOutputs {
+    std::uint64_t time_us = 0;
+    bool warning = false;
+    WarningReason warning_reason = WarningReason::none;
+    // The speed the monitor decided on (the measured one once plausible), km/h.
+    double speed_kmh = 0.0;
+    double front_x_m = 0.0;  // front axle along the route
+    // Digital twin at the measured speed over the route under the truck.
+    double predicted_acc_mps2 = 0.0;
+    double predicted_rcl_db = 0.0;  // running RMS; -inf before any motion
+    // Comfort limit ahead: the lowest of the searched windows in the look-ahead,
+    // and where (front-axle position) it starts to apply.
+    LimitState limit_state = LimitState::not_ready;
+    double limit_ahead_kmh = 0.0;  // meaningful unless nothing at all is ready
+    bool limit_known = false;      // at least one window in the look-ahead is ready
+    double limit_from_m = 0.0;
+    double lookahead_m = 0.0;
+    // Measured RCL from the accelerometer (valid only with a sound sensor).
+    double measured_rcl_db = 0.0;
+    bool measured_rcl_valid = false;
+    // Faults: any active, the first by priority, all as bits of fault_bit().
+    bool fault = false;
+    FaultReason fault_reason = FaultReason::none;
+    std::uint32_t fault_bits = 0;
+    // Work: model steps this tick (twin + search), and totals.
+    std::uint32_t steps_this_tick = 0;
+    std::uint32_t twin_steps_this_tick = 0;
+    std::uint64_t total_steps = 0;
+    std::uint64_t windows_searched = 0;
+    std::uint64_t ticks = 0;
+};
+
+}  // namespace halftruck

@@ -27,6 +27,11 @@ endif()
 add_library(halftruck_core INTERFACE)
 target_include_directories(halftruck_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 
+# The platform seam (ControllerPlatform, ControllerLoop): headers only, freestanding.
+add_library(halftruck_platform INTERFACE)
+target_include_directories(halftruck_platform INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/platform/include)
+target_link_libraries(halftruck_platform INTERFACE halftruck_core)
+
 # A cross build (toolchain/arm-none-eabi.cmake) makes the ECU images and their
 # emulator tests, nothing of the host.
 if(CMAKE_CROSSCOMPILING)

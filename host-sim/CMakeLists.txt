@@ -1,9 +1,11 @@
 # Host-side readers, writers and commands, shared by the tool and its tests.
 file(GLOB HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(REMOVE_ITEM HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
-add_library(halftruck_host STATIC ${HOST_SOURCES})
-target_include_directories(halftruck_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(halftruck_host PUBLIC halftruck_core)
+# The host's implementation of the controller platform, for the replay harness.
+file(GLOB HOST_PLATFORM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/platform/host/*.cpp)
+add_library(halftruck_host STATIC ${HOST_SOURCES} ${HOST_PLATFORM_SOURCES})
+target_include_directories(halftruck_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/platform/host)
+target_link_libraries(halftruck_host PUBLIC halftruck_core halftruck_platform)
 
 add_executable(halftruck src/main.cpp)
 target_link_libraries(halftruck PRIVATE halftruck_host)

@@ -12,5 +12,6 @@ int sweep_command(const std::vector<std::string>& args);
 int limit_command(const std::vector<std::string>& args);
 int paper_command(const std::vector<std::string>& args);
 int road_command(const std::vector<std::string>& args);
+int replay_command(const std::vector<std::string>& args);
 
 }  // namespace halftruck::host

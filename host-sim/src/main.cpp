@@ -17,7 +17,8 @@ void usage(std::FILE* to) {
                  "  sweep      peak and overall RCL at each speed of a range\n"
                  "  limit      the comfort speed limit of a road (peak RCL <= 113 dB)\n"
                  "  paper      the paper's cases, ours beside its: docs/paper.md and plots\n"
-                 "  road       road files: info, export a wheel track, ISO 8608 random roads\n\n"
+                 "  road       road files: info, export, compose a route, ISO 8608 random roads\n"
+                 "  replay     the comfort monitor over a recorded drive on a route, as the ECU runs it\n\n"
                  "'halftruck COMMAND --help' lists a command's options.\n");
 }
 
@@ -37,14 +38,16 @@ int main(int argc, char** argv) {
         if (command == "limit") return halftruck::host::limit_command(args);
         if (command == "paper") return halftruck::host::paper_command(args);
         if (command == "road") return halftruck::host::road_command(args);
+        if (command == "replay") return halftruck::host::replay_command(args);
         if (command == "--help" || command == "help") {
             usage(stdout);
             return 0;
         }
-        std::fprintf(stderr,
-                     "halftruck: error: unknown command '%s' (commands: simulate, sweep, limit, paper, road; "
-                     "see 'halftruck --help')\n",
-                     command.c_str());
+        std::fprintf(
+            stderr,
+            "halftruck: error: unknown command '%s' (commands: simulate, sweep, limit, paper, road, replay; "
+            "see 'halftruck --help')\n",
+            command.c_str());
         return 2;
     } catch (const halftruck::host::InputError& e) {
         std::fprintf(stderr, "halftruck: error: %s\n", e.what());

@@ -1,0 +1,30 @@
+// Recorded drives (DRIVE.csv) for `halftruck replay`: a header naming the
+// columns `time_s,speed_kmh[,acc_mps2]` in any order, then one row per bus frame.
+// Each row is held until the next one (zero-order hold, as a bus signal holds
+// its last frame), and each row advances the speed frame counter, so a gap
+// longer than the monitor's stale timeout is a stuck bus.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "replay_platform.hpp"
+
+namespace halftruck::host {
+
+struct Drive {
+    std::vector<DriveFrame> frames;
+    bool has_acc_column = false;
+};
+
+// Throws InputError naming the file, the line, the column and the value for: a
+// file that cannot be read, no header, an unknown, repeated or missing column, a
+// row with the wrong number of fields, a time that is not a finite number or
+// does not increase strictly, a speed or acceleration that is not a number, no
+// rows. For fault injection the speed and the acceleration may be `nan`, `inf`
+// or `-inf` (and the speed negative): the monitor must see them. An empty
+// acc_mps2 cell is a frame without a valid reading. `#` lines are comments.
+Drive read_drive_file(const std::string& path);
+Drive parse_drive(const std::string& text, const std::string& source_name);
+
+}  // namespace halftruck::host

@@ -1,0 +1,229 @@
+// `halftruck replay`: the comfort monitor's controller loop over a recorded
+// drive on a route, as the ECU runs it, as fast as the host can.
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "drive_file.hpp"
+#include "gnuplot_plot.hpp"
+#include "input_error.hpp"
+#include "input_text.hpp"
+#include "json_object.hpp"
+#include "replay_log.hpp"
+#include "replay_run.hpp"
+#include "road_file.hpp"
+#include "route_table.hpp"
+#include "run_options.hpp"
+
+namespace halftruck::host {
+
+namespace {
+
+std::vector<OptionSpec> replay_options() {
+    std::vector<OptionSpec> table = truck_and_model_options();
+    table.push_back(
+        {"road-file", true, false, "ROUTE", "the route: a .csv profile or an OpenCRG .crg (required)"});
+    for (auto& o : road_file_option_specs()) table.push_back(o);
+    table.push_back({"route-spacing-m", true, false, "S",
+                     "spacing of the route table for an unevenly spaced profile, m (default 0.05)"});
+    table.push_back({"drive", true, false, "DRIVE.csv", "the drive: time_s,speed_kmh[,acc_mps2] (required)"});
+    table.push_back(
+        {"rate-hz", true, false, "F", "ticks a second of the monitor's task, 1 to 1000 (default 1000)"});
+    table.push_back(
+        {"late-tick", true, true, "T:MS", "inject a late tick: the tick due at T s comes MS ms late"});
+    table.push_back({"out", true, false, "log.csv", "write one row per tick"});
+    table.push_back({"events", true, false, "events.csv", "write the warning and fault events"});
+    table.push_back(
+        {"plot", true, false, "plot.png", "plot speed, limit ahead and RCL along the route (gnuplot)"});
+    table.push_back({"json", false, false, "", "print one JSON object instead of the text summary"});
+    table.push_back({"help", false, false, "", "show this help"});
+    return table;
+}
+
+std::pair<double, double> parse_late_tick(const std::string& text) {
+    const auto colon = text.find(':');
+    double at = 0.0, ms = 0.0;
+    if (colon == std::string::npos || text::parse_number(text.substr(0, colon), at) ||
+        text::parse_number(text.substr(colon + 1), ms) || !(ms > 0.0) || ms > 60000.0)
+        throw InputError("replay: --late-tick " + text::quote(text) +
+                         ": expected T:MS, a drive time in s and a delay of 0 to 60000 ms, e.g. 12.5:4");
+    return {at, ms * 1e-3};
+}
+
+JsonObject event_json(const ReplayEvent& e) {
+    JsonObject o;
+    o.add("t_s", e.t_s).add("x_m", e.x_m).add("speed_kmh", e.speed_kmh);
+    if (std::isfinite(e.limit_kmh)) {
+        o.add("limit_kmh", e.limit_kmh).add("limit_from_m", e.limit_from_m);
+    } else {
+        o.add_null("limit_kmh").add_null("limit_from_m");
+    }
+    o.add("kind", e.kind).add("reason", e.reason);
+    return o;
+}
+
+// Every 100 ms of the drive, for the plot.
+struct PlotTrace {
+    std::vector<double> x, speed, limit, rcl, warning;
+    double next_t_s = -1e300;
+    void add(const ReplayTick& t) {
+        if (t.t_s < next_t_s) return;
+        next_t_s = t.t_s + 0.1;
+        x.push_back(t.out.front_x_m);
+        speed.push_back(t.out.speed_kmh);
+        limit.push_back(t.out.limit_known ? t.out.limit_ahead_kmh : std::nan(""));
+        rcl.push_back(std::isfinite(t.out.predicted_rcl_db) && t.out.predicted_rcl_db > 0.0
+                          ? t.out.predicted_rcl_db
+                          : std::nan(""));
+        warning.push_back(t.out.warning ? 5.0 : 0.0);
+    }
+};
+
+void draw(const PlotTrace& p, const std::string& path, const std::string& title) {
+    PlotSpec spec;
+    spec.title = title;
+    spec.x_label = "front axle along the route, m";
+    spec.y_label = "km/h (speed, limit ahead), dB (RCL)";
+    spec.series.push_back({"speed, km/h", p.x, p.speed});
+    spec.series.push_back({"comfort limit ahead, km/h", p.x, p.limit});
+    spec.series.push_back({"predicted RCL (digital twin), dB", p.x, p.rcl});
+    spec.series.push_back({"warning (on = 5)", p.x, p.warning, "steps"});
+    spec.horizontal_lines = {113.0};
+    spec.horizontal_label = "113 dB";
+    spec.width_px = 1400;
+    write_png_plot(spec, path);
+}
+
+void print_text(const ReplaySummary& s, const RouteTable& route, const std::string& route_name,
+                const std::string& drive_name, const Drive& drive, const ReplayConfig& c) {
+    const CompactRoute& r = route.route();
+    std::printf("route      %s\n", route_name.c_str());
+    std::printf("           %zu samples at %g m, %g mm a count: %zu bytes of table\n", r.count, r.spacing_m,
+                r.quantum_m * 1000.0, route.bytes());
+    std::printf("drive      %s: %zu rows, %.1f s%s\n", drive_name.c_str(), drive.frames.size(), s.duration_s,
+                drive.has_acc_column ? ", with acceleration" : "");
+    std::printf(
+        "monitor    %s core, %g Hz, budget %u steps a tick; windows %g m every %g m, at worst %llu steps "
+        "each (keeps up to %.0f km/h)\n",
+        scalar_name(c.scalar), 1.0 / c.calibration.tick_period_s, c.calibration.budget_steps_per_tick,
+        c.calibration.window_length_m, c.calibration.window_hop_m,
+        static_cast<unsigned long long>(s.worst_window_steps), s.sustained_speed_kmh);
+    std::printf("warnings   %llu, on for %.1f s; %.1f s above the limit ahead\n",
+                static_cast<unsigned long long>(s.warnings), s.seconds_warning, s.seconds_over_limit);
+    std::printf("faults     %llu\n", static_cast<unsigned long long>(s.faults));
+    std::printf("predicted  worst RCL %.2f dB, %.1f s over %g dB\n", s.worst_predicted_rcl_db,
+                s.seconds_predicted_over_limit, c.calibration.limit_db);
+    if (std::isfinite(s.worst_measured_rcl_db))
+        std::printf("measured   worst RCL %.2f dB\n", s.worst_measured_rcl_db);
+    std::printf("look-ahead limit not ready for %.1f s\n", s.seconds_limit_not_ready);
+    std::printf("work       %llu model steps, at most %u in a tick, %llu windows searched, %llu overruns\n",
+                static_cast<unsigned long long>(s.total_steps), s.max_steps_per_tick,
+                static_cast<unsigned long long>(s.windows_searched),
+                static_cast<unsigned long long>(s.overruns));
+    std::printf("speed      %.1f s of driving in %.3f s: real-time factor %.0f\n", s.duration_s, s.wall_s,
+                s.realtime_factor);
+    if (!s.events.empty())
+        std::printf("events     t_s       x_m  speed_kmh  limit_kmh  kind         reason\n");
+    for (const ReplayEvent& e : s.events)
+        std::printf("       %8.2f  %8.1f  %9.1f  %9s  %-11s  %s\n", e.t_s, e.x_m, e.speed_kmh,
+                    std::isfinite(e.limit_kmh)
+                        ? text::format_number(std::round(e.limit_kmh * 10.0) / 10.0).c_str()
+                        : "-",
+                    e.kind.c_str(), e.reason.c_str());
+}
+
+}  // namespace
+
+int replay_command(const std::vector<std::string>& args) {
+    const auto table = replay_options();
+    const ParsedOptions options = parse_options("replay", table, args);
+    if (options.has("help")) {
+        std::printf(
+            "usage: halftruck replay --road-file ROUTE --drive DRIVE.csv [options]\n\nRuns the comfort "
+            "monitor's "
+            "controller loop over a recorded drive, as the ECU does, as fast as it can.\n\n%s",
+            options_help(table).c_str());
+        return 0;
+    }
+    ReplayConfig config;
+    config.features = features_from(options);
+    config.params = params_from(options);
+    if (const auto scalar = options.value("scalar")) config.scalar = parse_scalar(*scalar);
+    const auto road_file = options.value("road-file");
+    if (!road_file) throw InputError("replay: --road-file ROUTE is required (a .csv profile or a .crg)");
+    const auto drive_file = options.value("drive");
+    if (!drive_file) throw InputError("replay: --drive DRIVE.csv is required");
+    config.calibration = calibration_for_rate(options.number("rate-hz").value_or(1000.0));
+    config.calibration.has_accelerometer = false;
+    for (const std::string& late : options.values("late-tick"))
+        config.late_ticks.push_back(parse_late_tick(late));
+    const double spacing = positive_or(options, "route-spacing-m", 0.05);
+
+    const RoadFile road = read_road_file(*road_file, road_file_options_from(options));
+    const RouteTable route = RouteTable::from_profile(road.profile, *road_file, spacing);
+    const Drive drive = read_drive_file(*drive_file);
+    config.calibration.has_accelerometer = drive.has_acc_column;
+    if (const auto plot = options.value("plot")) check_plot_target(*plot);
+
+    std::optional<ReplayLogWriter> log;
+    if (const auto out = options.value("out")) log.emplace(*out);
+    PlotTrace trace;
+    const bool plotting = options.has("plot");
+    const ReplaySummary s = run_replay(route, drive, config, [&](const ReplayTick& t) {
+        if (log) log->write(t);
+        if (plotting) trace.add(t);
+    });
+    if (log) log->close();
+    if (const auto events = options.value("events")) write_replay_events(*events, s.events);
+    if (const auto plot = options.value("plot"))
+        draw(trace, *plot, "replay of " + *drive_file + " over " + *road_file);
+
+    if (options.has("json")) {
+        JsonObject report;
+        report.add("warnings", s.warnings);
+        report.add("faults", s.faults);
+        report.add("seconds_over_limit", s.seconds_over_limit);
+        report.add("seconds_warning", s.seconds_warning);
+        report.add("seconds_limit_not_ready", s.seconds_limit_not_ready);
+        report.add("seconds_predicted_over_limit", s.seconds_predicted_over_limit);
+        report.add("worst_predicted_rcl_db", s.worst_predicted_rcl_db);
+        if (std::isfinite(s.worst_measured_rcl_db))
+            report.add("worst_measured_rcl_db", s.worst_measured_rcl_db);
+        else
+            report.add_null("worst_measured_rcl_db");
+        report.add("realtime_factor", s.realtime_factor);
+        report.add("duration_s", s.duration_s);
+        report.add("wall_s", s.wall_s);
+        report.add("distance_m", s.distance_m);
+        report.add("ticks", s.ticks);
+        report.add("rate_hz", 1.0 / config.calibration.tick_period_s);
+        report.add("total_steps", s.total_steps);
+        report.add("max_steps_per_tick", static_cast<std::uint64_t>(s.max_steps_per_tick));
+        report.add("budget_steps_per_tick",
+                   static_cast<std::uint64_t>(config.calibration.budget_steps_per_tick));
+        report.add("windows_searched", s.windows_searched);
+        report.add("worst_window_steps", s.worst_window_steps);
+        report.add("sustained_speed_kmh", s.sustained_speed_kmh);
+        report.add("overruns", s.overruns);
+        report.add("scalar", scalar_name(config.scalar));
+        report.add("model", model_name(config.features));
+        report.add("route", road.description);
+        report.add("route_samples", static_cast<std::uint64_t>(route.route().count));
+        report.add("route_quantum_m", route.route().quantum_m);
+        report.add("route_bytes", static_cast<std::uint64_t>(route.bytes()));
+        std::vector<JsonObject> events;
+        for (const ReplayEvent& e : s.events) events.push_back(event_json(e));
+        report.add("events", events);
+        std::printf("%s\n", report.str().c_str());
+    } else {
+        print_text(s, route, road.description, *drive_file, drive, config);
+        if (const auto out = options.value("out")) std::printf("wrote %s\n", out->c_str());
+        if (const auto events = options.value("events")) std::printf("wrote %s\n", events->c_str());
+        if (const auto plot = options.value("plot")) std::printf("wrote %s\n", plot->c_str());
+    }
+    return 0;
+}
+
+}  // namespace halftruck::host

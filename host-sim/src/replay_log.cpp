@@ -1,0 +1,56 @@
+#include "replay_log.hpp"
+
+#include <cmath>
+
+namespace halftruck::host {
+
+const char* ReplayLogWriter::header() {
+    return "t_s,x_m,speed_kmh,limit_ahead_kmh,limit_state,limit_from_m,lookahead_m,predicted_acc_mps2,"
+           "predicted_rcl_db,measured_rcl_db,warning,warning_reason,fault,fault_reason,fault_bits,steps,"
+           "twin_steps";
+}
+
+ReplayLogWriter::ReplayLogWriter(const std::string& path) : file_(path) {
+    file_.print("%s\n", header());
+}
+
+namespace {
+
+// Fixed decimals keep the log byte-identical between runs and short; an
+// unknown value is an empty cell.
+void cell(OutputFile& f, bool known, double v, int decimals) {
+    if (known && std::isfinite(v))
+        f.print(",%.*f", decimals, v);
+    else
+        f.print(",");
+}
+
+}  // namespace
+
+void ReplayLogWriter::write(const ReplayTick& t) {
+    const MonitorOutputs& o = t.out;
+    file_.print("%.6f,%.4f,%.3f", t.t_s, o.front_x_m, o.speed_kmh);
+    cell(file_, o.limit_known, o.limit_ahead_kmh, 2);
+    file_.print(",%s", limit_state_name(o.limit_state));
+    cell(file_, o.limit_known, o.limit_from_m, 2);
+    file_.print(",%.1f,%.6f", o.lookahead_m, o.predicted_acc_mps2);
+    cell(file_, true, o.predicted_rcl_db, 3);
+    cell(file_, o.measured_rcl_valid, o.measured_rcl_db, 3);
+    file_.print(",%d,%s,%d,%s,%u,%u,%u\n", o.warning ? 1 : 0, warning_reason_name(o.warning_reason),
+                o.fault ? 1 : 0, fault_reason_name(o.fault_reason), o.fault_bits, o.steps_this_tick,
+                o.twin_steps_this_tick);
+}
+
+void write_replay_events(const std::string& path, const std::vector<ReplayEvent>& events) {
+    OutputFile f(path);
+    f.print("t_s,x_m,speed_kmh,limit_kmh,limit_from_m,kind,reason\n");
+    for (const ReplayEvent& e : events) {
+        f.print("%.3f,%.2f,%.2f", e.t_s, e.x_m, e.speed_kmh);
+        cell(f, true, e.limit_kmh, 2);
+        cell(f, std::isfinite(e.limit_kmh), e.limit_from_m, 2);
+        f.print(",%s,%s\n", e.kind.c_str(), e.reason.c_str());
+    }
+    f.close();
+}
+
+}  // namespace halftruck::host

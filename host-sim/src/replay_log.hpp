@@ -1,0 +1,27 @@
+// The files `halftruck replay` writes: the per-tick log and the event list.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "output_file.hpp"
+#include "replay_run.hpp"
+
+namespace halftruck::host {
+
+// One row per tick; columns in docs/replay.md.
+class ReplayLogWriter {
+public:
+    explicit ReplayLogWriter(const std::string& path);  // InputError when it cannot be created
+    void write(const ReplayTick& tick);
+    void close() { file_.close(); }
+    static const char* header();
+
+private:
+    OutputFile file_;
+};
+
+// t_s,x_m,speed_kmh,limit_kmh,limit_from_m,kind,reason
+void write_replay_events(const std::string& path, const std::vector<ReplayEvent>& events);
+
+}  // namespace halftruck::host

@@ -1,0 +1,133 @@
+#include "replay_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/platform/controller_loop.hpp"
+#include "input_error.hpp"
+#include "input_text.hpp"
+#include "replay_platform.hpp"
+
+namespace halftruck::host {
+
+MonitorCalibration calibration_for_rate(double rate_hz) {
+    if (!std::isfinite(rate_hz) || !(rate_hz >= 1.0) || !(rate_hz <= 1000.0))
+        throw InputError("replay: --rate-hz " + text::format_number(rate_hz) +
+                         ": expected 1 to 1000 ticks a second (the model steps at 1 ms)");
+    MonitorCalibration c;
+    const double scale = (1.0 / rate_hz) / c.tick_period_s;
+    c.tick_period_s = 1.0 / rate_hz;
+    c.late_tick_tolerance_s = 0.5 * c.tick_period_s;
+    c.budget_steps_per_tick = static_cast<std::uint32_t>(std::lround(c.budget_steps_per_tick * scale));
+    return c;
+}
+
+namespace {
+
+std::string setup_message(const MonitorSetup& s) {
+    switch (s.status) {
+        case MonitorStatus::invalid_calibration:
+            return std::string("monitor calibration '") + s.calibration_field + "': out of range";
+        case MonitorStatus::invalid_params:
+            return std::string("parameter '") + s.params.key + "' = " + text::format_number(s.params.value) +
+                   ": " + describe(s.params.status);
+        case MonitorStatus::invalid_route:
+            return std::string("route: ") + describe(s.route) +
+                   (s.road != RoadStatus::ok ? std::string(", ") + describe(s.road) : "");
+        default:
+            return std::string("monitor: ") + describe(s.status);
+    }
+}
+
+template <typename T>
+ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const ReplayConfig& config,
+                        const TickSink& on_tick) {
+    using Monitor = ComfortMonitor<T>;
+    ReplaySummary sum;
+    sum.worst_predicted_rcl_db = -HUGE_VAL;
+    sum.worst_measured_rcl_db = std::nan("");
+    MonitorOutputs previous{};
+    bool first = true;
+    std::unique_ptr<ReplayPlatform> platform;
+    const auto event = [&](const ReplayTick& t, const char* kind, const char* reason) {
+        ReplayEvent e;
+        e.t_s = t.t_s;
+        e.x_m = t.out.front_x_m;
+        e.speed_kmh = t.out.speed_kmh;
+        e.limit_kmh = t.out.limit_known ? t.out.limit_ahead_kmh : std::nan("");
+        e.limit_from_m = t.out.limit_from_m;
+        e.kind = kind;
+        e.reason = reason;
+        sum.events.push_back(e);
+    };
+    const double dt = config.calibration.tick_period_s;
+    const auto publish = [&](const MonitorOutputs& out) {
+        const ReplayTick tick{platform->drive_time_s(out.time_us), out};
+        if (!first) {
+            if (out.warning && !previous.warning) {
+                ++sum.warnings;
+                event(tick, "warning_on", warning_reason_name(out.warning_reason));
+            } else if (!out.warning && previous.warning) {
+                event(tick, "warning_off", warning_reason_name(previous.warning_reason));
+            }
+        }
+        const std::uint32_t before = first ? 0 : previous.fault_bits;
+        for (int i = 1; i < kFaultReasonCount; ++i) {
+            const std::uint32_t bit = fault_bit(static_cast<FaultReason>(i));
+            if ((out.fault_bits & bit) && !(before & bit)) {
+                ++sum.faults;
+                event(tick, "fault_on", fault_reason_name(static_cast<FaultReason>(i)));
+            } else if (!(out.fault_bits & bit) && (before & bit)) {
+                event(tick, "fault_off", fault_reason_name(static_cast<FaultReason>(i)));
+            }
+        }
+        if (out.limit_known && out.speed_kmh > out.limit_ahead_kmh) sum.seconds_over_limit += dt;
+        if (out.warning) sum.seconds_warning += dt;
+        if (out.limit_state == LimitState::not_ready) sum.seconds_limit_not_ready += dt;
+        if (out.predicted_rcl_db > config.calibration.limit_db) sum.seconds_predicted_over_limit += dt;
+        if (out.predicted_rcl_db > sum.worst_predicted_rcl_db)
+            sum.worst_predicted_rcl_db = out.predicted_rcl_db;
+        if (out.measured_rcl_valid && !(out.measured_rcl_db <= sum.worst_measured_rcl_db))
+            sum.worst_measured_rcl_db = out.measured_rcl_db;
+        if (out.steps_this_tick > sum.max_steps_per_tick) sum.max_steps_per_tick = out.steps_this_tick;
+        previous = out;
+        first = false;
+        if (on_tick) on_tick(tick);
+    };
+    platform = std::make_unique<ReplayPlatform>(
+        drive.frames, publish, [&](const std::string& line) { sum.log_lines.push_back(line); });
+    for (const auto& [at_s, delay_s] : config.late_ticks) platform->add_late_tick(at_s, delay_s);
+
+    auto monitor = std::make_unique<Monitor>();
+    ControllerLoop<Monitor> loop(*platform, *monitor);
+    const MonitorSetup setup =
+        loop.initialize(config.params, config.features, route.route(), config.calibration);
+    if (!setup.ok()) throw InputError(setup_message(setup));
+    const auto started = std::chrono::steady_clock::now();
+    while (loop.step()) {
+    }
+    sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const MonitorOutputs& last = monitor->outputs();
+    sum.ticks = last.ticks;
+    sum.duration_s = static_cast<double>(last.time_us) * 1e-6;
+    sum.realtime_factor = sum.wall_s > 0.0 ? sum.duration_s / sum.wall_s : 0.0;
+    sum.distance_m = last.front_x_m - route.route().begin_m;
+    sum.total_steps = last.total_steps;
+    sum.windows_searched = last.windows_searched;
+    sum.overruns = loop.overruns();
+    sum.worst_window_steps = monitor->lookahead().worst_steps();
+    sum.sustained_speed_kmh = monitor->sustained_speed_kmh();
+    return sum;
+}
+
+}  // namespace
+
+ReplaySummary run_replay(const RouteTable& route, const Drive& drive, const ReplayConfig& config,
+                         const TickSink& on_tick) {
+    if (config.scalar == Scalar::single_precision) return replay_in<float>(route, drive, config, on_tick);
+    return replay_in<double>(route, drive, config, on_tick);
+}
+
+}  // namespace halftruck::host

@@ -1,0 +1,82 @@
+// One replay of a recorded drive over a route: the controller loop, exactly as
+// the ECU runs it (fixed rate, one monitor step per tick), through the host's
+// ReplayPlatform, as fast as the host can. Collects the events and the summary;
+// every tick's outputs go to a callback (the log writer, the plot).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "drive_file.hpp"
+#include "halftruck/model_features.hpp"
+#include "halftruck/monitor_calibration.hpp"
+#include "halftruck/monitor_signals.hpp"
+#include "halftruck/vehicle_params.hpp"
+#include "ride_run.hpp"
+#include "route_table.hpp"
+
+namespace halftruck::host {
+
+struct ReplayConfig {
+    VehicleParams params{};
+    ModelFeatures features = ModelFeatures::nonlinear();
+    MonitorCalibration calibration{};
+    Scalar scalar = Scalar::double_precision;
+    std::vector<std::pair<double, double>> late_ticks;  // (at_s, delay_s)
+};
+
+// The monitor's tick rate: the calibration for `rate_hz` ticks a second, with
+// the same model steps a second for the look-ahead as the 1 kHz default.
+// InputError for a rate out of 1 to 1000 Hz (the model steps at 1 ms).
+MonitorCalibration calibration_for_rate(double rate_hz);
+
+struct ReplayEvent {
+    double t_s = 0.0;
+    double x_m = 0.0;
+    double speed_kmh = 0.0;
+    double limit_kmh = 0.0;  // NaN when not known
+    double limit_from_m = 0.0;
+    std::string kind;  // warning_on, warning_off, fault_on, fault_off
+    std::string reason;
+};
+
+// One tick as the log shows it, in drive time.
+struct ReplayTick {
+    double t_s = 0.0;
+    MonitorOutputs out;
+};
+
+struct ReplaySummary {
+    std::uint64_t warnings = 0;       // warning_on events
+    std::uint64_t faults = 0;         // fault_on events
+    double seconds_over_limit = 0.0;  // speed above the limit ahead (known)
+    double seconds_warning = 0.0;
+    double seconds_limit_not_ready = 0.0;
+    double seconds_predicted_over_limit = 0.0;  // the twin's RCL above 113 dB
+    double worst_predicted_rcl_db = 0.0;
+    double worst_measured_rcl_db = 0.0;  // NaN without a sound accelerometer
+    double duration_s = 0.0;
+    double wall_s = 0.0;
+    double realtime_factor = 0.0;
+    double distance_m = 0.0;
+    std::uint64_t ticks = 0;
+    std::uint64_t total_steps = 0;
+    std::uint32_t max_steps_per_tick = 0;
+    std::uint64_t windows_searched = 0;
+    std::uint64_t overruns = 0;
+    std::uint64_t worst_window_steps = 0;
+    double sustained_speed_kmh = 0.0;
+    std::vector<ReplayEvent> events;
+    std::vector<std::string> log_lines;
+};
+
+using TickSink = std::function<void(const ReplayTick&)>;
+
+// InputError when the monitor refuses its set-up (naming the calibration field,
+// parameter or route problem).
+ReplaySummary run_replay(const RouteTable& route, const Drive& drive, const ReplayConfig& config,
+                         const TickSink& on_tick);
+
+}  // namespace halftruck::host

@@ -1,0 +1,51 @@
+#include "replay_platform.hpp"
+
+#include <cmath>
+
+namespace halftruck::host {
+
+namespace {
+
+std::uint64_t to_us(double seconds) {
+    return seconds > 0.0 ? static_cast<std::uint64_t>(std::llround(seconds * 1e6)) : 0;
+}
+
+}  // namespace
+
+ReplayPlatform::ReplayPlatform(const std::vector<DriveFrame>& frames, Publish publish, Log log)
+    : frames_(frames), publish_(std::move(publish)), log_(std::move(log)), start_s_(frames.front().time_s) {}
+
+void ReplayPlatform::add_late_tick(double at_s, double delay_s) {
+    late_.push_back({to_us(at_s - start_s_), to_us(delay_s), false});
+}
+
+void ReplayPlatform::wait_until_us(std::uint64_t deadline_us) {
+    if (deadline_us > clock_us_) clock_us_ = deadline_us;
+    for (LateTick& l : late_) {
+        if (l.done || clock_us_ < l.at_us) continue;
+        l.done = true;
+        clock_us_ += l.delay_us;
+    }
+}
+
+bool ReplayPlatform::read_inputs(MonitorInputs& in) {
+    const double t = drive_time_s(clock_us_);
+    if (t > frames_.back().time_s + 1e-9) return false;
+    // The last row at or before now: rows are held until the next (times in µs, to be exact).
+    while (row_ + 1 < frames_.size() && to_us(frames_[row_ + 1].time_s - start_s_) <= clock_us_) ++row_;
+    const DriveFrame& f = frames_[row_];
+    in.speed_kmh = f.speed_kmh;
+    in.speed_valid = true;
+    in.speed_frame = static_cast<std::uint32_t>(row_);
+    in.acc_valid = f.has_acc;
+    in.acc_mps2 = f.has_acc ? f.acc_mps2 : 0.0;
+    in.odometer_valid = false;
+    return true;
+}
+
+void ReplayPlatform::set_warning(bool on, WarningReason reason) {
+    warning_ = on;
+    reason_ = reason;
+}
+
+}  // namespace halftruck::host

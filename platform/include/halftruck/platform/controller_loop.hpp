@@ -1,0 +1,69 @@
+// The monitor's task at a fixed rate, as the ECU runs it (Simulink-style
+// model_initialize() / model_step()): initialize() once, then step() once per
+// tick: wait for the tick, read the inputs, step the monitor, drive the warning,
+// publish the outputs, and flag an overrun when the step ended after the next
+// tick was due. Same code on the host (replay) and the ECU.
+#pragma once
+
+#include <cstdint>
+
+#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/platform/controller_platform.hpp"
+
+namespace halftruck {
+
+template <typename Monitor>
+class ControllerLoop {
+public:
+    ControllerLoop(ControllerPlatform& platform, Monitor& monitor) : platform_(platform), monitor_(monitor) {}
+
+    // Everything kept by address (route, calibration) must outlive the loop.
+    MonitorSetup initialize(const VehicleParams& params, const ModelFeatures& features,
+                            const CompactRoute& route, const MonitorCalibration& cal) {
+        const MonitorSetup setup = monitor_.initialize(params, features, route, cal);
+        platform_.log_line(setup.ok() ? "comfort monitor ready" : describe(setup.status));
+        double period = cal.tick_period_s * 1e6 + 0.5;
+        if (!(period >= 1.0) || period > 1e9) period = 1000.0;  // refused above anyway
+        period_us_ = static_cast<std::uint64_t>(period);
+        next_due_us_ = platform_.now_us();
+        overruns_ = 0;
+        overrun_ = false;
+        ready_ = setup.ok();
+        return setup;
+    }
+
+    // One tick. False when the platform has no more inputs or the monitor is not ready.
+    bool step() {
+        if (!ready_) return false;
+        platform_.wait_until_us(next_due_us_);
+        MonitorInputs in;
+        if (!platform_.read_inputs(in)) return false;
+        in.time_us = platform_.now_us();
+        const MonitorOutputs& out = monitor_.step(in);
+        platform_.set_warning(out.warning, out.warning_reason);
+        platform_.publish(out);
+        next_due_us_ += period_us_;
+        overrun_ = platform_.now_us() > next_due_us_;
+        if (overrun_) {
+            if (overruns_ == 0) platform_.log_line("overrun: a step ended after the next tick was due");
+            ++overruns_;
+            next_due_us_ = platform_.now_us();  // no burst of catch-up ticks
+        }
+        return true;
+    }
+
+    bool overrun() const { return overrun_; }  // the last step missed its deadline
+    std::uint64_t overruns() const { return overruns_; }
+    std::uint64_t period_us() const { return period_us_; }
+
+private:
+    ControllerPlatform& platform_;
+    Monitor& monitor_;
+    std::uint64_t period_us_ = 1000;
+    std::uint64_t next_due_us_ = 0;
+    std::uint64_t overruns_ = 0;
+    bool overrun_ = false;
+    bool ready_ = false;
+};
+
+}  // namespace halftruck

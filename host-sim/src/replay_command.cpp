@@ -34,6 +34,8 @@ std::vector<OptionSpec> replay_options() {
     table.push_back(
         {"late-tick", true, true, "T:MS", "inject a late tick: the tick due at T s comes MS ms late"});
     table.push_back({"out", true, false, "log.csv", "write one row per tick"});
+    table.push_back(
+        {"windows", true, false, "windows.csv", "write each look-ahead window searched and its limit"});
     table.push_back({"events", true, false, "events.csv", "write the warning and fault events"});
     table.push_back(
         {"plot", true, false, "plot.png", "plot speed, limit ahead and RCL along the route (gnuplot)"});
@@ -177,6 +179,7 @@ int replay_command(const std::vector<std::string>& args) {
     });
     if (log) log->close();
     if (const auto events = options.value("events")) write_replay_events(*events, s.events);
+    if (const auto windows = options.value("windows")) write_replay_windows(*windows, s.windows);
     if (const auto plot = options.value("plot"))
         draw(trace, *plot, "replay of " + *drive_file + " over " + *road_file);
 
@@ -221,6 +224,7 @@ int replay_command(const std::vector<std::string>& args) {
         print_text(s, route, road.description, *drive_file, drive, config);
         if (const auto out = options.value("out")) std::printf("wrote %s\n", out->c_str());
         if (const auto events = options.value("events")) std::printf("wrote %s\n", events->c_str());
+        if (const auto windows = options.value("windows")) std::printf("wrote %s\n", windows->c_str());
         if (const auto plot = options.value("plot")) std::printf("wrote %s\n", plot->c_str());
     }
     return 0;

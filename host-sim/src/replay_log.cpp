@@ -53,4 +53,13 @@ void write_replay_events(const std::string& path, const std::vector<ReplayEvent>
     f.close();
 }
 
+void write_replay_windows(const std::string& path, const std::vector<ReplayWindow>& windows) {
+    OutputFile f(path);
+    f.print("from_m,to_m,apply_from_m,apply_to_m,limit_kmh,status,steps,done_t_s\n");
+    for (const ReplayWindow& w : windows)
+        f.print("%.2f,%.2f,%.2f,%.2f,%.4f,%s,%llu,%.3f\n", w.from_m, w.to_m, w.apply_from_m, w.apply_to_m,
+                w.limit_kmh, w.status.c_str(), static_cast<unsigned long long>(w.steps), w.done_t_s);
+    f.close();
+}
+
 }  // namespace halftruck::host

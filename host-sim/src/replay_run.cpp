@@ -106,7 +106,22 @@ ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const Repla
         loop.initialize(config.params, config.features, route.route(), config.calibration);
     if (!setup.ok()) throw InputError(setup_message(setup));
     const auto started = std::chrono::steady_clock::now();
+    const auto& ahead = monitor->lookahead();
+    std::size_t searched = 0;
     while (loop.step()) {
+        if (ahead.windows_searched() == searched) continue;
+        searched = ahead.windows_searched();
+        const std::size_t k = ahead.next_window() - 1;
+        ReplayWindow w;
+        w.from_m = ahead.window_start_m(k);
+        w.to_m = ahead.window_to_m(k);
+        w.apply_from_m = ahead.window_apply_from_m(k);
+        w.apply_to_m = ahead.window_apply_to_m(k);
+        w.limit_kmh = ahead.window_limit_kmh(k);
+        w.status = limit_status_name(ahead.window_status(k));
+        w.steps = ahead.window_steps(k);
+        w.done_t_s = platform->drive_time_s(monitor->outputs().time_us);
+        sum.windows.push_back(w);
     }
     sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const MonitorOutputs& last = monitor->outputs();

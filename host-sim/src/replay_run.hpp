@@ -42,6 +42,16 @@ struct ReplayEvent {
     std::string reason;
 };
 
+// One searched look-ahead window.
+struct ReplayWindow {
+    double from_m = 0.0, to_m = 0.0;              // the stretch searched alone
+    double apply_from_m = 0.0, apply_to_m = 0.0;  // where its limit applies
+    double limit_kmh = 0.0;
+    std::string status;  // found, below_range, above_range, invalid
+    std::uint64_t steps = 0;
+    double done_t_s = 0.0;  // drive time its search finished
+};
+
 // One tick as the log shows it, in drive time.
 struct ReplayTick {
     double t_s = 0.0;
@@ -69,6 +79,7 @@ struct ReplaySummary {
     std::uint64_t worst_window_steps = 0;
     double sustained_speed_kmh = 0.0;
     std::vector<ReplayEvent> events;
+    std::vector<ReplayWindow> windows;
     std::vector<std::string> log_lines;
 };
 

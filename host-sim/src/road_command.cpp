@@ -14,6 +14,7 @@
 #include "json_object.hpp"
 #include "opencrg_reader.hpp"
 #include "road_file.hpp"
+#include "route_compose.hpp"
 #include "run_options.hpp"
 
 namespace halftruck::host {
@@ -198,6 +199,36 @@ int road_iso8608(const std::vector<std::string>& args) {
     return 0;
 }
 
+int road_compose(const std::vector<std::string>& args) {
+    const std::vector<OptionSpec> table = {
+        {"out", true, false, "ROUTE.csv", "where the route goes (required)"},
+        {"help", false, false, "", "show this help"}};
+    if (!args.empty() && args.front() == "--help") {
+        std::printf(
+            "usage: halftruck road compose SPEC --out ROUTE.csv\n\nLays segments end to end, one a line of "
+            "SPEC:\n"
+            "  spacing S | flat L | bump H L | trapezoid H L R | pothole D L R | iso8608 CLASS L SEED |\n"
+            "  file PATH [track-v=V] [band=V1:V2] [detrend] [envelope-m=L]   (see docs/monitor.md)\n\n%s",
+            options_help(table).c_str());
+        return 0;
+    }
+    const std::string path = file_argument(args, "compose");
+    const ParsedOptions options = parse_options("road compose", table, {args.begin() + 1, args.end()});
+    const auto out = options.value("out");
+    if (!out) throw InputError("road compose: --out ROUTE.csv is required");
+    const ComposedRoute route = read_route_spec(path);
+    std::string comment =
+        "composed by halftruck road compose from " + path + "; stretches (from_m to_m: segment):";
+    for (const RouteStretch& s : route.stretches)
+        comment += "\n" + text::format_number(s.from_m) + " " + text::format_number(s.to_m) + ": " + s.text;
+    write_road_csv(*out, route.profile, comment);
+    std::printf("wrote %s: %zu samples at %g m, %g m long\n", out->c_str(), route.profile.distance_m.size(),
+                route.spacing_m, route.profile.distance_m.back());
+    for (const RouteStretch& s : route.stretches)
+        std::printf("  %9.2f %9.2f  %s\n", s.from_m, s.to_m, s.text.c_str());
+    return 0;
+}
+
 }  // namespace
 
 int road_command(const std::vector<std::string>& args) {
@@ -207,18 +238,21 @@ int road_command(const std::vector<std::string>& args) {
     if (sub == "info") return road_info(rest);
     if (sub == "export") return road_export(rest);
     if (sub == "iso8608") return road_iso8608(rest);
+    if (sub == "compose") return road_compose(rest);
     if (sub.empty())
-        throw InputError("road: give a sub-command: info, export or iso8608 (see 'halftruck road --help')");
+        throw InputError(
+            "road: give a sub-command: info, export, iso8608 or compose (see 'halftruck road --help')");
     if (sub == "--help") {
         std::printf(
-            "usage: halftruck road info|export|iso8608 ...\n\n"
+            "usage: halftruck road info|export|iso8608|compose ...\n\n"
             "  info FILE        format, length, spacing, lateral range, elevation statistics, missing "
             "values\n"
             "  export FILE      a wheel track (or band mean) of a .crg or .csv as a CSV profile\n"
-            "  iso8608          an ISO 8608 random road of class A to H\n");
+            "  iso8608          an ISO 8608 random road of class A to H\n"
+            "  compose SPEC     a route of segments end to end (bumps, potholes, ISO 8608, road files)\n");
         return 0;
     }
-    throw InputError("road: unknown sub-command " + text::quote(sub) + " (info, export, iso8608)");
+    throw InputError("road: unknown sub-command " + text::quote(sub) + " (info, export, iso8608, compose)");
 }
 
 }  // namespace halftruck::host

@@ -6,8 +6,8 @@
 //  4. the digital twin: the model over the route at the measured speed, as many
 //     1 ms steps as the tick holds, feeding a running RMS: the predicted RCL;
 //  5. the look-ahead (lookahead_limits.hpp): the rest of the tick's budget of
-//     model steps searches the windows ahead; the limit ahead is the lowest over
-//     the windows from the rear axle to the end of the look-ahead;
+//     model steps searches the windows ahead; the limit ahead is the lowest
+//     that applies from the front axle to the end of the look-ahead;
 //  6. the warning (comfort_warning.hpp) from the speed against that limit and
 //     from the measured RCL.
 // Memory is fixed by the template parameters; work per tick by the budget.
@@ -207,7 +207,7 @@ public:
         if (lookahead_m < c.min_lookahead_m) lookahead_m = c.min_lookahead_m;
         const double most_m = ahead_.max_lookahead_m(wheelbase_m);
         if (lookahead_m > most_m) lookahead_m = most_m;
-        const LimitAhead limit = ahead_.query(x_m_ - wheelbase_m, x_m_ + lookahead_m);
+        const LimitAhead limit = ahead_.query(x_m_, x_m_ + lookahead_m);
 
         // 6. The warning.
         WarningDemand d;

@@ -6,14 +6,25 @@
 // speed, so it is searched once, in route order, and kept in a small ring of the
 // windows ahead until the truck has passed it.
 //
-// Where a window's limit applies: a window's limit comes from the place where
-// the run at the first speed over the limit first went over (the front axle at
-// x_over): the cause lies within one RMS window of road and a wheelbase before
-// it, and the rear axle leaves it a wheelbase after. So the limit applies to
-// [x_over - v_over * tau - wheelbase, x_over + wheelbase] (inside the window
-// from its start), not to the whole window: a speed bump does not hold the
-// warning for the rest of a 60 m window. A window with no speed over the limit
-// up to the sweep's top says nothing below that top.
+// Where a window's limit applies, so that a speed bump does not hold the
+// warning over the whole 60 m window around it:
+//  * it starts where the window's road first leaves the straight line through
+//    its start by more than feature_threshold_m (the onset of the bump, the
+//    pothole or the rough road: nothing before it can be uncomfortable);
+//  * it ends at x_over, the front axle's position when the run at the first
+//    speed over the limit first went over (the front axle is past the cause;
+//    the rear may still be on it: the warning does not wait for it, so it does
+//    not spill onto the road after a bump). On a road rough from the window's start it ends no earlier
+//    than the window's core (its middle hop), so that overlapping windows leave
+//    no gap along a long rough stretch.
+// A window with no speed over the limit up to the sweep's top says nothing
+// below that top.
+//
+// A window is not cut in the middle of a feature: a window that would start on
+// a bump, a plateau or a pothole starts instead, up to window_start_search_m
+// earlier, at the first sample with straight road for 8 m before it (as a
+// stretch alone starts where its feature starts). Cutting a plateau on its down
+// ramp would make a step of the cut and a limit of the artefact.
 //
 // Overlapping windows (length > hop) give every obstacle a window that holds it
 // with at least length - hop of road before it: run-up, as the stretch alone has.
@@ -57,6 +68,8 @@ public:
         config_.run.block_samples = cal.rms_block_samples;
         config_.run.limit_db = cal.limit_db;
         wheelbase_m_ = params.wheelbase_m();
+        feature_counts_ = cal.feature_threshold_m / route.quantum_m;
+        start_search_samples_ = rounded_samples(cal.window_start_search_m / route.spacing_m);
         const double spacing = route.spacing_m;
         const std::size_t last = route.count - 1;
         hop_samples_ = rounded_samples(cal.window_hop_m / spacing);
@@ -90,6 +103,7 @@ public:
         std::uint64_t taken = 0;
         while (taken < max_steps && next_ < windows_ && next_ - oldest_ < WindowCapacity) {
             if (!searching_) {
+                start_sample_ = clean_start_sample(next_);
                 search_.start(*params_, features_, window_road(next_), config_);
                 searching_ = true;
             }
@@ -159,6 +173,7 @@ public:
     }
     // A searched window's result (k must be in the ring: oldest <= k < next).
     double window_limit_kmh(std::size_t k) const { return ring_[k % WindowCapacity].limit_kmh; }
+    double window_start_m(std::size_t k) const { return ring_[k % WindowCapacity].start_m; }
     double window_apply_from_m(std::size_t k) const { return ring_[k % WindowCapacity].apply_from_m; }
     double window_apply_to_m(std::size_t k) const { return ring_[k % WindowCapacity].apply_to_m; }
     std::uint64_t window_steps(std::size_t k) const { return ring_[k % WindowCapacity].steps; }
@@ -166,13 +181,16 @@ public:
     std::size_t next_window() const { return next_; }
     std::size_t oldest_window() const { return oldest_; }
 
+    // The road the search of window k runs: from its clean start.
     RoadSource<T> window_road(std::size_t k) const {
-        return RoadSource<T>::route(route_, P(window_from_m(k)), P(window_to_m(k)));
+        const std::size_t first = k == next_ && searching_ ? start_sample_ : k * hop_samples_;
+        return RoadSource<T>::route(route_, P(sample_m(first)), P(window_to_m(k)));
     }
 
 private:
     struct Slot {
         LimitStatus status = LimitStatus::invalid;
+        double start_m = 0.0;  // where its search started (the clean start)
         double limit_kmh = 0.0;
         double apply_from_m = 0.0;
         double apply_to_m = 0.0;
@@ -184,16 +202,62 @@ private:
         slot.status = s;
         slot.steps = search_.steps();
         slot.limit_kmh = search_.limit_kmh();
-        slot.apply_from_m = window_from_m(k);
+        slot.start_m = sample_m(start_sample_);
+        slot.apply_from_m = slot.start_m;
         slot.apply_to_m = window_to_m(k);
         if (s == LimitStatus::found || s == LimitStatus::below_range) {
             const double over_m = static_cast<double>(search_.over_front_x_m());
-            const double reach_m = search_.first_over_kmh() / 3.6 * config_.run.tau_s + wheelbase_m_;
-            if (over_m - reach_m > slot.apply_from_m) slot.apply_from_m = over_m - reach_m;
-            slot.apply_to_m = over_m + wheelbase_m_;
+            const std::size_t onset = onset_sample(k, over_m);
+            slot.apply_from_m = sample_m(onset);
+            slot.apply_to_m = over_m;
+            if (onset == start_sample_ && slot.apply_to_m < core_to_m(k)) slot.apply_to_m = core_to_m(k);
         } else if (s == LimitStatus::invalid) {
             slot.limit_kmh = 0.0;  // a search that could not run never says "comfortable"
         }
+    }
+
+    // The first sample of window k, up to x_over, where the road leaves the
+    // straight line through the window's first segment by more than the
+    // threshold; the window's first sample if none does. At most the window's
+    // samples: bounded by the data, once per window.
+    std::size_t onset_sample(std::size_t k, double over_m) const {
+        const std::size_t first = start_sample_;
+        std::size_t last = window_end_sample(k);
+        const double u = (over_m - route_->begin_m) / route_->spacing_m;
+        if (u >= static_cast<double>(first) && u < static_cast<double>(last))
+            last = static_cast<std::size_t>(u) + 1;
+        const double c0 = route_->counts[first];
+        const double slope = static_cast<double>(route_->counts[first + 1]) - c0;
+        for (std::size_t i = first + 1; i <= last; ++i) {
+            const double off =
+                static_cast<double>(route_->counts[i]) - c0 - slope * static_cast<double>(i - first);
+            if (off > feature_counts_ || off < -feature_counts_) return i - 1;
+        }
+        return first;
+    }
+
+    // Straight road for kStraightSamples before sample i: within the threshold
+    // of the line through the first two of them.
+    bool straight_before(std::size_t i) const {
+        if (i < kStraightSamples) return true;  // the route's beginning is a clean start
+        const std::size_t a = i - kStraightSamples;
+        const double c0 = route_->counts[a];
+        const double slope = static_cast<double>(route_->counts[a + 1]) - c0;
+        for (std::size_t j = a + 2; j <= i; ++j) {
+            const double off =
+                static_cast<double>(route_->counts[j]) - c0 - slope * static_cast<double>(j - a);
+            if (off > feature_counts_ || off < -feature_counts_) return false;
+        }
+        return true;
+    }
+
+    // Window k's start moved back to a clean cut, if one is near; bounded by
+    // the search distance times the 2 m checked at each sample.
+    std::size_t clean_start_sample(std::size_t k) const {
+        const std::size_t nominal = k * hop_samples_;
+        for (std::size_t back = 0; back <= start_search_samples_ && back <= nominal; ++back)
+            if (straight_before(nominal - back)) return nominal - back;
+        return nominal;
     }
 
     static std::size_t rounded_samples(double n) {
@@ -237,6 +301,12 @@ private:
     std::size_t searched_ = 0;
     std::uint64_t worst_steps_ = 0;
     double wheelbase_m_ = 0.0;
+    double feature_counts_ = 20.0;  // the feature threshold in counts
+    std::size_t start_search_samples_ = 0;
+    std::size_t start_sample_ = 0;  // the clean start of the window being searched
+    // 8 m at 5 cm: more than a wheelbase, so both axles start on straight road,
+    // and more than a plateau's top or a hump's half.
+    static constexpr std::size_t kStraightSamples = 160;
     bool searching_ = false;
 };
 

@@ -44,9 +44,15 @@ struct MonitorCalibration {
     // least min_lookahead_m (see docs/monitor.md for why this is ready in time).
     double lead_time_s = 4.0;
     double min_lookahead_m = 20.0;
-    // The search of one window: a coarse sweep from 10 km/h in 10 km/h steps,
-    // then bisection to 0.5 km/h (cheaper than the spec's 1 km/h sweep from 5).
-    SweepConfig sweep{10.0, 130.0, 10.0, 0.5};
+    // A window's limit applies from where its road first leaves a straight line
+    // by this much (see lookahead_limits.hpp).
+    double feature_threshold_m = 0.002;
+    // A window that would start in a feature starts up to this much earlier.
+    double window_start_search_m = 10.0;
+    // The search of one window: a coarse sweep from 5 km/h in 10 km/h steps up
+    // to 125 km/h, then bisection to 0.5 km/h (the spec's sweep is 1 km/h steps
+    // to 150 and bisection to 0.1: about three times the work).
+    SweepConfig sweep{5.0, 125.0, 10.0, 0.5};
     // Model steps a tick may do in all: the digital twin's first, the look-ahead
     // search gets the rest.
     std::uint32_t budget_steps_per_tick = 200;
@@ -90,6 +96,9 @@ constexpr CalibrationCheck check_calibration(const MonitorCalibration& c) {
     if (!positive(c.window_hop_m) || c.window_hop_m > c.window_length_m) return {"window_hop_m"};
     if (!not_negative(c.lead_time_s) || c.lead_time_s > 600.0) return {"lead_time_s"};
     if (!not_negative(c.min_lookahead_m)) return {"min_lookahead_m"};
+    if (!positive(c.feature_threshold_m)) return {"feature_threshold_m"};
+    if (!not_negative(c.window_start_search_m) || c.window_start_search_m > 100.0)
+        return {"window_start_search_m"};
     if (!positive(c.sweep.v_lo_kmh)) return {"sweep.v_lo_kmh"};
     if (!is_finite(c.sweep.v_hi_kmh) || !(c.sweep.v_hi_kmh > c.sweep.v_lo_kmh)) return {"sweep.v_hi_kmh"};
     if (!positive(c.sweep.sweep_step_kmh) ||

@@ -76,7 +76,8 @@ struct PlotTrace {
         x.push_back(t.out.front_x_m);
         speed.push_back(t.out.speed_kmh);
         limit.push_back(t.out.limit_known ? t.out.limit_ahead_kmh : std::nan(""));
-        rcl.push_back(std::isfinite(t.out.predicted_rcl_db) && t.out.predicted_rcl_db > 0.0
+        rcl.push_back(std::isfinite(t.out.predicted_rcl_db) &&
+                              t.out.predicted_rcl_db > 60.0  // below 60 dB: still, not drawn
                           ? t.out.predicted_rcl_db
                           : std::nan(""));
         warning.push_back(t.out.warning ? 5.0 : 0.0);

@@ -32,6 +32,10 @@ public:
         return setup;
     }
 
+    // The calibration is kept by address: a temporary would dangle.
+    MonitorSetup initialize(const VehicleParams&, const ModelFeatures&, const CompactRoute&,
+                            const MonitorCalibration&&) = delete;
+
     // One tick. False when the platform has no more inputs or the monitor is not ready.
     bool step() {
         if (!ready_) return false;

@@ -4,7 +4,7 @@ include(GoogleTest)
 # Physics of the core, against the spec and against closed-form references.
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(core_tests ${CORE_TEST_SOURCES})
-target_link_libraries(core_tests PRIVATE halftruck_core GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE halftruck_core halftruck_platform GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 # Host readers and parsers.

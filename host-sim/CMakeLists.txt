@@ -1,9 +1,11 @@
 # Host-side readers, writers and commands, shared by the tool and its tests.
 file(GLOB HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(REMOVE_ITEM HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
-add_library(halftruck_host STATIC ${HOST_SOURCES})
-target_include_directories(halftruck_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(halftruck_host PUBLIC halftruck_core)
+# The host's implementation of the controller platform, for the replay harness.
+file(GLOB HOST_PLATFORM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/platform/host/*.cpp)
+add_library(halftruck_host STATIC ${HOST_SOURCES} ${HOST_PLATFORM_SOURCES})
+target_include_directories(halftruck_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/platform/host)
+target_link_libraries(halftruck_host PUBLIC halftruck_core halftruck_platform)
 # Where `halftruck parity` finds the bundled Belgian-block track by default.
 target_compile_definitions(halftruck_host PRIVATE HALFTRUCK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
@@ -16,4 +18,7 @@ if(HALFTRUCK_BENCHMARKS)
   target_link_libraries(halftruck_bench PRIVATE halftruck_host benchmark::benchmark)
   add_executable(halftruck_limit_bench bench/limit_bench.cpp)
   target_link_libraries(halftruck_limit_bench PRIVATE halftruck_host benchmark::benchmark)
+  add_executable(halftruck_replay_bench bench/replay_bench.cpp)
+  target_link_libraries(halftruck_replay_bench PRIVATE halftruck_host benchmark::benchmark)
+  target_compile_definitions(halftruck_replay_bench PRIVATE HALFTRUCK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()

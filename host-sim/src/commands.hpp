@@ -13,5 +13,6 @@ int limit_command(const std::vector<std::string>& args);
 int paper_command(const std::vector<std::string>& args);
 int road_command(const std::vector<std::string>& args);
 int parity_command(const std::vector<std::string>& args);
+int replay_command(const std::vector<std::string>& args);
 
 }  // namespace halftruck::host

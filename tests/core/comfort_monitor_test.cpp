@@ -48,6 +48,34 @@ TEST(ComfortMonitor, EcuConfigurationFitsIn8KiB) {
     std::printf("sizeof(ComfortMonitor<float>) = %zu bytes\n", sizeof(ComfortMonitor<float>));
 }
 
+// The fixed-point monitor, as the Cortex-M3 runs it: the same RAM bound.
+using FixedMonitor = ComfortMonitor<FixedScalar<SaturateOnOverflow>>;
+
+TEST(ComfortMonitor, FixedPointEcuConfigurationFitsIn8KiB) {
+    static_assert(sizeof(FixedMonitor) <= 8 * 1024, "the ECU's monitor must fit in 8 KiB of RAM");
+    std::printf("sizeof(ComfortMonitor<fixed>) = %zu bytes\n", sizeof(FixedMonitor));
+    EXPECT_LE(sizeof(FixedMonitor), 8u * 1024u);
+}
+
+// Fixed point decides as double does: the same first warning, the same limit.
+TEST(ComfortMonitor, FixedPointWarnsWhereDoubleDoes) {
+    auto wide = monitor_on(hump_route(), kDefaultMonitorCalibration);
+    auto fixed = monitor_on<FixedMonitor>(hump_route(), kDefaultMonitorCalibration);
+    ASSERT_TRUE(fixed->ready());
+    const auto shape = [](std::uint64_t, MonitorInputs& in) { in.speed_kmh = 32.0; };
+    const auto a = drive(*wide, 16.0, shape), b = drive(*fixed, 16.0, shape);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_NEAR(first_warning_x(b), first_warning_x(a), 0.01);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a[i].warning, b[i].warning) << i;
+        ASSERT_EQ(a[i].limit_state, b[i].limit_state) << i;
+        if (a[i].limit_known) {
+            ASSERT_NEAR(a[i].limit_ahead_kmh, b[i].limit_ahead_kmh, 0.5) << i;
+        }
+        ASSERT_LE(b[i].steps_this_tick, kDefaultMonitorCalibration.budget_steps_per_tick) << i;
+    }
+}
+
 TEST(ComfortMonitor, WarnsBeforeAHumpTakenTooFast) {
     auto m = monitor_on(hump_route(), kDefaultMonitorCalibration);
     ASSERT_TRUE(m->ready());

@@ -46,8 +46,9 @@ struct Tick {
 
 // Drives the monitor at 1 kHz for `seconds`, the bus frame advancing every
 // 10 ms; `shape` may edit each tick's inputs (speed profile, faults).
-inline std::vector<MonitorOutputs> drive(
-    Monitor& m, double seconds, const std::function<void(std::uint64_t tick, MonitorInputs&)>& shape) {
+template <typename M>
+std::vector<MonitorOutputs> drive(M& m, double seconds,
+                                  const std::function<void(std::uint64_t tick, MonitorInputs&)>& shape) {
     std::vector<MonitorOutputs> log;
     const auto ticks = static_cast<std::uint64_t>(seconds * 1000.0 + 0.5);
     for (std::uint64_t t = 0; t < ticks; ++t) {
@@ -61,10 +62,11 @@ inline std::vector<MonitorOutputs> drive(
     return log;
 }
 
-inline std::unique_ptr<Monitor> monitor_on(const TestRoute& r,
-                                           const MonitorCalibration& cal,  // kept by address
-                                           const VehicleParams& truck = damped_example_truck()) {
-    auto m = std::make_unique<Monitor>();
+template <typename M = Monitor>
+std::unique_ptr<M> monitor_on(const TestRoute& r,
+                              const MonitorCalibration& cal,  // kept by address
+                              const VehicleParams& truck = damped_example_truck()) {
+    auto m = std::make_unique<M>();
     m->initialize(truck, ModelFeatures::nonlinear(), r.route, cal);
     return m;
 }

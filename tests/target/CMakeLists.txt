@@ -27,7 +27,7 @@ set(qemu_run qemu-system-arm -M ${qemu_machine} -nographic -monitor none -serial
 function(halftruck_target_image name)
   add_executable(${name} ${ARGN} ${platform_dir}/startup.cpp)
   target_include_directories(${name} PRIVATE ${platform_dir} ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE halftruck_core m)
+  target_link_libraries(${name} PRIVATE halftruck_core halftruck_platform m)
   target_compile_definitions(${name} PRIVATE HALFTRUCK_TARGET_SCALAR_${scalar_upper}=1
                                              HALFTRUCK_TARGET_CPU_NAME="${cpu_name}")
   # The Cortex-M3 at -O2 (after CMake's -O3: the last wins): as fast per fixed-point
@@ -46,6 +46,17 @@ endfunction()
 halftruck_target_image(core_selftest core_selftest.cpp)
 add_test(NAME target_core_selftest COMMAND ${qemu_run} -kernel $<TARGET_FILE:core_selftest>)
 set_tests_properties(target_core_selftest PROPERTIES TIMEOUT 300)
+
+# The firmware: the comfort monitor at 1 kHz over a route in flash, against the
+# host's golden run; instructions per tick (virtual time under -icount shift=0).
+halftruck_target_image(monitor_firmware monitor_firmware.cpp ${platform_dir}/systick.cpp
+                       ${platform_dir}/cortex_m_platform.cpp)
+# -O2 and little inlining on both CPUs: the firmware must fit its 64 KiB of flash
+# (68 KiB on the M3 at -O2 alone; 58 KiB so, for 2 % more instructions a tick).
+target_compile_options(monitor_firmware PRIVATE -O2 -finline-limit=30)
+add_test(NAME target_monitor_firmware
+  COMMAND ${qemu_run} -icount shift=0,sleep=off -kernel $<TARGET_FILE:monitor_firmware>)
+set_tests_properties(target_monitor_firmware PROPERTIES TIMEOUT 600)
 
 # Instructions per step (./scripts/bench runs it with -icount shift=0).
 halftruck_target_image(core_bench core_bench.cpp)

@@ -1,0 +1,166 @@
+// The firmware's application, shared by the emulated ECU and the host that
+// computes its golden run: the comfort monitor at 1 kHz through ControllerLoop
+// over a short route held in flash (16-bit counts), with a drive that stands
+// while the look-ahead searches, then takes a hump too fast. What a run leaves
+// behind is a digest (its events, samples of its outputs, its work), compared
+// between the two sides.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/platform/controller_loop.hpp"
+#include "halftruck/platform/controller_platform.hpp"
+
+namespace halftruck::selftest {
+
+// The route: 100 m at 5 cm, flat with a 0.06 m x 10 m half-sine hump at 40 m
+// (comfort limit 25.3 km/h for the damped truck), 0.1 mm counts.
+inline constexpr std::size_t kRouteSamples = 2001;
+inline constexpr double kRouteSpacingM = 0.05;
+inline constexpr double kRouteQuantumM = 1e-4;
+inline constexpr double kHumpStartM = 40.0, kHumpLengthM = 10.0, kHumpHeightM = 0.06;
+
+inline CompactRoute monitor_route(const std::int16_t* counts) {
+    CompactRoute r;
+    r.counts = counts;
+    r.count = kRouteSamples;
+    r.spacing_m = kRouteSpacingM;
+    r.quantum_m = kRouteQuantumM;
+    r.base_elevation_m = 0.0;
+    r.begin_m = 0.0;
+    return r;
+}
+
+// The ECU's calibration: the defaults with a budget of 25 model steps a tick
+// (the default 200 is a host figure; see docs/ecu.md for what a tick costs).
+inline constexpr MonitorCalibration firmware_calibration() {
+    MonitorCalibration c = kDefaultMonitorCalibration;
+    c.budget_steps_per_tick = 25;
+    return c;
+}
+inline constexpr MonitorCalibration kFirmwareCalibration = firmware_calibration();
+
+// The drive: 4 s standing (the look-ahead searches the first windows), then up
+// at 1.5 m/s^2 to 36 km/h (reached 33 m down the road), over the hump (limit
+// 25.3 km/h) and on to the route's end. A bus frame every 10 ms.
+inline constexpr std::uint64_t kDriveTicks = 20000;
+inline double drive_speed_kmh(std::uint64_t tick) {
+    const double t = static_cast<double>(tick) * 1e-3 - 4.0;
+    if (t <= 0.0) return 0.0;
+    const double v_kmh = 3.6 * 1.5 * t;
+    return v_kmh < 36.0 ? v_kmh : 36.0;
+}
+
+// What both sides compare.
+inline constexpr int kDigestEvents = 16;
+inline constexpr int kDigestSamples = 40;  // every 500 ticks
+struct MonitorDigest {
+    int events = 0;
+    std::uint32_t event_tick[kDigestEvents] = {};
+    std::uint8_t event_kind[kDigestEvents] = {};  // 1 warning on, 2 off, 3 fault on, 4 fault off
+    double event_x_m[kDigestEvents] = {};
+    int samples = 0;
+    double predicted_acc[kDigestSamples] = {};
+    double limit_kmh[kDigestSamples] = {};
+    std::uint8_t limit_state[kDigestSamples] = {};
+    std::uint64_t total_steps = 0;
+    std::uint64_t windows_searched = 0;
+    std::uint32_t max_steps_per_tick = 0;
+    std::uint64_t overruns = 0;
+};
+
+// Fills the digest from every tick's outputs.
+class DigestRecorder {
+public:
+    explicit DigestRecorder(MonitorDigest& d) : d_(d) {}
+    void record(const MonitorOutputs& out) {
+        if (ticks_ > 0) {
+            if (out.warning != previous_.warning) add(out.warning ? 1 : 2, out);
+            if (out.fault != previous_.fault) add(out.fault ? 3 : 4, out);
+        }
+        if (ticks_ % 500 == 0 && d_.samples < kDigestSamples) {
+            d_.predicted_acc[d_.samples] = out.predicted_acc_mps2;
+            d_.limit_kmh[d_.samples] = out.limit_known ? out.limit_ahead_kmh : -1.0;
+            d_.limit_state[d_.samples] = static_cast<std::uint8_t>(out.limit_state);
+            ++d_.samples;
+        }
+        if (out.steps_this_tick > d_.max_steps_per_tick) d_.max_steps_per_tick = out.steps_this_tick;
+        d_.total_steps = out.total_steps;
+        d_.windows_searched = out.windows_searched;
+        previous_ = out;
+        ++ticks_;
+    }
+
+private:
+    void add(std::uint8_t kind, const MonitorOutputs& out) {
+        if (d_.events >= kDigestEvents) return;
+        d_.event_tick[d_.events] = static_cast<std::uint32_t>(ticks_);
+        d_.event_kind[d_.events] = kind;
+        d_.event_x_m[d_.events] = out.front_x_m;
+        ++d_.events;
+    }
+    MonitorDigest& d_;
+    MonitorOutputs previous_{};
+    std::uint64_t ticks_ = 0;
+};
+
+// The drive's inputs for the tick at time_us (time in whole ticks of 1 ms).
+inline void drive_inputs(std::uint64_t time_us, MonitorInputs& in) {
+    const std::uint64_t tick = time_us / 1000;
+    in.speed_kmh = drive_speed_kmh(tick);
+    in.speed_valid = true;
+    in.speed_frame = static_cast<std::uint32_t>(tick / 10);
+}
+
+// The application: initialize() once, then step() once per tick, through the
+// platform; the monitor in static storage on the ECU.
+template <typename S>
+class MonitorApp {
+public:
+    using Monitor = ComfortMonitor<S>;
+
+    MonitorApp(ControllerPlatform& platform, const std::int16_t* counts)
+        : route_(monitor_route(counts)), loop_(platform, monitor_) {}
+
+    bool initialize() {
+        return loop_
+            .initialize(damped_example_truck(), ModelFeatures::nonlinear(), route_, kFirmwareCalibration)
+            .ok();
+    }
+    bool step() { return loop_.step(); }
+    const ControllerLoop<Monitor>& loop() const { return loop_; }
+    const Monitor& monitor() const { return monitor_; }
+
+private:
+    CompactRoute route_;
+    Monitor monitor_{};
+    ControllerLoop<Monitor> loop_;
+};
+
+// The host's stand-in for the ECU's platform, for the golden run: a clock that
+// jumps to each deadline (as the ECU's tick-quantised clock reads at its tick),
+// the same drive, outputs into the digest.
+class SimulatedPlatform final : public ControllerPlatform {
+public:
+    explicit SimulatedPlatform(DigestRecorder& recorder) : recorder_(recorder) {}
+    std::uint64_t now_us() override { return now_us_; }
+    void wait_until_us(std::uint64_t deadline_us) override {
+        if (deadline_us > now_us_) now_us_ = deadline_us;
+    }
+    bool read_inputs(MonitorInputs& in) override {
+        if (now_us_ / 1000 >= kDriveTicks) return false;
+        drive_inputs(now_us_, in);
+        return true;
+    }
+    void set_warning(bool, WarningReason) override {}
+    void publish(const MonitorOutputs& out) override { recorder_.record(out); }
+    void log_line(const char*) override {}
+
+private:
+    DigestRecorder& recorder_;
+    std::uint64_t now_us_ = 0;
+};
+
+}  // namespace halftruck::selftest

@@ -1,0 +1,172 @@
+// The firmware: the comfort monitor as the ECU's 1 kHz task (ControllerLoop on
+// the Cortex-M platform: SysTick clock, warning lamp, semihosting log) over a
+// route compiled into flash, driven by a drive compiled in too. It compares its
+// run with the host's golden run of the same application and reports the cost
+// of a tick. Fixed point (the M3) must match bit for bit; float (the M4F) must
+// give the same events and limits, and predicted accelerations within 10 ppm of
+// their peak (newlib's sinf/cosf against glibc's: docs/ecu.md). The result is
+// the emulator's exit status.
+#include "cortex_m_platform.hpp"
+#include "golden_vectors.hpp"
+#include "monitor_app.hpp"
+#include "semihosting.hpp"
+#include "stack_report.hpp"
+#include "systick.hpp"
+#include "target_config.hpp"
+#include "target_text.hpp"
+
+namespace {
+
+using namespace halftruck;
+using namespace halftruck::selftest;
+using platform::semihost_write;
+
+// The drive, as the vehicle bus would deliver it; and the time each step began.
+class CompiledDrive final : public platform::InputSource {
+public:
+    bool read(std::uint64_t now_us, MonitorInputs& in) override {
+        if (now_us / 1000 >= kDriveTicks) return false;
+        drive_inputs(now_us, in);
+        step_began_us_ = platform::now_us();
+        return true;
+    }
+    std::uint64_t step_began_us() const { return step_began_us_; }
+
+private:
+    std::uint64_t step_began_us_ = 0;
+};
+
+// Every tick's outputs into the digest, and what each step cost.
+class Recorder final : public platform::OutputSink {
+public:
+    Recorder(MonitorDigest& digest, const CompiledDrive& drive) : recorder_(digest), drive_(drive) {}
+    void publish(const MonitorOutputs& out) override {
+        recorder_.record(out);
+        const std::uint64_t us_x1000 = (platform::now_us() - drive_.step_began_us()) * 1000;
+        busy_ns_ += us_x1000;
+        if (us_x1000 > worst_ns_) worst_ns_ = us_x1000;
+        ++steps_;
+    }
+    // Under -icount shift=0 a nanosecond of virtual time is one instruction.
+    double mean_instructions() const {
+        return steps_ ? static_cast<double>(busy_ns_) / static_cast<double>(steps_) : 0.0;
+    }
+    double worst_instructions() const { return static_cast<double>(worst_ns_); }
+
+private:
+    DigestRecorder recorder_;
+    const CompiledDrive& drive_;
+    std::uint64_t busy_ns_ = 0, worst_ns_ = 0, steps_ = 0;
+};
+
+#if defined(HALFTRUCK_TARGET_SCALAR_FIXED)
+const MonitorDigest& kGolden = kGoldenMonitorFixed;
+constexpr double kAccBarPpm = 0.0;  // bit for bit
+#else
+const MonitorDigest& kGolden = kGoldenMonitorFloat;
+constexpr double kAccBarPpm = 10.0;
+#endif
+
+// In static storage, as firmware keeps them.
+MonitorDigest g_digest;
+CompiledDrive g_drive;
+Recorder g_recorder(g_digest, g_drive);
+platform::CortexMPlatform g_platform(g_drive, g_recorder);
+MonitorApp<TargetScalar> g_app(g_platform, kMonitorRouteCounts);
+
+double magnitude(double v) {
+    return v < 0 ? -v : v;
+}
+
+int compare() {
+    int failures = 0;
+    const auto check = [&](bool ok, const char* what) {
+        semihost_write(Line().text(ok ? "ok   " : "FAIL ").text(what).text("\n").c_str());
+        failures += ok ? 0 : 1;
+    };
+    bool events_equal = g_digest.events == kGolden.events;
+    for (int i = 0; events_equal && i < g_digest.events; ++i)
+        events_equal = g_digest.event_tick[i] == kGolden.event_tick[i] &&
+                       g_digest.event_kind[i] == kGolden.event_kind[i] &&
+                       (kAccBarPpm > 0.0 || g_digest.event_x_m[i] == kGolden.event_x_m[i]);
+    check(events_equal, "warning and fault events: the host's, at the same ticks");
+    bool limits_equal = g_digest.samples == kGolden.samples;
+    double peak = 0.0, worst = 0.0;
+    for (int i = 0; limits_equal && i < g_digest.samples; ++i) {
+        limits_equal = g_digest.limit_kmh[i] == kGolden.limit_kmh[i] &&
+                       g_digest.limit_state[i] == kGolden.limit_state[i];
+        peak = magnitude(kGolden.predicted_acc[i]) > peak ? magnitude(kGolden.predicted_acc[i]) : peak;
+    }
+    for (int i = 0; i < g_digest.samples; ++i) {
+        const double e = magnitude(g_digest.predicted_acc[i] - kGolden.predicted_acc[i]);
+        worst = e > worst ? e : worst;
+    }
+    check(limits_equal, "comfort limit ahead every 0.5 s: the host's");
+    const double worst_ppm = peak > 0.0 ? worst / peak * 1e6 : 0.0;
+    semihost_write(Line()
+                       .text("     predicted acceleration every 0.5 s: worst ")
+                       .decimal(worst_ppm, 3)
+                       .text(" ppm of the peak\n")
+                       .c_str());
+    check(kAccBarPpm == 0.0 ? worst == 0.0 : worst_ppm <= kAccBarPpm,
+          kAccBarPpm == 0.0 ? "predicted acceleration: bit for bit" : "predicted acceleration within 10 ppm");
+    check(
+        g_digest.total_steps == kGolden.total_steps && g_digest.windows_searched == kGolden.windows_searched,
+        "work: the same model steps and windows as the host");
+    bool warned_before = false;
+    for (int i = 0; i < g_digest.events; ++i)
+        warned_before = warned_before || (g_digest.event_kind[i] == 1 && g_digest.event_x_m[i] < kHumpStartM);
+    check(warned_before, "the warning came on before the front axle reached the hump");
+    check(g_digest.max_steps_per_tick <= kFirmwareCalibration.budget_steps_per_tick,
+          "no tick worked past its budget");
+    return failures;
+}
+
+}  // namespace
+
+int main() {
+    platform::systick_start();
+    semihost_write(Line()
+                       .text("halftruck comfort monitor firmware, ")
+                       .text(kTargetScalarName)
+                       .text(" on ")
+                       .text(kTargetCpuName)
+                       .text("\n")
+                       .c_str());
+    if (!g_app.initialize()) {
+        semihost_write("FAIL the monitor did not initialise\nFAILED\n");
+        return 1;
+    }
+    while (g_app.step()) {
+    }
+    int failures = compare();
+    const bool on_time = g_app.loop().overruns() == 0;
+    semihost_write(Line()
+                       .text(on_time ? "ok   " : "FAIL ")
+                       .text("ticks ")
+                       .integer(static_cast<std::int64_t>(kDriveTicks))
+                       .text(", overruns ")
+                       .integer(static_cast<std::int64_t>(g_app.loop().overruns()))
+                       .text("\n")
+                       .c_str());
+    failures += on_time ? 0 : 1;
+    semihost_write(Line()
+                       .text("     instructions per monitor tick: mean ")
+                       .decimal(g_recorder.mean_instructions(), 0)
+                       .text(", worst ")
+                       .decimal(g_recorder.worst_instructions(), 0)
+                       .text(" (budget ")
+                       .integer(static_cast<std::int64_t>(kFirmwareCalibration.budget_steps_per_tick))
+                       .text(" model steps)\n")
+                       .c_str());
+    semihost_write(Line()
+                       .text("     monitor RAM ")
+                       .integer(static_cast<std::int64_t>(sizeof(ComfortMonitor<TargetScalar>)))
+                       .text(" bytes; route in flash ")
+                       .integer(static_cast<std::int64_t>(sizeof(kMonitorRouteCounts)))
+                       .text(" bytes\n")
+                       .c_str());
+    failures += report_stack(512) ? 0 : 1;
+    semihost_write(failures == 0 ? "PASS\n" : "FAILED\n");
+    return failures;
+}

@@ -43,8 +43,13 @@ void BM_ReplayDemoFloat(benchmark::State& state) {
     replay(state, Scalar::single_precision);
 }
 
+void BM_ReplayDemoFixed(benchmark::State& state) {
+    replay(state, Scalar::fixed_point);
+}
+
 BENCHMARK(BM_ReplayDemoDouble)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_ReplayDemoFloat)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_ReplayDemoFixed)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

@@ -170,8 +170,12 @@ int replay_command(const std::vector<std::string>& args) {
     config.calibration.has_accelerometer = drive.has_acc_column;
     if (const auto plot = options.value("plot")) check_plot_target(*plot);
 
+    // Every output file is created before the run, so a bad path fails before any work.
     std::optional<ReplayLogWriter> log;
     if (const auto out = options.value("out")) log.emplace(*out);
+    std::optional<OutputFile> events_file, windows_file;
+    if (const auto events = options.value("events")) events_file.emplace(*events);
+    if (const auto windows = options.value("windows")) windows_file.emplace(*windows);
     PlotTrace trace;
     const bool plotting = options.has("plot");
     const ReplaySummary s = run_replay(route, drive, config, [&](const ReplayTick& t) {
@@ -179,8 +183,8 @@ int replay_command(const std::vector<std::string>& args) {
         if (plotting) trace.add(t);
     });
     if (log) log->close();
-    if (const auto events = options.value("events")) write_replay_events(*events, s.events);
-    if (const auto windows = options.value("windows")) write_replay_windows(*windows, s.windows);
+    if (events_file) write_replay_events(*events_file, s.events);
+    if (windows_file) write_replay_windows(*windows_file, s.windows);
     if (const auto plot = options.value("plot"))
         draw(trace, *plot, "replay of " + *drive_file + " over " + *road_file);
 

@@ -41,8 +41,7 @@ void ReplayLogWriter::write(const ReplayTick& t) {
                 o.twin_steps_this_tick);
 }
 
-void write_replay_events(const std::string& path, const std::vector<ReplayEvent>& events) {
-    OutputFile f(path);
+void write_replay_events(OutputFile& f, const std::vector<ReplayEvent>& events) {
     f.print("t_s,x_m,speed_kmh,limit_kmh,limit_from_m,kind,reason\n");
     for (const ReplayEvent& e : events) {
         f.print("%.3f,%.2f,%.2f", e.t_s, e.x_m, e.speed_kmh);
@@ -53,8 +52,7 @@ void write_replay_events(const std::string& path, const std::vector<ReplayEvent>
     f.close();
 }
 
-void write_replay_windows(const std::string& path, const std::vector<ReplayWindow>& windows) {
-    OutputFile f(path);
+void write_replay_windows(OutputFile& f, const std::vector<ReplayWindow>& windows) {
     f.print("from_m,to_m,apply_from_m,apply_to_m,limit_kmh,status,steps,done_t_s\n");
     for (const ReplayWindow& w : windows)
         f.print("%.2f,%.2f,%.2f,%.2f,%.4f,%s,%llu,%.3f\n", w.from_m, w.to_m, w.apply_from_m, w.apply_to_m,

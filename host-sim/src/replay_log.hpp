@@ -22,9 +22,9 @@ private:
 };
 
 // t_s,x_m,speed_kmh,limit_kmh,limit_from_m,kind,reason
-void write_replay_events(const std::string& path, const std::vector<ReplayEvent>& events);
+void write_replay_events(OutputFile& file, const std::vector<ReplayEvent>& events);
 
 // from_m,to_m,apply_from_m,apply_to_m,limit_kmh,status,steps,done_t_s
-void write_replay_windows(const std::string& path, const std::vector<ReplayWindow>& windows);
+void write_replay_windows(OutputFile& file, const std::vector<ReplayWindow>& windows);
 
 }  // namespace halftruck::host

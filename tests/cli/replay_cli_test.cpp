@@ -250,6 +250,9 @@ TEST_F(ReplayFaults, ClearErrors) {
     EXPECT_THAT(error_of(replay("--scalar half")),
                 HasSubstr("--scalar 'half': expected 'double', 'float' or 'fixed'"));
     EXPECT_THAT(error_of(replay("--rate-hz 5000")), HasSubstr("--rate-hz 5000: expected 1 to 1000"));
+    // Every output is created before the run: a bad path costs no replay.
+    EXPECT_THAT(error_of(replay("--events /nonexistent/dir/e.csv")), HasSubstr("/nonexistent/dir/e.csv"));
+    EXPECT_THAT(error_of(replay("--windows /nonexistent/dir/w.csv")), HasSubstr("/nonexistent/dir/w.csv"));
     EXPECT_THAT(error_of(replay("--late-tick 3")), HasSubstr("--late-tick '3': expected T:MS"));
     EXPECT_THAT(error_of("replay --road-file " + *dir_ + "/short.csv"),
                 HasSubstr("replay: --drive DRIVE.csv is required"));

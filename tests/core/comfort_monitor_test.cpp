@@ -214,3 +214,28 @@ TEST(ComfortMonitor, RefusesBadSetUps) {
 
 }  // namespace
 }  // namespace halftruck
+
+namespace halftruck {
+namespace {
+
+// An odometer, where the truck has one, gives the position instead of the
+// integrated speed: with a speed reading 10 % high the position still follows
+// the odometer, and the twin with it.
+TEST(ComfortMonitor, OdometerReplacesTheIntegratedSpeed) {
+    auto m = test_support::monitor_on(hump_route(), kDefaultMonitorCalibration);
+    ASSERT_TRUE(m->ready());
+    const auto log = test_support::drive(*m, 5.0, [](std::uint64_t t, MonitorInputs& in) {
+        const double true_mps = 5.0;
+        in.speed_kmh = 1.1 * true_mps * 3.6;  // a speed sensor reading high
+        in.odometer_m = true_mps * static_cast<double>(t) * 1e-3;
+        in.odometer_valid = true;
+    });
+    EXPECT_NEAR(log.back().front_x_m, 5.0 * 4.999, 0.01);
+    // Without the odometer the same drive ends 10 % further.
+    auto plain = test_support::monitor_on(hump_route(), kDefaultMonitorCalibration);
+    const auto log2 = test_support::drive(*plain, 5.0, [](std::uint64_t, MonitorInputs& in) { in.speed_kmh = 19.8; });
+    EXPECT_NEAR(log2.back().front_x_m, 5.5 * 5.0, 0.1);
+}
+
+}  // namespace
+}  // namespace halftruck

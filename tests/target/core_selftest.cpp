@@ -96,7 +96,8 @@ int main() {
                        .text(kTargetCpuName)
                        .text("\n")
                        .c_str());
-    int failures = check_trace(0, kSmoothBarPpm) + check_trace(1, kRoughBarPpm);
+    int failures =
+        check_trace(0, kSmoothBarPpm) + check_trace(1, kRoughBarPpm) + check_trace(2, kSmoothBarPpm);
     const double limit = hump_limit_kmh(g_search);
     const bool limit_ok = limit == kGoldenHumpLimitKmh;
     semihost_write(Line()

@@ -127,8 +127,9 @@ TEST(ComfortMonitor, NoChatterAroundTheLimit) {
 }
 
 TEST(ComfortMonitor, WorkNeverExceedsTheBudget) {
-    // A rough random road (every window below range at once), a gentle one, a
-    // flat one (every window's search runs the whole sweep), a hump.
+    // A rough random road (every window below range at once), a gentle one
+    // (every window's search runs the whole sweep), a flat one (level windows:
+    // no search at all), a hump.
     std::mt19937 rng(7);
     std::normal_distribution<double> n(0.0, 1.0);
     std::vector<double> noise;
@@ -150,8 +151,11 @@ TEST(ComfortMonitor, WorkNeverExceedsTheBudget) {
             total += o.steps_this_tick;
         }
         EXPECT_EQ(total, log.back().total_steps);
+        if (r == &gentle) {
+            EXPECT_EQ(total, 37u * 4000u);  // every speed comfortable: the search took all that was left
+        }
         if (r == &flat) {
-            EXPECT_EQ(total, 37u * 4000u);  // the search took all that was left, every tick
+            EXPECT_LE(total, 4000u);  // level windows need no search: at most the twin's one step a tick
         }
     }
 }
@@ -233,7 +237,8 @@ TEST(ComfortMonitor, OdometerReplacesTheIntegratedSpeed) {
     EXPECT_NEAR(log.back().front_x_m, 5.0 * 4.999, 0.01);
     // Without the odometer the same drive ends 10 % further.
     auto plain = test_support::monitor_on(hump_route(), kDefaultMonitorCalibration);
-    const auto log2 = test_support::drive(*plain, 5.0, [](std::uint64_t, MonitorInputs& in) { in.speed_kmh = 19.8; });
+    const auto log2 =
+        test_support::drive(*plain, 5.0, [](std::uint64_t, MonitorInputs& in) { in.speed_kmh = 19.8; });
     EXPECT_NEAR(log2.back().front_x_m, 5.5 * 5.0, 0.1);
 }
 

@@ -102,6 +102,14 @@ public:
         }
         std::uint64_t taken = 0;
         while (taken < max_steps && next_ < windows_ && next_ - oldest_ < WindowCapacity) {
+            if (!searching_ && level(next_)) {
+                // Nothing on it can be uncomfortable: no search (one such window a tick,
+                // so the scan's work per tick stays bounded by one window's samples).
+                store_level(ring_[next_ % WindowCapacity], next_);
+                ++next_;
+                ++searched_;
+                break;
+            }
             if (!searching_) {
                 start_sample_ = clean_start_sample(next_);
                 search_.start(*params_, features_, window_road(next_), config_);
@@ -120,7 +128,11 @@ public:
     }
 
     // The lowest limit that applies anywhere in [from_m, to_m]; not_ready when a
-    // window reaching into it is not searched yet.
+    // window reaching into it is not searched yet. A rough stretch counts as one:
+    // where the road in the range continues rough (windows not level) beyond
+    // to_m, the searched windows of that continuation count too, up to the first
+    // level window. So a long rough road's limit (its worst part may lie 200 m
+    // in) is known, and warned for, before the truck reaches the road's start.
     LimitAhead query(double from_m, double to_m) const {
         LimitAhead a;
         if (from_m > route_->end_m()) {
@@ -130,20 +142,29 @@ public:
         a.state = LimitState::ready;
         a.limit_kmh = config_.sweep.v_hi_kmh;
         a.from_m = from_m;
+        double reach_m = -1e300;  // how far rough road connected to the range goes
         // Windows before oldest_ are behind from_m; at most WindowCapacity + 1 steps.
         for (std::size_t k = oldest_; k < windows_ && window_from_m(k) <= to_m; ++k) {
             if (window_to_m(k) < from_m) continue;
             if (k >= next_) {
                 a.state = LimitState::not_ready;
-                break;
+                return a;
             }
             a.known = true;
             const Slot& slot = ring_[k % WindowCapacity];
             if (slot.apply_to_m < from_m || slot.apply_from_m > to_m) continue;
-            if (slot.limit_kmh < a.limit_kmh) {
-                a.limit_kmh = slot.limit_kmh;
-                a.from_m = slot.apply_from_m;
-            }
+            take(a, slot);
+            if (!slot.level && slot.apply_to_m > reach_m) reach_m = slot.apply_to_m;
+        }
+        // The rough road's continuation beyond the range: the searched windows
+        // whose rough road joins it (overlapping windows' ranges overlap where the
+        // road stays rough), until a level window or a gap.
+        for (std::size_t k = oldest_; reach_m > to_m - kJoinM && k < next_; ++k) {
+            const Slot& slot = ring_[k % WindowCapacity];
+            if (slot.apply_to_m <= to_m || slot.level) continue;
+            if (slot.apply_from_m > reach_m + kJoinM) break;
+            take(a, slot);
+            if (slot.apply_to_m > reach_m) reach_m = slot.apply_to_m;
         }
         return a;
     }
@@ -190,6 +211,7 @@ public:
 private:
     struct Slot {
         LimitStatus status = LimitStatus::invalid;
+        bool level = false;    // found level, not searched
         double start_m = 0.0;  // where its search started (the clean start)
         double limit_kmh = 0.0;
         double apply_from_m = 0.0;
@@ -200,6 +222,7 @@ private:
     void store(Slot& slot, LimitStatus s) const {
         const std::size_t k = next_;
         slot.status = s;
+        slot.level = false;
         slot.steps = search_.steps();
         slot.limit_kmh = search_.limit_kmh();
         slot.start_m = sample_m(start_sample_);
@@ -234,6 +257,42 @@ private:
             if (off > feature_counts_ || off < -feature_counts_) return i - 1;
         }
         return first;
+    }
+
+    // A level window: every sample within kLevelCounts of the line through its
+    // first two. A 2 mm bump gives at most 101 dB at any speed (damped truck),
+    // and a 2 mm corrugation at the body's resonance about 115 dB; 0.5 mm, four
+    // times less, stays some 10 dB under the limit. Composed routes' level
+    // stretches are exactly level: without this a level window (every sweep
+    // speed comfortable) is the search's most expensive case.
+    bool level(std::size_t k) const {
+        const std::size_t first = k * hop_samples_, last = window_end_sample(k);
+        const double c0 = route_->counts[first];
+        const double slope = static_cast<double>(route_->counts[first + 1]) - c0;
+        const double tolerance = kLevelM / route_->quantum_m;
+        for (std::size_t i = first + 2; i <= last; ++i) {
+            const double off =
+                static_cast<double>(route_->counts[i]) - c0 - slope * static_cast<double>(i - first);
+            if (off > tolerance || off < -tolerance) return false;
+        }
+        return true;
+    }
+
+    static void take(LimitAhead& a, const Slot& slot) {
+        if (slot.limit_kmh < a.limit_kmh) {
+            a.limit_kmh = slot.limit_kmh;
+            a.from_m = slot.apply_from_m;
+        }
+    }
+
+    void store_level(Slot& slot, std::size_t k) const {
+        slot.status = LimitStatus::above_range;
+        slot.level = true;
+        slot.steps = 0;
+        slot.limit_kmh = config_.sweep.v_hi_kmh;
+        slot.start_m = window_from_m(k);
+        slot.apply_from_m = slot.start_m;
+        slot.apply_to_m = window_to_m(k);
     }
 
     // Straight road for kStraightSamples before sample i: within the threshold
@@ -307,6 +366,8 @@ private:
     // 8 m at 5 cm: more than a wheelbase, so both axles start on straight road,
     // and more than a plateau's top or a hump's half.
     static constexpr std::size_t kStraightSamples = 160;
+    static constexpr double kLevelM = 0.5e-3;  // a level window's largest departure
+    static constexpr double kJoinM = 0.5;      // rough ranges this close are one rough road
     bool searching_ = false;
 };
 

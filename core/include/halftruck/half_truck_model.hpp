@@ -145,12 +145,14 @@ private:
     struct Folder {
         ParamCheck check{};
         template <typename Out>
+        bool fits(double v, const char* key) {
+            if (in_range<Out>(v)) return true;
+            if (check.ok()) check = {ParamStatus::outside_scalar_range, key, v};
+            return false;
+        }
+        template <typename Out>
         Out as(double v, const char* key) {
-            if (!in_range<Out>(v)) {
-                if (check.ok()) check = {ParamStatus::outside_scalar_range, key, v};
-                return lit<Out>(0.0);
-            }
-            return lit<Out>(v);
+            return fits<Out>(v, key) ? lit<Out>(v) : lit<Out>(0.0);
         }
     };
 
@@ -166,11 +168,12 @@ private:
         a.spring_per_body =
             fold.template as<K>(stiffness / body, front ? "front_stiffness_npm" : "rear_stiffness_npm");
         a.damper = DamperLaw<S>::make(damping / body, p.damper_alpha_s_per_m, nonlinear_damper);
-        fold.template as<C>(damping / body, front ? "front_damping_nspm" : "rear_damping_nspm");
+        // The damper law converts its own constants: only their ranges are checked here.
+        fold.template fits<C>(damping / body, front ? "front_damping_nspm" : "rear_damping_nspm");
         if (nonlinear_damper && p.damper_alpha_s_per_m > 0.0) {
-            fold.template as<C>(p.damper_alpha_s_per_m, "damper_alpha_s_per_m");
-            fold.template as<V>(1.0 / (2.0 * p.damper_alpha_s_per_m), "damper_alpha_s_per_m");
-            fold.template as<G>(damping / body / (4.0 * p.damper_alpha_s_per_m), "damper_alpha_s_per_m");
+            fold.template fits<C>(p.damper_alpha_s_per_m, "damper_alpha_s_per_m");
+            fold.template fits<V>(1.0 / (2.0 * p.damper_alpha_s_per_m), "damper_alpha_s_per_m");
+            fold.template fits<G>(damping / body / (4.0 * p.damper_alpha_s_per_m), "damper_alpha_s_per_m");
         }
         a.bump_per_body = fold.template as<K>(bump_stiffness / body,
                                               front ? "front_bump_stiffness_npm" : "rear_bump_stiffness_npm");

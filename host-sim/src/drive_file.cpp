@@ -97,6 +97,18 @@ Drive parse_drive(const std::string& content, const std::string& source_name) {
         };
         DriveFrame f;
         if (const char* problem = text::parse_number(field_at(kTime), f.time_s)) throw fail(kTime, problem);
+        // Times far from zero cannot resolve a 1 ms tick in double (at 1e15 s one
+        // ulp is 0.125 s): 1e9 s (31 years) keeps the tick exact to 1e-7 s.
+        if (!(f.time_s >= -kMaxDriveTimeS && f.time_s <= kMaxDriveTimeS))
+            throw InputError(at + ", column " + std::to_string(index[kTime] + 1) +
+                             " (time_s): " + text::quote(field_at(kTime)) + " is beyond +-1e9 s");
+        // A replay ticks through the whole span: bound it, so a stray value is an
+        // error, not days of ticking.
+        if (!drive.frames.empty() && f.time_s - drive.frames.front().time_s > kMaxDriveSpanS)
+            throw InputError(at + ", column " + std::to_string(index[kTime] + 1) +
+                             " (time_s): " + text::quote(field_at(kTime)) + " is more than " +
+                             text::format_number(kMaxDriveSpanS) + " s (24 h) after the first row's time " +
+                             text::format_number(drive.frames.front().time_s));
         if (!drive.frames.empty() && !(f.time_s > drive.frames.back().time_s))
             throw InputError(at + ", column " + std::to_string(index[kTime] + 1) + " (time_s): " +
                              text::quote(field_at(kTime)) + " is not greater than the previous time " +

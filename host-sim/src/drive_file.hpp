@@ -17,13 +17,18 @@ struct Drive {
     bool has_acc_column = false;
 };
 
+// The longest drive a replay takes: 24 h of ticks.
+inline constexpr double kMaxDriveSpanS = 86400.0;
+// The largest |time_s|: beyond it a 1 ms tick is not resolved in double.
+inline constexpr double kMaxDriveTimeS = 1e9;
+
 // Throws InputError naming the file, the line, the column and the value for: a
 // file that cannot be read, no header, an unknown, repeated or missing column, a
 // row with the wrong number of fields, a time that is not a finite number or
-// does not increase strictly, a speed or acceleration that is not a number, no
-// rows. For fault injection the speed and the acceleration may be `nan`, `inf`
-// or `-inf` (and the speed negative): the monitor must see them. An empty
-// acc_mps2 cell is a frame without a valid reading. `#` lines are comments.
+// does not increase strictly, lies beyond +-1e9 s or more than 24 h after the first row's, a speed or
+// acceleration that is not a number, no rows. For fault injection the speed and the acceleration may be
+// `nan`, `inf` or `-inf` (and the speed negative): the monitor must see them. An empty acc_mps2 cell is a
+// frame without a valid reading. `#` lines are comments.
 Drive read_drive_file(const std::string& path);
 Drive parse_drive(const std::string& text, const std::string& source_name);
 

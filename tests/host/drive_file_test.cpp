@@ -64,6 +64,12 @@ TEST(DriveFile, EveryErrorNamesFileLineFieldAndValue) {
     EXPECT_THAT(msg("speed_kmh,time_s,acc_mps2\n1,0,up\n"),
                 HasSubstr("drive.csv:2, column 3 (acc_mps2): 'up' is not a number"));
     EXPECT_THAT(msg("time_s,speed_kmh\n0,\n"), HasSubstr("column 2 (speed_kmh): '' is not a number"));
+    // Times a replay cannot tick through: a stray value must not mean days of ticks, or a hang.
+    EXPECT_THAT(
+        msg("time_s,speed_kmh\n0,1\n1e7,1\n"),
+        HasSubstr("drive.csv:3, column 1 (time_s): '1e7' is more than 86400 s (24 h) after the first row's"));
+    EXPECT_THAT(msg("time_s,speed_kmh\n1e300,1\n"),
+                HasSubstr("drive.csv:2, column 1 (time_s): '1e300' is beyond +-1e9 s"));
     EXPECT_THAT(input_error_message([] { read_drive_file("/nonexistent/drive.csv"); }),
                 HasSubstr("cannot open '/nonexistent/drive.csv'"));
 }

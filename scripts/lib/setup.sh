@@ -59,6 +59,7 @@ run_fuzzers() {
             fuzz_road_csv) seeds=(tests/data/roads data/roads) ;;
             fuzz_param_file) seeds=(tests/data/params data/params) ;;
             fuzz_opencrg) seeds=(tests/data/opencrg tests/data/opencrg/broken) ;;
+            fuzz_drive_file | fuzz_route_spec) seeds=(data/routes) ;;
         esac
         mkdir -p "$scratch/$name"
         log "fuzzing $name for ${seconds}s"

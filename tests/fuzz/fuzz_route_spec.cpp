@@ -1,0 +1,30 @@
+// libFuzzer target: any bytes as a `road compose` spec (without `file` lines,
+// which would read whatever path the fuzzer spells). The composer must either
+// return a route or throw InputError; a route it returns must be a profile the
+// core accepts and a 16-bit table the monitor accepts.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "halftruck/road_source.hpp"
+#include "input_error.hpp"
+#include "route_compose.hpp"
+#include "route_table.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string text(reinterpret_cast<const char*>(data), size);
+    if (text.find("file") != std::string::npos || size > 4096) return 0;
+    try {
+        const auto route = halftruck::host::compose_route(text, "fuzz.spec");
+        const auto& p = route.profile;
+        if (p.distance_m.size() > 2000000) return 0;  // long but valid: not this target's business
+        const auto road = halftruck::RoadSource<double>::profile(
+            {p.distance_m.data(), p.distance_m.size()}, {p.elevation_m.data(), p.elevation_m.size()});
+        if (road.check() != halftruck::RoadStatus::ok) std::abort();
+        const auto table = halftruck::host::RouteTable::from_profile(p, "fuzz.spec", route.spacing_m);
+        if (halftruck::check_route(table.route()) != halftruck::RouteStatus::ok) std::abort();
+    } catch (const halftruck::host::InputError&) {
+    }
+    return 0;
+}

@@ -303,7 +303,10 @@ private:
         return RoadStatus::ok;
     }
 
-    RoadPoint<S> route_at(P x_m) const {
+    // Kept out of at(): inlined, its double arithmetic made at() too large to
+    // inline into the model's evaluation, and a flat road's step on the M4F 25 %
+    // dearer (1 969 instructions instead of 1 561).
+    [[gnu::noinline]] RoadPoint<S> route_at(P x_m) const {
         if (!(x_m > start_m_)) return {lit<L>(0.0), lit<C>(0.0)};
         const bool beyond = !(x_m < start_m_ + length_m_);
         const RouteHeight h = route_height_at(*route_, beyond ? start_m_ + length_m_ : x_m);

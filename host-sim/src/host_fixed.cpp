@@ -1,5 +1,10 @@
 #include "host_fixed.hpp"
 
+#include <cmath>
+
+#include "input_error.hpp"
+#include "input_text.hpp"
+
 namespace halftruck::host {
 
 namespace {
@@ -18,6 +23,14 @@ std::uint64_t HostSaturations::count() {
 }
 void HostSaturations::reset() {
     saturations() = 0;
+}
+
+void require_fixed_point_height(double height_m, const std::string& where) {
+    if (std::fabs(height_m) <= kFixedPointRoadRangeM) return;  // NaN fails too
+    throw InputError(where + ", beyond the fixed-point range of +-" +
+                     std::to_string(std::lround(kFixedPointRoadRangeM)) +
+                     " m (half the length format's range, the rest is headroom for the motion; "
+                     "see docs/fixed-point.md); use --scalar double or float, or --detrend");
 }
 
 }  // namespace halftruck::host

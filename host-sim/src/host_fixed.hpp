@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "halftruck/quantities.hpp"
 
@@ -15,5 +16,12 @@ struct HostSaturations {
 };
 
 using HostFixed = FixedScalar<CountSaturations<HostSaturations>>;
+
+// The road heights a fixed-point run takes, relative to where the road starts:
+// half the length format's range (+-8 m); the other half is headroom for the motion.
+inline constexpr double kFixedPointRoadRangeM = 0.5 * Quantities<HostFixed>::length::kMax;
+
+// InputError "<where>, beyond the fixed-point range ..." unless |height_m| fits.
+void require_fixed_point_height(double height_m, const std::string& where);
 
 }  // namespace halftruck::host

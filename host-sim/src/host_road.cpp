@@ -88,18 +88,14 @@ RoadSource<HostFixed> HostRoad::source<HostFixed>() const {
 }
 
 void HostRoad::check_fits_fixed_point() const {
-    using FixedLength = Quantities<HostFixed>::length;
-    const double height = kind_ == RoadKind::profile ? largest_rise_m_ : std::fabs(spec_.height_m);
-    if (in_range<FixedLength>(height) && height <= 0.5 * FixedLength::kMax) return;
-    const std::string where =
-        kind_ == RoadKind::profile
-            ? "road '" + source_name_ + "': the elevation at x = " + text::format_number(largest_rise_x_m_) +
-                  " m lies " + text::format_number(height) + " m from the first sample's"
-            : "road height " + text::format_number(height) + " m";
-    throw InputError(where + ", beyond the fixed-point range of +-" +
-                     text::format_number(0.5 * FixedLength::kMax) +
-                     " m (half the length format's range, the rest is headroom for the motion; "
-                     "see docs/fixed-point.md); use --scalar double or float, or --detrend");
+    if (kind_ == RoadKind::profile)
+        require_fixed_point_height(
+            largest_rise_m_,
+            "road '" + source_name_ + "': the elevation at x = " + text::format_number(largest_rise_x_m_) +
+                " m lies " + text::format_number(largest_rise_m_) + " m from the first sample's");
+    else
+        require_fixed_point_height(spec_.height_m,
+                                   "road height " + text::format_number(spec_.height_m) + " m");
 }
 
 const char* HostRoad::kind_name() const {

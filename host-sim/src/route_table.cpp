@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "host_fixed.hpp"
 #include "input_error.hpp"
 #include "input_text.hpp"
 
@@ -104,16 +105,18 @@ RoadProfile RouteTable::profile() const {
 
 void RouteTable::check_fits_fixed_point() const {
     const double first = route_.elevation_m(0);
+    double largest = 0.0;
+    std::size_t at = 0;
     for (std::size_t i = 0; i < route_.count; ++i) {
-        const double rise = route_.elevation_m(i) - first;
-        if (std::fabs(rise) > 8.0) {
-            const double x = route_.begin_m + route_.spacing_m * static_cast<double>(i);
-            throw InputError("route: the elevation at x = " + text::format_number(x) + " m lies " +
-                             text::format_number(rise) +
-                             " m from the first sample's, beyond the fixed-point range of +-8 m (see "
-                             "docs/fixed-point.md); use --scalar double or float, or --detrend");
+        const double rise = std::fabs(route_.elevation_m(i) - first);
+        if (rise > largest) {
+            largest = rise;
+            at = i;
         }
     }
+    const double x = route_.begin_m + route_.spacing_m * static_cast<double>(at);
+    require_fixed_point_height(largest, "route: the elevation at x = " + text::format_number(x) + " m lies " +
+                                            text::format_number(largest) + " m from the first sample's");
 }
 
 }  // namespace halftruck::host

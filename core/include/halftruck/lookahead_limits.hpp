@@ -48,6 +48,17 @@ struct LimitAhead {
     double from_m = 0.0;     // where it starts to apply
 };
 
+// One window's result: its limit and where that limit applies.
+struct WindowLimit {
+    LimitStatus status = LimitStatus::invalid;
+    bool level = false;    // found level, not searched
+    double start_m = 0.0;  // where its search started (the clean start)
+    double limit_kmh = 0.0;
+    double apply_from_m = 0.0;
+    double apply_to_m = 0.0;
+    std::uint64_t steps = 0;
+};
+
 template <typename T, std::size_t RmsCapacity, std::size_t WindowCapacity>
 class LookaheadLimits {
     static_assert(WindowCapacity >= 3, "the ring holds the window under the truck, the next, and one ahead");
@@ -202,6 +213,28 @@ public:
     std::size_t next_window() const { return next_; }
     std::size_t oldest_window() const { return oldest_; }
 
+    // Window k searched alone, to its end, with the given search and config
+    // (the calibration's, or the spec's full sweep): as work() does, but for any
+    // window and without touching the ring. Const: threads may share this
+    // object, each with a search of its own (the host's map builder).
+    template <std::size_t N>
+    WindowLimit search_alone(std::size_t k, const LimitSearchConfig& config,
+                             ComfortLimitSearch<T, N>& search) const {
+        WindowLimit w;
+        if (k >= windows_) return w;
+        if (level(k)) {
+            store_level(w, k);
+            w.limit_kmh = config.sweep.v_hi_kmh;
+            return w;
+        }
+        const std::size_t first = clean_start_sample(k);
+        const RoadSource<T> road = RoadSource<T>::route(route_, P(sample_m(first)), P(window_to_m(k)));
+        search.start(*params_, features_, road, config);
+        LimitStatus s = search.status();
+        for (int slice = 0; slice < 100000 && s == LimitStatus::running; ++slice) s = search.run(1000000);
+        return result_of(k, first, s, search);
+    }
+
     // The road the search of window k runs: from its clean start.
     RoadSource<T> window_road(std::size_t k) const {
         const std::size_t first = k == next_ && searching_ ? start_sample_ : k * hop_samples_;
@@ -209,42 +242,39 @@ public:
     }
 
 private:
-    struct Slot {
-        LimitStatus status = LimitStatus::invalid;
-        bool level = false;    // found level, not searched
-        double start_m = 0.0;  // where its search started (the clean start)
-        double limit_kmh = 0.0;
-        double apply_from_m = 0.0;
-        double apply_to_m = 0.0;
-        std::uint64_t steps = 0;
-    };
+    using Slot = WindowLimit;
 
-    void store(Slot& slot, LimitStatus s) const {
-        const std::size_t k = next_;
+    void store(Slot& slot, LimitStatus s) const { slot = result_of(next_, start_sample_, s, search_); }
+
+    // Window k's result, from the search that ran it from sample `first`.
+    template <std::size_t N>
+    WindowLimit result_of(std::size_t k, std::size_t first, LimitStatus s,
+                          const ComfortLimitSearch<T, N>& search) const {
+        WindowLimit slot;
         slot.status = s;
         slot.level = false;
-        slot.steps = search_.steps();
-        slot.limit_kmh = search_.limit_kmh();
-        slot.start_m = sample_m(start_sample_);
+        slot.steps = search.steps();
+        slot.limit_kmh = search.limit_kmh();
+        slot.start_m = sample_m(first);
         slot.apply_from_m = slot.start_m;
         slot.apply_to_m = window_to_m(k);
         if (s == LimitStatus::found || s == LimitStatus::below_range) {
-            const double over_m = static_cast<double>(search_.over_front_x_m());
-            const std::size_t onset = onset_sample(k, over_m);
+            const double over_m = static_cast<double>(search.over_front_x_m());
+            const std::size_t onset = onset_sample(k, first, over_m);
             slot.apply_from_m = sample_m(onset);
             slot.apply_to_m = over_m;
-            if (onset == start_sample_ && slot.apply_to_m < core_to_m(k)) slot.apply_to_m = core_to_m(k);
+            if (onset == first && slot.apply_to_m < core_to_m(k)) slot.apply_to_m = core_to_m(k);
         } else if (s == LimitStatus::invalid) {
             slot.limit_kmh = 0.0;  // a search that could not run never says "comfortable"
         }
+        return slot;
     }
 
     // The first sample of window k, up to x_over, where the road leaves the
     // straight line through the window's first segment by more than the
     // threshold; the window's first sample if none does. At most the window's
     // samples: bounded by the data, once per window.
-    std::size_t onset_sample(std::size_t k, double over_m) const {
-        const std::size_t first = start_sample_;
+    std::size_t onset_sample(std::size_t k, std::size_t first, double over_m) const {
         std::size_t last = window_end_sample(k);
         const double u = (over_m - route_->begin_m) / route_->spacing_m;
         if (u >= static_cast<double>(first) && u < static_cast<double>(last))
@@ -286,6 +316,7 @@ private:
     }
 
     void store_level(Slot& slot, std::size_t k) const {
+        slot = WindowLimit{};
         slot.status = LimitStatus::above_range;
         slot.level = true;
         slot.steps = 0;

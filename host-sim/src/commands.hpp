@@ -14,5 +14,6 @@ int paper_command(const std::vector<std::string>& args);
 int road_command(const std::vector<std::string>& args);
 int parity_command(const std::vector<std::string>& args);
 int replay_command(const std::vector<std::string>& args);
+int map_command(const std::vector<std::string>& args);
 
 }  // namespace halftruck::host

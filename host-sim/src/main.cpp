@@ -19,6 +19,7 @@ void usage(std::FILE* to) {
                  "  paper      the paper's cases, ours beside its: docs/paper.md and plots\n"
                  "  road       road files: info, export, compose a route, ISO 8608 random roads\n"
                  "  replay     the comfort monitor over a recorded drive on a route, as the ECU runs it\n"
+                 "  map        the comfort-limit map of a route, its flash image, and the image's check\n"
                  "  parity     float and fixed point against double on the parity cases\n\n"
                  "'halftruck COMMAND --help' lists a command's options.\n");
 }
@@ -41,13 +42,14 @@ int main(int argc, char** argv) {
         if (command == "road") return halftruck::host::road_command(args);
         if (command == "parity") return halftruck::host::parity_command(args);
         if (command == "replay") return halftruck::host::replay_command(args);
+        if (command == "map") return halftruck::host::map_command(args);
         if (command == "--help" || command == "help") {
             usage(stdout);
             return 0;
         }
         std::fprintf(
             stderr,
-            "halftruck: error: unknown command '%s' (commands: simulate, sweep, limit, paper, road, replay; "
+            "halftruck: error: unknown command '%s' (commands: simulate, sweep, limit, paper, road, replay, map; "
             "see 'halftruck --help')\n",
             command.c_str());
         return 2;

@@ -1,0 +1,99 @@
+#include "map_plot.hpp"
+
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "input_error.hpp"
+#include "map_image.hpp"
+
+namespace halftruck::host {
+
+namespace {
+
+// Printable ASCII but quotes and backslashes: safe inside a gnuplot '...' string.
+std::string plain(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        const unsigned char u = static_cast<unsigned char>(c);
+        out += (u >= 32 && u < 127 && c != '\'' && c != '\\' && c != '"') ? c : '?';
+    }
+    return out.substr(0, 120);
+}
+
+struct TempDir {
+    std::string path;
+    TempDir() {
+        char name[] = "/tmp/halftruck-map-XXXXXX";
+        if (::mkdtemp(name) == nullptr) throw InputError("cannot create a temporary directory for the plot");
+        path = name;
+    }
+    ~TempDir() {
+        std::error_code ignored;
+        std::filesystem::remove_all(path, ignored);
+    }
+};
+
+}  // namespace
+
+void write_map_plot(const RouteMap& map, const CompactRoute& route, const std::string& route_name,
+                    const std::string& png_path) {
+    const TempDir dir;
+    const std::string profile_path = dir.path + "/profile.dat", limits_path = dir.path + "/limits.dat";
+    const std::string png_tmp = dir.path + "/map.png", log_path = dir.path + "/gnuplot.log";
+    {
+        std::ofstream out(profile_path);
+        out.precision(10);
+        // At most about 20 000 points: a plot's width holds no more.
+        const std::size_t stride = route.count / 20000 + 1;
+        for (std::size_t i = 0; i < route.count; i += stride)
+            out << route.begin_m + route.spacing_m * static_cast<double>(i) << ' '
+                << route.elevation_m(i) * 1000.0 << '\n';
+    }
+    {
+        std::ofstream out(limits_path);
+        out.precision(10);
+        const std::vector<MapSegment> segments = map_segments(map, route);
+        for (std::size_t p = 0; p < map.payloads.size(); ++p) {
+            for (const MapSegment& s : segments) {
+                const double v = s.limits[p].limit_kmh();
+                out << s.from_m << ' ' << v << '\n' << s.to_m << ' ' << v << '\n';
+            }
+            out << "\n\n";
+        }
+    }
+    std::string script = "set terminal pngcairo noenhanced size 1400,800 font 'Sans,11'\n";
+    script += "set output '" + png_tmp + "'\n";
+    script += "set multiplot layout 2,1 title 'comfort-limit map of " + plain(route_name) + "'\n";
+    script += "set grid\nset key outside right top\nset lmargin 10\nset rmargin 30\n";
+    script += "set ylabel 'elevation, mm'\nplot '" + profile_path + "' with lines lw 1 title 'profile'\n";
+    script += "set xlabel 'along the route, m'\nset ylabel 'comfort limit, km/h'\n";
+    script += "set yrange [0:*]\nplot ";
+    for (std::size_t p = 0; p < map.payloads.size(); ++p) {
+        char title[96];
+        std::snprintf(title, sizeof title, "%.0f kg (150 = above range)",
+                      map.payloads[p].params.sprung_mass_kg);
+        script += (p ? ", '" : "'") + limits_path + "' index " + std::to_string(p) +
+                  " with lines lw 2 title '" + title + "'";
+    }
+    script += "\nunset multiplot\n";
+    std::FILE* pipe = ::popen(("gnuplot >'" + log_path + "' 2>&1").c_str(), "w");
+    if (!pipe) throw InputError("cannot draw " + plain(png_path) + ": cannot start gnuplot");
+    std::fputs(script.c_str(), pipe);
+    const int status = ::pclose(pipe);
+    std::error_code error;
+    if (status != 0 || !std::filesystem::is_regular_file(png_tmp, error) ||
+        std::filesystem::file_size(png_tmp, error) == 0) {
+        std::string complaint;
+        std::ifstream log(log_path);
+        std::getline(log, complaint);
+        throw InputError("gnuplot drew no plot for '" + plain(png_path) + "'" +
+                         (complaint.empty() ? "" : ": " + plain(complaint)));
+    }
+    write_binary_file(png_path, read_binary_file(png_tmp));
+}
+
+}  // namespace halftruck::host

@@ -118,6 +118,8 @@ RouteMap build_route_map(const CompactRoute& route, const MapBuildConfig& config
                              ": the comfort-limit search cannot start on this route with these parameters");
         map.payloads[p].windows.resize(ahead[p]->window_count());
     }
+    for (std::size_t k = 0; k < ahead.front()->window_count(); ++k)
+        map.window_to_m.push_back(ahead.front()->window_to_m(k));
     // One task a (payload, window), taken in order by whichever thread is free;
     // each result goes to its own slot, so the thread count changes nothing.
     std::vector<std::pair<std::size_t, std::size_t>> tasks;

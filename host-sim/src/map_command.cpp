@@ -227,12 +227,13 @@ void write_segments_csv(const RouteMap& map, const CompactRoute& route, OutputFi
 }
 
 void write_windows_csv(const RouteMap& map, OutputFile& out) {
-    out.print("payload,window,start_m,level,status,limit_kmh,apply_from_m,apply_to_m,steps\n");
+    out.print("payload,window,start_m,to_m,level,status,limit_kmh,apply_from_m,apply_to_m,steps\n");
     for (std::size_t p = 0; p < map.payloads.size(); ++p)
         for (std::size_t k = 0; k < map.payloads[p].windows.size(); ++k) {
             const WindowLimit& w = map.payloads[p].windows[k];
-            out.print("%zu,%zu,%.6f,%d,%s,%.4f,%.6f,%.6f,%" PRIu64 "\n", p + 1, k, w.start_m, w.level ? 1 : 0,
-                      limit_status_name(w.status), w.limit_kmh, w.apply_from_m, w.apply_to_m, w.steps);
+            out.print("%zu,%zu,%.6f,%.6f,%d,%s,%.4f,%.6f,%.6f,%" PRIu64 "\n", p + 1, k, w.start_m,
+                      map.window_to_m[k], w.level ? 1 : 0, limit_status_name(w.status), w.limit_kmh,
+                      w.apply_from_m, w.apply_to_m, w.steps);
         }
     out.close();
 }

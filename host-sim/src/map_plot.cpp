@@ -68,6 +68,9 @@ void write_map_plot(const RouteMap& map, const CompactRoute& route, const std::s
     std::string script = "set terminal pngcairo noenhanced size 1400,800 font 'Sans,11'\n";
     script += "set output '" + png_tmp + "'\n";
     script += "set multiplot layout 2,1 title 'comfort-limit map of " + plain(route_name) + "'\n";
+    char xrange[96];  // the same x axis for the profile and the limit
+    std::snprintf(xrange, sizeof xrange, "set xrange [%.17g:%.17g]\n", route.begin_m, route.end_m());
+    script += xrange;
     script += "set grid\nset key outside right top\nset lmargin 10\nset rmargin 30\n";
     script += "set ylabel 'elevation, mm'\nplot '" + profile_path + "' with lines lw 1 title 'profile'\n";
     script += "set xlabel 'along the route, m'\nset ylabel 'comfort limit, km/h'\n";

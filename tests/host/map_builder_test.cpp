@@ -1,0 +1,124 @@
+// The map builder: how window limits fold into cells (the lowest that applies
+// in a cell; over a connected rough stretch the lowest of the windows not yet
+// passed, as the monitor's query joins them), and the image it writes read
+// back by the core's ComfortLimitMap, cell for cell.
+#include "map_builder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "halftruck/comfort_limit_map.hpp"
+#include "map_image.hpp"
+#include "route_table.hpp"
+
+namespace halftruck::host {
+namespace {
+
+RouteTable flat_route(double length_m) {
+    RoadProfile p;
+    for (double x = 0.0; x <= length_m + 1e-9; x += 0.05) {
+        p.distance_m.push_back(x);
+        p.elevation_m.push_back(x >= 50.0 && x <= 60.0 ? 0.06 * std::sin(M_PI * (x - 50.0) / 10.0) : 0.0);
+    }
+    return RouteTable::from_profile(p, "test route");
+}
+
+WindowLimit rough(double from_m, double to_m, double kmh, LimitStatus s = LimitStatus::found) {
+    WindowLimit w;
+    w.status = s;
+    w.level = false;
+    w.limit_kmh = kmh;
+    w.start_m = w.apply_from_m = from_m;
+    w.apply_to_m = to_m;
+    return w;
+}
+
+WindowLimit level(double from_m, double to_m) {
+    WindowLimit w = rough(from_m, to_m, 150.0, LimitStatus::above_range);
+    w.level = true;
+    return w;
+}
+
+const SweepConfig kFull{5.0, 150.0, 1.0, 0.1};
+
+TEST(MapCells, AWindowLimitsTheCellsItAppliesIn) {
+    const RouteTable t = flat_route(100.0);
+    const auto cells = cells_from_windows({level(0, 60), rough(50.1, 62.2, 25.3125), level(60, 100)},
+                                          t.route(), 5000, kFull);
+    ASSERT_EQ(cells.size(), 21u);
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+        const bool on = c >= 10 && c <= 12;                    // 50-65 m
+        EXPECT_EQ(cells[c].limit_dkmh, on ? 253 : 1500) << c;  // rounded down to 0.1 km/h
+        EXPECT_EQ(cells[c].status, on ? CellStatus::found : CellStatus::above_range) << c;
+    }
+}
+
+TEST(MapCells, ARoughStretchCarriesItsLowestOverTheCellsBeforeIt) {
+    const RouteTable t = flat_route(300.0);
+    // Three windows whose ranges join (within 0.5 m) and one apart.
+    const auto cells = cells_from_windows({rough(100.0, 130.0, 40.0), rough(130.4, 159.0, 30.0),
+                                           rough(150.0, 170.0, 60.0), rough(200.0, 210.0, 20.0)},
+                                          t.route(), 5000, kFull);
+    for (std::size_t c = 20; c <= 31; ++c)
+        EXPECT_EQ(cells[c].limit_dkmh, 300) << c;  // 100-160 m: the 30 ahead
+    EXPECT_EQ(cells[32].limit_dkmh, 600);          // 160-165 m: only the last window is ahead
+    EXPECT_EQ(cells[34].limit_dkmh, 600);          // 170-175 m: its end
+    EXPECT_EQ(cells[35].limit_dkmh, 1500);         // the gap: nothing
+    EXPECT_EQ(cells[19].limit_dkmh, 1500);         // before the stretch
+    EXPECT_EQ(cells[40].limit_dkmh, 200);          // the separate one
+    EXPECT_EQ(cells[39].limit_dkmh, 1500);
+}
+
+TEST(MapCells, BelowRangeAndANonLevelWindowAboveRangeBridge) {
+    const RouteTable t = flat_route(300.0);
+    // A rough window with nothing over up to 150 km/h still joins the stretch
+    // (as query() counts every non-level window), so 100-130 m takes the 5.
+    const auto cells = cells_from_windows({rough(100.0, 130.0, 150.0, LimitStatus::above_range),
+                                           rough(130.0, 140.0, 5.0, LimitStatus::below_range)},
+                                          t.route(), 5000, kFull);
+    EXPECT_EQ(cells[20].limit_dkmh, 50);
+    EXPECT_EQ(cells[20].status, CellStatus::below_range);
+    EXPECT_EQ(cells[28].status, CellStatus::below_range);
+    EXPECT_EQ(cells[29].status, CellStatus::above_range);  // 145 m
+}
+
+TEST(MapImage, RoundTripsThroughTheCoreReader) {
+    const RouteTable t = flat_route(100.0);
+    MapBuildConfig config;
+    config.payloads = {damped_example_truck(), damped_example_truck()};
+    config.payloads[1].sprung_mass_kg = 12000.0;
+    config.threads = 2;
+    const RouteMap map = build_route_map(t.route(), config);
+    const std::vector<std::uint8_t> image = encode_map_image(map, t.route());
+    EXPECT_EQ(image.size(), 64u + 2 * 8 + 2 * 2 * 21 + 4);
+    ComfortLimitMap reader;
+    ASSERT_EQ(reader.open(image.data(), image.size(), t.route()), MapStatus::ok);
+    ASSERT_EQ(reader.payload_count(), 2u);
+    EXPECT_EQ(reader.payload_mass_kg(1), 12000.0f);
+    for (std::size_t p = 0; p < 2; ++p)
+        for (std::size_t c = 0; c < reader.cell_count(); ++c) {
+            EXPECT_EQ(reader.limit(p, c).limit_dkmh, map.payloads[p].cells[c].limit_dkmh) << p << " " << c;
+            EXPECT_EQ(reader.limit(p, c).status, map.payloads[p].cells[c].status) << p << " " << c;
+        }
+    // The hump's cell is limited for both, the level road is not.
+    EXPECT_EQ(reader.limit(0, 11).status, CellStatus::found);
+    EXPECT_EQ(reader.limit(1, 11).status, CellStatus::found);
+    EXPECT_EQ(reader.limit(0, 2).status, CellStatus::above_range);
+    // Between the two, the lower.
+    const float mid = reader.limit_for_mass(9000.0f, 11).limit.limit_kmh();
+    EXPECT_FLOAT_EQ(mid, std::min(reader.limit(0, 11).limit_kmh(), reader.limit(1, 11).limit_kmh()));
+}
+
+TEST(MapBuild, SameMapOnOneThreadOrMany) {
+    const RouteTable t = flat_route(100.0);
+    MapBuildConfig config;
+    config.payloads = {damped_example_truck()};
+    config.threads = 1;
+    const std::vector<std::uint8_t> one = encode_map_image(build_route_map(t.route(), config), t.route());
+    config.threads = 4;
+    EXPECT_EQ(encode_map_image(build_route_map(t.route(), config), t.route()), one);
+}
+
+}  // namespace
+}  // namespace halftruck::host

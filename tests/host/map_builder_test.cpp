@@ -7,9 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "halftruck/comfort_limit_map.hpp"
 #include "map_image.hpp"
+#include "ride_run.hpp"
+#include "route_compose.hpp"
 #include "route_table.hpp"
 
 namespace halftruck::host {
@@ -81,6 +84,62 @@ TEST(MapCells, BelowRangeAndANonLevelWindowAboveRangeBridge) {
     EXPECT_EQ(cells[20].status, CellStatus::below_range);
     EXPECT_EQ(cells[28].status, CellStatus::below_range);
     EXPECT_EQ(cells[29].status, CellStatus::above_range);  // 145 m
+}
+
+// The warnings the on-board search gives: the map's lowest over the cells from
+// the front axle to the end of the look-ahead against the monitor's own
+// query() over the same windows searched the same way (the full sweep, every
+// step into the RMS), on a road with a hump and a rough ISO stretch. The map
+// is never above the query (it rounds down, and a cell counts a window that
+// applies anywhere in it); it is below by more than its 0.1 km/h rounding only
+// where a window's apply range begins or ends within a cell of the range.
+TEST(MapCells, LowestAheadIsTheMonitorsQuery) {
+    const ComposedRoute composed = compose_route(
+        "spacing 0.05\nflat 50\nbump 0.06 10\nflat 90\niso8608 A 120 1\nflat 60\n", "test.spec");
+    const RouteTable t = RouteTable::from_profile(composed.profile, "test.spec");
+    MonitorCalibration cal;
+    cal.sweep = kFull;
+    cal.rms_block_samples = 1;
+    const VehicleParams truck = damped_example_truck();
+    auto ahead = std::make_unique<LookaheadLimits<double, kHostRmsCapacity, 16>>();
+    ASSERT_TRUE(ahead->initialize(truck, ModelFeatures{}, t.route(), cal));
+    ASSERT_LE(ahead->window_count(), 16u);  // all in the ring at once
+    while (ahead->next_window() < ahead->window_count()) ahead->work(100000000, t.route().begin_m);
+
+    MapBuildConfig config;
+    config.payloads = {truck};
+    config.calibration = cal;
+    config.threads = 2;
+    const RouteMap map = build_route_map(t.route(), config);
+    const std::vector<CellLimit>& cells = map.payloads.front().cells;
+    const auto near_an_edge = [&](double from_m, double to_m) {
+        for (const WindowLimit& w : map.payloads.front().windows)
+            if (!w.level && ((w.apply_from_m > to_m && w.apply_from_m <= to_m + 5.0) ||
+                             (w.apply_to_m < from_m && w.apply_to_m >= from_m - 5.0)))
+                return true;
+        return false;
+    };
+    int compared = 0, limited = 0, exact = 0;
+    const double lookahead_m = 40.0;
+    for (double x = t.route().begin_m; x + lookahead_m <= t.route().end_m(); x += 1.0) {
+        const LimitAhead q = ahead->query(x, x + lookahead_m);
+        ASSERT_EQ(q.state, LimitState::ready) << x;
+        const std::size_t first = static_cast<std::size_t>(x / 5.0);
+        const std::size_t last =
+            std::min(cells.size() - 1, static_cast<std::size_t>((x + lookahead_m) / 5.0));
+        double lowest = 1e9;
+        for (std::size_t c = first; c <= last; ++c) lowest = std::min(lowest, cells[c].limit_kmh() + 0.0);
+        EXPECT_LE(lowest, q.limit_kmh + 1e-4) << "at " << x;
+        if (!near_an_edge(x, x + lookahead_m)) {
+            EXPECT_NEAR(lowest, q.limit_kmh, 0.1) << "at " << x;
+            ++exact;
+        }
+        ++compared;
+        if (q.limit_kmh < 100.0) ++limited;
+    }
+    EXPECT_GT(compared, 200);
+    EXPECT_GT(limited, 100);         // the hump and the ISO road are in it
+    EXPECT_GT(exact, compared / 2);  // most positions are far from an edge
 }
 
 TEST(MapImage, RoundTripsThroughTheCoreReader) {

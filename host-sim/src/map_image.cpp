@@ -116,7 +116,8 @@ std::string map_c_array(const std::vector<std::uint8_t>& image, const std::strin
 void write_binary_file(const std::string& path, const std::vector<std::uint8_t>& bytes) {
     std::FILE* f = std::fopen(path.c_str(), "wb");
     if (!f) throw InputError("cannot create " + text::quote(path) + ": " + std::strerror(errno));
-    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+    // An empty vector's data() may be null, which fwrite must not see.
+    const bool ok = bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
     if (std::fclose(f) != 0 || !ok) throw InputError("cannot write " + text::quote(path) + ": write failed");
 }
 

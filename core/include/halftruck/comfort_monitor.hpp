@@ -218,7 +218,7 @@ public:
         d.limit_kmh = limit.limit_kmh;
         d.rcl_valid = measured_valid;
         d.rcl_db = measured_valid ? db_of(measured_rms_) : 0.0;
-        d.frozen = !faults_.speed_sound();
+        d.speed_fault = !faults_.speed_sound();
         warning_.update(monitor_s_, d);
 
         out_.time_us = in.time_us;

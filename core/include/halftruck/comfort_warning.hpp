@@ -2,6 +2,11 @@
 // speed against the limit ahead, the measured RCL against 113 dB), and an
 // output that, once switched, holds for a minimum time. So a speed wavering
 // around the limit, or an RCL around 113 dB, cannot make the warning chatter.
+//
+// A speed fault holds the speed demand as it was (a warning does not drop
+// because the bus went quiet), for at most speed_fault_hold_s: after that a
+// speed that cannot be trusted no longer keeps a warning on. The measured-RCL
+// demand needs no speed and keeps working through a speed fault.
 #pragma once
 
 #include "halftruck/monitor_calibration.hpp"
@@ -17,7 +22,7 @@ struct WarningDemand {
     double limit_kmh = 0.0;
     bool rcl_valid = false;
     double rcl_db = 0.0;
-    bool frozen = false;  // a speed fault: hold everything as it is
+    bool speed_fault = false;  // the speed cannot be trusted: hold the speed demand
 };
 
 class ComfortWarning {
@@ -30,12 +35,18 @@ public:
         speed_demand_ = false;
         rcl_demand_ = false;
         reason_ = WarningReason::none;
+        in_speed_fault_ = false;
+        speed_fault_since_s_ = 0.0;
     }
 
     void update(double now_s, const WarningDemand& d) {
-        if (d.frozen) return;
+        if (d.speed_fault && !in_speed_fault_) speed_fault_since_s_ = now_s;
+        in_speed_fault_ = d.speed_fault;
         const double on_below = d.limit_kmh - cal_->warning_margin_kmh;
-        if (d.route_over) {
+        if (d.speed_fault) {
+            // Held as it was, until the hold time has run out.
+            if (!(now_s - speed_fault_since_s_ < cal_->speed_fault_hold_s)) speed_demand_ = false;
+        } else if (d.route_over) {
             speed_demand_ = false;
         } else if (d.limit_known && d.speed_kmh > on_below) {
             speed_demand_ = true;
@@ -69,6 +80,8 @@ private:
     bool speed_demand_ = false;
     bool rcl_demand_ = false;
     WarningReason reason_ = WarningReason::none;
+    bool in_speed_fault_ = false;
+    double speed_fault_since_s_ = 0.0;
 };
 
 }  // namespace halftruck

@@ -34,6 +34,9 @@ struct MonitorCalibration {
     double measured_rcl_hysteresis_db = 1.0;
     double min_on_s = 2.0;   // a warning once raised stays at least this long
     double min_off_s = 1.0;  // and once cleared stays off at least this long
+    // A speed fault holds the speed warning as it was for at most this long;
+    // the measured-RCL warning keeps working through it.
+    double speed_fault_hold_s = 5.0;
 
     // Look-ahead: the route is cut into windows of window_length_m every
     // window_hop_m; each is searched alone for its comfort limit. A window stands
@@ -92,6 +95,7 @@ constexpr CalibrationCheck check_calibration(const MonitorCalibration& c) {
     if (!not_negative(c.measured_rcl_hysteresis_db)) return {"measured_rcl_hysteresis_db"};
     if (!not_negative(c.min_on_s)) return {"min_on_s"};
     if (!not_negative(c.min_off_s)) return {"min_off_s"};
+    if (!not_negative(c.speed_fault_hold_s) || c.speed_fault_hold_s > 3600.0) return {"speed_fault_hold_s"};
     if (!positive(c.window_length_m) || c.window_length_m > 10000.0) return {"window_length_m"};
     if (!positive(c.window_hop_m) || c.window_hop_m > c.window_length_m) return {"window_hop_m"};
     if (!not_negative(c.lead_time_s) || c.lead_time_s > 600.0) return {"lead_time_s"};

@@ -155,7 +155,12 @@ TEST(ComfortMonitor, WorkNeverExceedsTheBudget) {
             EXPECT_EQ(total, 37u * 4000u);  // every speed comfortable: the search took all that was left
         }
         if (r == &flat) {
-            EXPECT_LE(total, 4000u);  // level windows need no search: at most the twin's one step a tick
+            // Level windows need no search: the twin's one step a tick, and the
+            // level scans (counted in the budget: one step per 16 samples).
+            const auto& ahead = m->lookahead();
+            const std::uint64_t scans =
+                ahead.window_count() * (static_cast<std::uint64_t>(ahead.length_m() / 0.05) / 16 + 1);
+            EXPECT_LE(total, 4000u + scans);
         }
     }
 }

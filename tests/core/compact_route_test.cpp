@@ -17,7 +17,10 @@ namespace {
 
 using test_support::TestRoute;
 
-TEST(CompactRoute, WindowIsTheCutProfile) {
+// A window is the profile cut to that stretch, seen on the grade of its run-up:
+// the chord of the 8 m before it is taken out, and beyond its end the road
+// continues the grade of its last 8 m (issue 17: grades must not invent bumps).
+TEST(CompactRoute, WindowIsTheCutProfileOnItsRunUpGrade) {
     const TestRoute r(100.0, [](double x) { return 0.02 * std::sin(0.7 * x) + 0.001 * x; });
     // Samples 400..1000 (20 m to 50 m) as a profile of their own.
     std::vector<double> d, z;
@@ -25,19 +28,29 @@ TEST(CompactRoute, WindowIsTheCutProfile) {
         d.push_back(r.route.begin_m + 0.05 * static_cast<double>(i));
         z.push_back(r.route.elevation_m(i));
     }
+    const auto chord = [&](std::size_t a, std::size_t b) {
+        return (r.route.elevation_m(b) - r.route.elevation_m(a)) / (0.05 * static_cast<double>(b - a));
+    };
+    const double run_up = chord(240, 400), run_out = chord(840, 1000) - run_up;
     const auto cut = RoadSource<double>::profile({d.data(), d.size()}, {z.data(), z.size()});
     const auto window = RoadSource<double>::route(&r.route, d.front(), d.back());
     ASSERT_EQ(window.check(), RoadStatus::ok);
     EXPECT_EQ(window.begin_m(), cut.begin_m());
     EXPECT_NEAR(window.end_m(), cut.end_m(), 1e-12);
-    for (double x = 10.0; x < 60.0; x += 0.0137) {
+    for (double x = 20.0137; x < 50.0; x += 0.0137) {
         const RoadPoint<double> a = window.at(x), b = cut.at(x);
-        EXPECT_NEAR(a.elevation_m, b.elevation_m, 1e-12) << x;
-        EXPECT_NEAR(a.slope, b.slope, 1e-9) << x;
+        EXPECT_NEAR(a.elevation_m, b.elevation_m - run_up * (x - 20.0), 1e-12) << x;
+        EXPECT_NEAR(a.slope, b.slope - run_up, 1e-9) << x;
     }
     EXPECT_EQ(window.at(15.0).elevation_m, 0.0);
-    EXPECT_NEAR(window.at(70.0).elevation_m, z.back() - z.front(), 1e-12);
-    EXPECT_EQ(window.at(70.0).slope, 0.0);
+    EXPECT_EQ(window.at(15.0).slope, 0.0);
+    const double end_height = z.back() - z.front() - run_up * 30.0;
+    EXPECT_NEAR(window.at(70.0).elevation_m, end_height + run_out * 20.0, 1e-12);
+    EXPECT_NEAR(window.at(70.0).slope, run_out, 1e-12);
+    // The run-out grade ends kRunOutM beyond the end: level from there.
+    const double far = 50.0 + RoadSource<double>::kRunOutM + 10.0;
+    EXPECT_NEAR(window.at(far).elevation_m, end_height + run_out * RoadSource<double>::kRunOutM, 1e-12);
+    EXPECT_EQ(window.at(far).slope, 0.0);
 }
 
 TEST(CompactRoute, SameLimitAsTheCutProfile) {

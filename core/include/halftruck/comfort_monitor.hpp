@@ -124,6 +124,11 @@ public:
         monitor_s_ = 0.0;
         twin_s_ = 0.0;
         x_m_ = route.begin_m;
+        pending_m_ = 0.0;
+        last_odometer_m_ = 0.0;
+        have_odometer_ = false;
+        odometer_jumps_ = 0;
+        features_ = features;
         measured_samples_ = 0;
         ready_ = true;
         setup_.status = MonitorStatus::ok;
@@ -158,11 +163,10 @@ public:
         const double speed_kmh = faults_.speed_kmh();
         const double speed_mps = speed_kmh / 3.6;
 
-        // 3. Position along the route.
-        if (in.odometer_valid && is_finite(in.odometer_m) && in.odometer_m > -1e9 && in.odometer_m < 1e9)
-            x_m_ = in.odometer_m;
-        else
-            x_m_ += speed_mps * elapsed_s;
+        // 3. Position along the route: the speed integrated, corrected towards
+        // the odometer at a bounded rate; a reading far off is a jump.
+        const bool jumped = follow_odometer(in, speed_mps, elapsed_s);
+        if (jumped) restart_twin(speed_mps);
 
         // 4. The twin, following the position: at the measured speed, corrected
         // (beyond a 1 mm dead band) when the odometer or a capped tick moved it away.
@@ -263,7 +267,49 @@ public:
         return 3.6 * hop_m / window_s;
     }
 
+    std::size_t odometer_jumps() const { return odometer_jumps_; }
+
 private:
+    // The position from the integrated speed and the odometer; true on a jump.
+    bool follow_odometer(const MonitorInputs& in, double speed_mps, double elapsed_s) {
+        const MonitorCalibration& c = *cal_;
+        x_m_ += speed_mps * elapsed_s;
+        const bool usable =
+            in.odometer_valid && is_finite(in.odometer_m) && in.odometer_m > -1e9 && in.odometer_m < 1e9;
+        bool jumped = false;
+        if (usable && (!have_odometer_ || in.odometer_m != last_odometer_m_)) {
+            const double error_m = in.odometer_m - x_m_;
+            if (!have_odometer_ || error_m > c.odometer_jump_m || error_m < -c.odometer_jump_m) {
+                jumped = have_odometer_;
+                x_m_ = in.odometer_m;
+                pending_m_ = 0.0;
+            } else {
+                pending_m_ = error_m;
+            }
+            have_odometer_ = true;
+            last_odometer_m_ = in.odometer_m;
+        }
+        const double most_m =
+            (c.odometer_correction_share * speed_mps + c.odometer_correction_mps) * elapsed_s;
+        const double step_m = pending_m_ > most_m ? most_m : (pending_m_ < -most_m ? -most_m : pending_m_);
+        x_m_ += step_m;
+        pending_m_ -= step_m;
+        if (jumped) ++odometer_jumps_;
+        return jumped;
+    }
+
+    // After a jump the twin starts again where the truck is, at rest on the
+    // road there, and its window starts empty.
+    void restart_twin(double speed_mps) {
+        const RoadSource<T> whole = RoadSource<T>::route(route_, P(route_->begin_m), P(route_->end_m()));
+        double start = x_m_;
+        if (start < route_->begin_m) start = route_->begin_m;
+        twin_.initialize(params_, features_, whole, speed_mps < 0.0 ? 0.0 : speed_mps, cal_->model_dt_s,
+                         start);
+        twin_rms_.reset();
+        twin_s_ = monitor_s_;
+    }
+
     std::size_t measured_window_samples() const {
         return measured_rms_.window_entries() * measured_rms_.block_samples();
     }
@@ -294,6 +340,11 @@ private:
     double monitor_s_ = 0.0;        // the same in seconds
     double twin_s_ = 0.0;           // the time the twin has reached
     double x_m_ = 0.0;              // front axle along the route
+    double pending_m_ = 0.0;        // the odometer's correction still to make
+    double last_odometer_m_ = 0.0;
+    bool have_odometer_ = false;
+    std::size_t odometer_jumps_ = 0;
+    ModelFeatures features_{};
     std::size_t measured_samples_ = 0;
     bool started_ = false;
     bool ready_ = false;

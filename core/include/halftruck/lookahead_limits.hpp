@@ -38,6 +38,7 @@
 #include "halftruck/monitor_calibration.hpp"
 #include "halftruck/monitor_signals.hpp"
 #include "halftruck/road_source.hpp"
+#include "halftruck/route_grade.hpp"
 
 namespace halftruck {
 
@@ -79,7 +80,8 @@ public:
         config_.run.block_samples = cal.rms_block_samples;
         config_.run.limit_db = cal.limit_db;
         wheelbase_m_ = params.wheelbase_m();
-        feature_counts_ = cal.feature_threshold_m / route.quantum_m;
+        feature_counts_ = threshold_256ths(route, cal.feature_threshold_m);
+        level_counts_ = threshold_256ths(route, kLevelM);
         start_search_samples_ = rounded_samples(cal.window_start_search_m / route.spacing_m);
         const double spacing = route.spacing_m;
         const std::size_t last = route.count - 1;
@@ -93,49 +95,48 @@ public:
         oldest_ = 0;
         next_ = 0;
         searched_ = 0;
-        searching_ = false;
+        reseeds_ = 0;
+        job_ = Job{};
         worst_steps_ = worst_window_steps(params.wheelbase_m());
         // One trial start finds every set-up error before the first tick.
         const LimitStatus trial = search_.start(params, features, window_road(0), config_);
         return trial != LimitStatus::invalid;
     }
 
-    // Drops the windows whose core is behind rear_x_m, then searches ahead for
-    // at most max_steps model steps. Returns the steps taken.
+    // Drops the windows whose limits no longer reach rear_x_m, then works ahead
+    // for at most max_steps model steps: the scans of the route (level windows,
+    // clean starts, onsets) count kScanSamplesPerStep samples a step, the
+    // searches their model steps. Returns the steps taken (never more than max_steps).
     std::uint64_t work(std::uint64_t max_steps, double rear_x_m) {
-        while (oldest_ < next_ && window_to_m(oldest_) < rear_x_m &&
-               ring_[oldest_ % WindowCapacity].apply_to_m < rear_x_m)
-            ++oldest_;
-        // The truck got ahead of the search (a slow start, a jump of the odometer): chase it.
-        while (next_ < windows_ && window_to_m(next_) < rear_x_m) {
-            searching_ = false;
-            oldest_ = ++next_;
-        }
-        std::uint64_t taken = 0;
-        while (taken < max_steps && next_ < windows_ && next_ - oldest_ < WindowCapacity) {
-            if (!searching_ && level(next_)) {
-                // Nothing on it can be uncomfortable: no search (one such window a tick,
-                // so the scan's work per tick stays bounded by one window's samples).
-                store_level(ring_[next_ % WindowCapacity], next_);
-                ++next_;
-                ++searched_;
-                break;
-            }
-            if (!searching_) {
-                start_sample_ = clean_start_sample(next_);
-                search_.start(*params_, features_, window_road(next_), config_);
-                searching_ = true;
-            }
-            const std::uint64_t before = search_.steps();
-            const LimitStatus s = search_.run(max_steps - taken);
-            taken += search_.steps() - before;
-            if (s == LimitStatus::running) break;
-            store(ring_[next_ % WindowCapacity], s);
-            searching_ = false;
+        follow(rear_x_m);
+        std::uint64_t units = max_steps * kScanSamplesPerStep;
+        const std::uint64_t given = units;
+        while (units >= kScanSamplesPerStep && next_ < windows_ && next_ - oldest_ < WindowCapacity) {
+            if (job_.phase == Phase::idle) job_ = begin_job(next_);
+            WindowLimit done;
+            if (!advance(job_, units, config_, search_, done)) break;
+            ring_[next_ % WindowCapacity] = done;
+            job_.phase = Phase::idle;
             ++next_;
             ++searched_;
         }
-        return taken;
+        const std::uint64_t used = given - units;
+        return (used + kScanSamplesPerStep - 1) / kScanSamplesPerStep;
+    }
+
+    // Re-seeds the ring where the truck is when the odometer jumped: back past
+    // the windows it dropped (they are searched again: not_ready till then), or
+    // forward past the ring. O(1), plus at most WindowCapacity drops.
+    void follow(double rear_x_m) {
+        const std::size_t need = first_window_reaching(rear_x_m);
+        if (need < oldest_ || need > next_) {
+            oldest_ = next_ = need;
+            job_.phase = Phase::idle;
+            ++reseeds_;
+        }
+        while (oldest_ < next_ && window_to_m(oldest_) < rear_x_m &&
+               ring_[oldest_ % WindowCapacity].apply_to_m < rear_x_m)
+            ++oldest_;
     }
 
     // The lowest limit that applies anywhere in [from_m, to_m]; not_ready when a
@@ -155,14 +156,23 @@ public:
         a.from_m = from_m;
         double reach_m = -1e300;  // how far rough road connected to the range goes
         // Windows before oldest_ are behind from_m; at most WindowCapacity + 1 steps.
+        // A window the truck needs that is not in the ring (an odometer jump the
+        // search has not followed yet) is not known: never "comfortable".
+        if (oldest_ == next_ && next_ < windows_ && first_window_reaching(from_m) < oldest_) {
+            a.state = LimitState::not_ready;
+            return a;
+        }
         for (std::size_t k = oldest_; k < windows_ && window_from_m(k) <= to_m; ++k) {
-            if (window_to_m(k) < from_m) continue;
             if (k >= next_) {
+                if (window_to_m(k) < from_m) continue;
                 a.state = LimitState::not_ready;
                 return a;
             }
-            a.known = true;
             const Slot& slot = ring_[k % WindowCapacity];
+            // A limit counts until the end of where it applies, which may lie past
+            // the window's end (the run-out where the run went over).
+            if (window_to_m(k) < from_m && slot.apply_to_m < from_m) continue;
+            a.known = true;
             if (slot.apply_to_m < from_m || slot.apply_from_m > to_m) continue;
             take(a, slot);
             if (!slot.level && slot.apply_to_m > reach_m) reach_m = slot.apply_to_m;
@@ -211,6 +221,26 @@ public:
     std::uint64_t window_steps(std::size_t k) const { return ring_[k % WindowCapacity].steps; }
     LimitStatus window_status(std::size_t k) const { return ring_[k % WindowCapacity].status; }
     std::size_t next_window() const { return next_; }
+    // How often the ring was re-seeded after an odometer jump.
+    std::size_t reseeds() const { return reseeds_; }
+    // Route samples a scan may check for the cost of one model step: a sample
+    // is a few integer operations, a model step over a thousand instructions.
+    static constexpr std::uint64_t kScanSamplesPerStep = 16;
+
+    // The first window whose end reaches x (window_count() if none does). O(1).
+    std::size_t first_window_reaching(double x_m) const {
+        if (window_to_m(windows_ - 1) < x_m) return windows_;
+        const double u = (x_m - route_->begin_m) / route_->spacing_m - static_cast<double>(length_samples_);
+        std::size_t k = 0;
+        if (u > 0.0) {
+            const double q = u / static_cast<double>(hop_samples_);
+            k = q >= static_cast<double>(windows_) ? windows_ - 1 : static_cast<std::size_t>(q);
+        }
+        // The division may land one off: two bounded nudges.
+        if (k > 0 && window_to_m(k - 1) >= x_m) --k;
+        if (k + 1 < windows_ && window_to_m(k) < x_m) ++k;
+        return k;
+    }
     std::size_t oldest_window() const { return oldest_; }
 
     // Window k searched alone, to its end, with the given search and config
@@ -222,33 +252,27 @@ public:
                              ComfortLimitSearch<T, N>& search) const {
         WindowLimit w;
         if (k >= windows_) return w;
-        if (level(k)) {
-            store_level(w, k);
-            w.limit_kmh = config.sweep.v_hi_kmh;
-            return w;
+        Job job = begin_job(k);
+        for (int slice = 0; slice < 100000; ++slice) {
+            std::uint64_t units = std::uint64_t{1000000} * kScanSamplesPerStep;
+            if (advance(job, units, config, search, w)) break;
         }
-        const std::size_t first = clean_start_sample(k);
-        const RoadSource<T> road = RoadSource<T>::route(route_, P(sample_m(first)), P(window_to_m(k)));
-        search.start(*params_, features_, road, config);
-        LimitStatus s = search.status();
-        for (int slice = 0; slice < 100000 && s == LimitStatus::running; ++slice) s = search.run(1000000);
-        return result_of(k, first, s, search);
+        return w;
     }
 
     // The road the search of window k runs: from its clean start.
     RoadSource<T> window_road(std::size_t k) const {
-        const std::size_t first = k == next_ && searching_ ? start_sample_ : k * hop_samples_;
+        const std::size_t first =
+            k == next_ && job_.phase == Phase::searching ? job_.first : k * hop_samples_;
         return RoadSource<T>::route(route_, P(sample_m(first)), P(window_to_m(k)));
     }
 
 private:
     using Slot = WindowLimit;
 
-    void store(Slot& slot, LimitStatus s) const { slot = result_of(next_, start_sample_, s, search_); }
-
     // Window k's result, from the search that ran it from sample `first`.
     template <std::size_t N>
-    WindowLimit result_of(std::size_t k, std::size_t first, LimitStatus s,
+    WindowLimit result_of(std::size_t k, std::size_t first, std::size_t onset, LimitStatus s,
                           const ComfortLimitSearch<T, N>& search) const {
         WindowLimit slot;
         slot.status = s;
@@ -260,7 +284,6 @@ private:
         slot.apply_to_m = window_to_m(k);
         if (s == LimitStatus::found || s == LimitStatus::below_range) {
             const double over_m = static_cast<double>(search.over_front_x_m());
-            const std::size_t onset = onset_sample(k, first, over_m);
             slot.apply_from_m = sample_m(onset);
             slot.apply_to_m = over_m;
             if (onset == first && slot.apply_to_m < core_to_m(k)) slot.apply_to_m = core_to_m(k);
@@ -270,42 +293,133 @@ private:
         return slot;
     }
 
-    // The first sample of window k, up to x_over, where the road leaves the
-    // straight line through the window's first segment by more than the
-    // threshold; the window's first sample if none does. At most the window's
-    // samples: bounded by the data, once per window.
-    std::size_t onset_sample(std::size_t k, std::size_t first, double over_m) const {
-        std::size_t last = window_end_sample(k);
-        const double u = (over_m - route_->begin_m) / route_->spacing_m;
-        if (u >= static_cast<double>(first) && u < static_cast<double>(last))
-            last = static_cast<std::size_t>(u) + 1;
-        const double c0 = route_->counts[first];
-        const double slope = static_cast<double>(route_->counts[first + 1]) - c0;
-        for (std::size_t i = first + 1; i <= last; ++i) {
-            const double off =
-                static_cast<double>(route_->counts[i]) - c0 - slope * static_cast<double>(i - first);
-            if (off > feature_counts_ || off < -feature_counts_) return i - 1;
-        }
-        return first;
+    // One window's work, resumable: is it level (every sample within kLevelM of
+    // its chord)? if not, where is a clean start (straight road for 8 m before
+    // it, found by moving back up to window_start_search_m)? the search from
+    // there; then the onset of its feature (where its road first leaves the
+    // line of its run-up grade by the feature threshold), up to x_over. Each
+    // scanned sample costs one unit; a model step kScanSamplesPerStep units.
+    enum class Phase : std::uint8_t { idle, level_scan, start_scan, searching, onset_scan };
+    struct Job {
+        Phase phase = Phase::idle;
+        std::size_t k = 0;
+        std::size_t first = 0;     // the search's start (the clean start, once found)
+        std::size_t last = 0;      // the window's last sample
+        std::size_t back = 0;      // start scan: the candidate is nominal - back
+        std::size_t cursor = 0;    // the sample being scanned
+        std::size_t scan_end = 0;  // the scan's last sample
+        RouteChord line{};         // the line being departed from
+        LimitStatus status = LimitStatus::invalid;
+    };
+
+    Job begin_job(std::size_t k) const {
+        Job j;
+        j.phase = Phase::level_scan;
+        j.k = k;
+        j.first = k * hop_samples_;
+        j.last = window_end_sample(k);
+        j.line = chord_between(*route_, j.first, j.last);
+        j.cursor = j.first + 1;
+        j.scan_end = j.last;
+        return j;
     }
 
-    // A level window: every sample within kLevelCounts of the line through its
-    // first two. A 2 mm bump gives at most 101 dB at any speed (damped truck),
-    // and a 2 mm corrugation at the body's resonance about 115 dB; 0.5 mm, four
-    // times less, stays some 10 dB under the limit. Composed routes' level
-    // stretches are exactly level: without this a level window (every sweep
-    // speed comfortable) is the search's most expensive case.
-    bool level(std::size_t k) const {
-        const std::size_t first = k * hop_samples_, last = window_end_sample(k);
-        const double c0 = route_->counts[first];
-        const double slope = static_cast<double>(route_->counts[first + 1]) - c0;
-        const double tolerance = kLevelM / route_->quantum_m;
-        for (std::size_t i = first + 2; i <= last; ++i) {
-            const double off =
-                static_cast<double>(route_->counts[i]) - c0 - slope * static_cast<double>(i - first);
-            if (off > tolerance || off < -tolerance) return false;
+    // Scans job's samples up to its scan_end while units last, for the first
+    // that departs from its line by more than threshold. 1: found (cursor on
+    // it), 0: none up to the end, -1: out of units.
+    int scan(Job& j, std::uint64_t& units, std::int64_t threshold_counts) const {
+        for (; j.cursor < j.scan_end; ++j.cursor) {
+            if (units == 0) return -1;
+            --units;
+            if (j.line.departs(*route_, j.cursor, threshold_counts)) return 1;
         }
-        return true;
+        return 0;
+    }
+
+    // The next candidate of a clean start: straight for 8 m before it.
+    void begin_candidate(Job& j) const {
+        const std::size_t nominal = j.k * hop_samples_;
+        const std::size_t i = nominal - j.back;
+        j.first = i;
+        j.line = chord_between(*route_, i >= kRunUpSamples ? i - kRunUpSamples : 0, i);
+        j.cursor = i >= kRunUpSamples ? i - kRunUpSamples + 1 : i;  // the route's beginning is a clean start
+        j.scan_end = i;
+    }
+
+    // Advances the job; true once the window's result is in `out`.
+    template <std::size_t N>
+    bool advance(Job& j, std::uint64_t& units, const LimitSearchConfig& config,
+                 ComfortLimitSearch<T, N>& search, WindowLimit& out) const {
+        for (int phase_changes = 0; phase_changes < 8 && units > 0;) {
+            switch (j.phase) {
+                case Phase::idle:
+                    return false;
+                case Phase::level_scan: {
+                    const int r = scan(j, units, level_counts_);
+                    if (r < 0) return false;
+                    if (r == 0) {
+                        store_level(out, j.k);
+                        out.limit_kmh = config.sweep.v_hi_kmh;
+                        return true;
+                    }
+                    j.phase = Phase::start_scan;
+                    j.back = 0;
+                    begin_candidate(j);
+                    ++phase_changes;
+                    break;
+                }
+                case Phase::start_scan: {
+                    const int r = scan(j, units, feature_counts_);
+                    if (r < 0) return false;
+                    if (r == 1) {  // not straight: one sample further back, if allowed
+                        const std::size_t nominal = j.k * hop_samples_;
+                        if (j.back < start_search_samples_ && j.back < nominal) {
+                            ++j.back;
+                            begin_candidate(j);
+                            break;
+                        }
+                        j.first = nominal;  // no clean start near: the nominal one
+                    }
+                    const RoadSource<T> road =
+                        RoadSource<T>::route(route_, P(sample_m(j.first)), P(window_to_m(j.k)));
+                    search.start(*params_, features_, road, config);
+                    j.phase = Phase::searching;
+                    ++phase_changes;
+                    break;
+                }
+                case Phase::searching: {
+                    const std::uint64_t steps = units / kScanSamplesPerStep;
+                    if (steps == 0) return false;
+                    const std::uint64_t before = search.steps();
+                    j.status = search.run(steps);
+                    units -= (search.steps() - before) * kScanSamplesPerStep;
+                    if (j.status == LimitStatus::running) return false;
+                    if (j.status != LimitStatus::found && j.status != LimitStatus::below_range) {
+                        out = result_of(j.k, j.first, j.first, j.status, search);
+                        return true;
+                    }
+                    // The onset: from the start, along its run-up grade, up to x_over.
+                    const double over_m = static_cast<double>(search.over_front_x_m());
+                    const double u = (over_m - route_->begin_m) / route_->spacing_m;
+                    j.scan_end = j.last + 1;  // exclusive: up to the window's last sample, or x_over's
+                    if (u >= static_cast<double>(j.first) && u < static_cast<double>(j.last))
+                        j.scan_end = static_cast<std::size_t>(u) + 2;
+                    j.line = run_up_chord(*route_, j.first).through(j.first, *route_);
+                    j.cursor = j.first + 1;
+                    j.phase = Phase::onset_scan;
+                    ++phase_changes;
+                    break;
+                }
+                case Phase::onset_scan: {
+                    const int r = scan(j, units, feature_counts_);
+                    if (r < 0) return false;
+                    const std::size_t onset = r == 1 ? j.cursor - 1 : j.first;
+                    out = result_of(j.k, j.first, onset, j.status, search);
+                    return true;
+                }
+            }
+        }
+        return false;
     }
 
     static void take(LimitAhead& a, const Slot& slot) {
@@ -324,30 +438,6 @@ private:
         slot.start_m = window_from_m(k);
         slot.apply_from_m = slot.start_m;
         slot.apply_to_m = window_to_m(k);
-    }
-
-    // Straight road for kStraightSamples before sample i: within the threshold
-    // of the line through the first two of them.
-    bool straight_before(std::size_t i) const {
-        if (i < kStraightSamples) return true;  // the route's beginning is a clean start
-        const std::size_t a = i - kStraightSamples;
-        const double c0 = route_->counts[a];
-        const double slope = static_cast<double>(route_->counts[a + 1]) - c0;
-        for (std::size_t j = a + 2; j <= i; ++j) {
-            const double off =
-                static_cast<double>(route_->counts[j]) - c0 - slope * static_cast<double>(j - a);
-            if (off > feature_counts_ || off < -feature_counts_) return false;
-        }
-        return true;
-    }
-
-    // Window k's start moved back to a clean cut, if one is near; bounded by
-    // the search distance times the 2 m checked at each sample.
-    std::size_t clean_start_sample(std::size_t k) const {
-        const std::size_t nominal = k * hop_samples_;
-        for (std::size_t back = 0; back <= start_search_samples_ && back <= nominal; ++back)
-            if (straight_before(nominal - back)) return nominal - back;
-        return nominal;
     }
 
     static std::size_t rounded_samples(double n) {
@@ -373,6 +463,12 @@ private:
         const double sweeps = (s.v_hi_kmh - s.v_lo_kmh) / s.sweep_step_kmh;
         for (double i = 0.0; i <= sweeps + 1e-9; i += 1.0) total += run(s.v_lo_kmh + i * s.sweep_step_kmh);
         for (double gap = s.sweep_step_kmh; gap > s.resolution_kmh; gap *= 0.5) total += run(s.v_lo_kmh);
+        // The scans: the level check and the onset over the window, the clean
+        // start's candidates over their run-ups.
+        const double scanned =
+            2.0 * static_cast<double>(length_samples_) +
+            static_cast<double>(start_search_samples_ + 1) * static_cast<double>(kRunUpSamples);
+        total += scanned / static_cast<double>(kScanSamplesPerStep);
         return static_cast<std::uint64_t>(total);
     }
 
@@ -391,15 +487,13 @@ private:
     std::size_t searched_ = 0;
     std::uint64_t worst_steps_ = 0;
     double wheelbase_m_ = 0.0;
-    double feature_counts_ = 20.0;  // the feature threshold in counts
+    std::int64_t feature_counts_ = 0;  // the feature threshold, 1/256 counts
+    std::int64_t level_counts_ = 0;    // kLevelM, 1/256 counts
     std::size_t start_search_samples_ = 0;
-    std::size_t start_sample_ = 0;  // the clean start of the window being searched
-    // 8 m at 5 cm: more than a wheelbase, so both axles start on straight road,
-    // and more than a plateau's top or a hump's half.
-    static constexpr std::size_t kStraightSamples = 160;
+    Job job_{};  // the window being worked on (next_)
+    std::size_t reseeds_ = 0;
     static constexpr double kLevelM = 0.5e-3;  // a level window's largest departure
     static constexpr double kJoinM = 0.5;      // rough ranges this close are one rough road
-    bool searching_ = false;
 };
 
 }  // namespace halftruck

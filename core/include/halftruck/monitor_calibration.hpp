@@ -60,6 +60,16 @@ struct MonitorCalibration {
     // search gets the rest.
     std::uint32_t budget_steps_per_tick = 200;
 
+    // Position: the speed integrated, corrected towards the odometer where the
+    // truck has one. A new reading's difference from the integrated position is
+    // made up at most odometer_correction_share of the speed plus
+    // odometer_correction_mps, so a coarse odometer (1 m, 5 m steps as J1939
+    // gives) moves the twin smoothly; a difference beyond odometer_jump_m is a
+    // jump: the position takes the reading, and the twin and look-ahead restart there.
+    double odometer_jump_m = 20.0;
+    double odometer_correction_share = 0.2;
+    double odometer_correction_mps = 0.5;
+
     // Input faults.
     bool has_accelerometer = false;     // acc_missing is a fault only when there is one
     double max_speed_kmh = 150.0;       // above: speed_implausible
@@ -112,6 +122,11 @@ constexpr CalibrationCheck check_calibration(const MonitorCalibration& c) {
     // The twin needs its steps of a nominal tick, the search at least one more.
     if (static_cast<double>(c.budget_steps_per_tick) < c.tick_period_s / c.model_dt_s + 1.0)
         return {"budget_steps_per_tick"};
+    if (!positive(c.odometer_jump_m) || c.odometer_jump_m > 1e6) return {"odometer_jump_m"};
+    if (!not_negative(c.odometer_correction_share) || c.odometer_correction_share > 10.0)
+        return {"odometer_correction_share"};
+    if (!not_negative(c.odometer_correction_mps) || c.odometer_correction_mps > 100.0)
+        return {"odometer_correction_mps"};
     if (!positive(c.max_speed_kmh) || c.max_speed_kmh > 1000.0) return {"max_speed_kmh"};
     if (!positive(c.max_accel_mps2)) return {"max_accel_mps2"};
     if (!positive(c.max_decel_mps2)) return {"max_decel_mps2"};

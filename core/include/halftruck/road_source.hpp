@@ -6,6 +6,7 @@
 
 #include "halftruck/compact_route.hpp"
 #include "halftruck/quantities.hpp"
+#include "halftruck/route_grade.hpp"
 #include "halftruck/scalar_traits.hpp"
 #include "halftruck/span.hpp"
 
@@ -128,17 +129,54 @@ public:
     }
 
     // A window [from, to] of a compact route (caller-owned, must outlive the
-    // road): inside it the route relative to its height at `from`, flat outside,
-    // as a profile file cut to that stretch. The whole route: begin to end.
+    // road), seen as the truck feels it: relative to the line its run-up climbs
+    // on (route_grade.hpp), so a constant grade is level road and a crest a
+    // gentle curve. Before `from` the road continues that line (level here);
+    // beyond `to` it continues the grade it runs out on, for kRunOutM, then
+    // level: no kink at either cut that the truck would never meet. The whole
+    // route: begin to end.
     static RoadSource route(const CompactRoute* route, P from_m, P to_m) {
         RoadSource r(RoadKind::route);
         r.route_ = route;
         r.start_m_ = from_m;
         r.length_m_ = to_m - from_m;
-        if (route != nullptr && check_route(*route) == RouteStatus::ok)
+        if (route != nullptr && check_route(*route) == RouteStatus::ok) {
+            const double from = static_cast<double>(from_m), to = static_cast<double>(to_m);
+            const std::size_t first = nearest_sample(*route, from), end = nearest_sample(*route, to);
             r.route_reference_m_ = route_height_at(*route, from_m).elevation_m;
+            r.start_grade_ = run_up_chord(*route, first).grade(*route);
+            if (end > first) {
+                const double end_height = route_height_at(*route, to_m).elevation_m;
+                r.end_height_m_ = end_height - r.route_reference_m_ - r.start_grade_ * (to - from);
+                r.end_grade_ = run_out_chord(*route, first, end).grade(*route) - r.start_grade_;
+            }
+        }
         return r;
     }
+
+    // The largest height of a route window as route_at() gives it (the run-out
+    // included), in metres: for a set-up check of the fixed-point range.
+    // O(samples of the window).
+    double route_extent_m() const {
+        if (kind_ != RoadKind::route || route_ == nullptr) return 0.0;
+        const double from = static_cast<double>(start_m_), to = from + static_cast<double>(length_m_);
+        const std::size_t first = nearest_sample(*route_, from), end = nearest_sample(*route_, to);
+        double most = 0.0;
+        for (std::size_t i = first; i <= end; ++i) {
+            const double x = route_->begin_m + route_->spacing_m * static_cast<double>(i);
+            const double h =
+                route_->quantum_m * route_->counts[i] - route_reference_m_ - start_grade_ * (x - from);
+            if (h > most) most = h;
+            if (-h > most) most = -h;
+        }
+        const double out = end_height_m_ + end_grade_ * kRunOutM;
+        if (out > most) most = out;
+        if (-out > most) most = -out;
+        return most;
+    }
+
+    // How far beyond its end a route window continues its run-out grade.
+    static constexpr double kRunOutM = 150.0;
 
     // Checks once, at set-up, what at() relies on; O(samples), never per step.
     RoadStatus check() const {
@@ -308,9 +346,16 @@ private:
     // dearer (1 969 instructions instead of 1 561).
     [[gnu::noinline]] RoadPoint<S> route_at(P x_m) const {
         if (!(x_m > start_m_)) return {lit<L>(0.0), lit<C>(0.0)};
-        const bool beyond = !(x_m < start_m_ + length_m_);
-        const RouteHeight h = route_height_at(*route_, beyond ? start_m_ + length_m_ : x_m);
-        return {lit<L>(h.elevation_m - route_reference_m_), lit<C>(beyond ? 0.0 : h.slope)};
+        const P end = start_m_ + length_m_;
+        if (!(x_m < end)) {
+            const double past = static_cast<double>(x_m - end);
+            if (!(past < kRunOutM)) return {lit<L>(end_height_m_ + end_grade_ * kRunOutM), lit<C>(0.0)};
+            return {lit<L>(end_height_m_ + end_grade_ * past), lit<C>(end_grade_)};
+        }
+        const RouteHeight h = route_height_at(*route_, x_m);
+        const double along = static_cast<double>(x_m - start_m_);
+        return {lit<L>(h.elevation_m - route_reference_m_ - start_grade_ * along),
+                lit<C>(h.slope - start_grade_)};
     }
 
     RoadKind kind_;
@@ -326,6 +371,9 @@ private:
     double inverse_spacing_ = 0.0;         // 1 / spacing of evenly spaced samples, else 0
     const CompactRoute* route_ = nullptr;  // route: the table; its window is start_m_, length_m_
     double route_reference_m_ = 0.0;       // route: the height at the window's start
+    double start_grade_ = 0.0;             // route: the grade of its run-up, taken out
+    double end_height_m_ = 0.0;            // route: the height at its end, as seen
+    double end_grade_ = 0.0;               // route: the run-out grade beyond its end, as seen
 };
 
 }  // namespace halftruck

@@ -122,3 +122,36 @@ TEST(MonitorGrade, ACrestIsNoObstacle) {
 
 }  // namespace
 }  // namespace halftruck
+
+namespace halftruck {
+namespace {
+
+// A fixed-point monitor refuses a route its formats cannot hold (issue 17,
+// item 5: it accepted them, and saturated 343 k times). 12 m of climb at 4 %,
+// then level: each window is within range on its own grade, but the twin's
+// whole route, on its first grade, leaves +-8 m.
+TEST(MonitorGrade, FixedPointRefusesARouteOutOfItsRange) {
+    std::vector<std::int16_t> counts;
+    for (std::size_t i = 0; i <= 12000; ++i) {
+        const double x = 0.05 * static_cast<double>(i);
+        const double climb = x < 300.0 ? 0.04 * x : 12.0;
+        counts.push_back(static_cast<std::int16_t>(std::lround(climb / 1e-3)));
+    }
+    CompactRoute r;
+    r.counts = counts.data();
+    r.count = counts.size();
+    r.quantum_m = 1e-3;
+    ComfortMonitor<double> wide;
+    EXPECT_TRUE(
+        wide.initialize(damped_example_truck(), ModelFeatures::nonlinear(), r, kDefaultMonitorCalibration)
+            .ok());
+    auto fixed = std::make_unique<ComfortMonitor<FixedScalar<SaturateOnOverflow>>>();
+    const MonitorSetup s =
+        fixed->initialize(damped_example_truck(), ModelFeatures::nonlinear(), r, kDefaultMonitorCalibration);
+    EXPECT_EQ(s.status, MonitorStatus::invalid_route);
+    EXPECT_EQ(s.road, RoadStatus::height_out_of_range);
+    EXPECT_FALSE(fixed->ready());
+}
+
+}  // namespace
+}  // namespace halftruck

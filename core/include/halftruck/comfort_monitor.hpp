@@ -64,6 +64,7 @@ struct MonitorSetup {
     ParamCheck params{};
     RouteStatus route = RouteStatus::ok;
     RoadStatus road = RoadStatus::ok;
+    double road_at_m = 0.0;  // height_out_of_range: where the road that leaves it starts
     constexpr bool ok() const { return status == MonitorStatus::ok; }
 };
 
@@ -105,6 +106,7 @@ public:
         const RoadSource<T> whole = RoadSource<T>::route(&route, P(route.begin_m), P(route.end_m()));
         setup_.road = whole.check();
         if (setup_.road != RoadStatus::ok) return fail(MonitorStatus::invalid_route);
+        if (!fits_range(whole, route.begin_m)) return fail(MonitorStatus::invalid_route);
         const SimSetup sim = twin_.initialize(params_, features, whole, 0.0, cal.model_dt_s, route.begin_m);
         if (!sim.ok()) return fail(MonitorStatus::invalid_route);
         const double block = static_cast<double>(cal.rms_block_samples);
@@ -114,6 +116,9 @@ public:
             return fail(MonitorStatus::window_not_fitting);
         if (!ahead_.initialize(params_, features, route, cal))
             return fail(MonitorStatus::search_not_starting);
+        for (std::size_t k = 0; k < ahead_.window_count(); ++k)
+            if (!fits_range(ahead_.window_road(k), ahead_.window_from_m(k)))
+                return fail(MonitorStatus::invalid_route);
         faults_.reset(cal);
         warning_.reset(cal);
         out_ = MonitorOutputs{};
@@ -270,6 +275,18 @@ public:
     std::size_t odometer_jumps() const { return odometer_jumps_; }
 
 private:
+    // Fixed point: a road the monitor runs (the twin's whole route, each
+    // window) stays within half the length format's range, since the model's
+    // displacements follow the road. Set-up only: O(the route's samples) a road.
+    bool fits_range(const RoadSource<T>& road, double from_m) {
+        using L = typename Quantities<T>::length;
+        const double range_m = 0.5 * ScalarTraits<L>::max_value;
+        if (range_m > 1e6 || road.route_extent_m() <= range_m) return true;
+        setup_.road = RoadStatus::height_out_of_range;
+        setup_.road_at_m = from_m;
+        return false;
+    }
+
     // The position from the integrated speed and the odometer; true on a jump.
     bool follow_odometer(const MonitorInputs& in, double speed_mps, double elapsed_s) {
         const MonitorCalibration& c = *cal_;

@@ -31,6 +31,7 @@ enum class RoadStatus {
     profile_not_increasing,
     route_invalid,              // see check_route()
     route_window_out_of_range,  // must satisfy begin <= from < to <= end
+    height_out_of_range,        // beyond what the scalar's length format holds (fixed point)
 };
 
 constexpr const char* describe(RoadStatus s) {
@@ -55,6 +56,8 @@ constexpr const char* describe(RoadStatus s) {
             return "the route's table or header is not valid";
         case RoadStatus::route_window_out_of_range:
             return "the route window must lie inside the route, from before to";
+        case RoadStatus::height_out_of_range:
+            return "the road's heights leave the fixed-point range (+-8 m of a window's start line)";
     }
     return "unknown";
 }

@@ -5,7 +5,9 @@
 //   sqrt:      at most 0.5 ulp (correctly rounded)
 //   sin, cos:  at most 0.5 ulp + 2^-27 + |angle| 2^-30 (a Q30 polynomial after range
 //              reduction by a Q30 2/pi, whose rounding grows with the angle)
-//   log10:     at most 0.5 ulp + 2^-26 (log2 by repeated squaring in Q30)
+//   log10:     at most 0.5 ulp + 2^-26 (log2 by repeated squaring in Q30); where
+//              the result is beyond the format (inputs below 0.01 in Q30, below
+//              1e-8 in Q28) it saturates at -kMax through the overflow policy
 #pragma once
 
 #include <cstdint>
@@ -131,7 +133,18 @@ Fixed<F, O> log10(Fixed<F, O> x) {
         }
     }
     const std::int64_t log2_q30 = (std::int64_t{msb} - F) * kOne + frac;  // |.| < 31 * 2^30
-    return from_q30<F, O>(mul_q30(log2_q30, kLog10Of2));
+    // log2 * log10(2), rounded as mul_q30 would, but the product is split: it
+    // reaches 30 * 2^30 * 2^28.3 > 2^63 for the small inputs of a format with 27
+    // or more fraction bits. The result (|.| < 9.1 in Q30) saturates where the
+    // format cannot hold it (below 0.01 in Q30, below 10^-8 in Q28).
+    const bool negative = log2_q30 < 0;
+    const auto mag = static_cast<std::uint64_t>(negative ? -log2_q30 : log2_q30);     // < 2^35
+    const std::uint64_t whole = (mag >> kQ) * static_cast<std::uint64_t>(kLog10Of2);  // < 2^34
+    const std::uint64_t part =
+        ((mag & (kOne - 1)) * static_cast<std::uint64_t>(kLog10Of2) + (std::uint64_t{1} << (kQ - 1))) >>
+        kQ;  // < 2^29
+    const auto log10_q30 = static_cast<std::int64_t>(whole + part);
+    return Fixed<F, O>::from_wide_raw(negative ? -log10_q30 : log10_q30, kQ, "log10");
 }
 
 }  // namespace fixed_detail

@@ -9,6 +9,7 @@
 #include "halftruck/ride_comfort.hpp"
 #include "halftruck/ride_simulation.hpp"
 #include "halftruck/run_length.hpp"
+#include "halftruck/run_sum.hpp"
 #include "halftruck/running_rms.hpp"
 
 namespace halftruck {
@@ -62,7 +63,7 @@ public:
         limit_sum_ = lit<Sq>(mean_square_at_db(config.limit_db) * static_cast<double>(rms_.window_entries()));
         stop_at_limit_ = config.stop_at_limit;
         peak_sum_ = lit<Sq>(0.0);
-        overall_sum_ = lit<Sq>(0.0);
+        overall_sum_ = RunSum<Sq>{};
         samples_ = 0;
         speed_kmh_ = speed_kmh;
         finished_ = false;
@@ -95,7 +96,9 @@ public:
     // level where it stopped: at least the limit.)
     double peak_rcl_db() const { return db_of(as_double(peak_sum_) / window()); }
     // RMS over every sample of the run so far.
-    double overall_rcl_db() const { return db_of(as_double(overall_sum_) / static_cast<double>(samples_)); }
+    double overall_rcl_db() const {
+        return db_of(as_double(overall_sum_.value()) / static_cast<double>(samples_));
+    }
     // The running RMS now, as a level.
     double running_rcl_db() const { return db_of(as_double(rms_.sum_of_squares()) / window()); }
 
@@ -107,7 +110,7 @@ private:
 
     void take_sample() {
         const G acc = sim_.current().comfort_acc_mps2;
-        overall_sum_ = overall_sum_ + square_of<Sq>(acc);
+        overall_sum_.add(square_of<Sq>(acc));
         ++samples_;
         if (!rms_.push(acc)) return;
         const Sq sum = rms_.sum_of_squares();
@@ -120,7 +123,7 @@ private:
     SimSetup sim_setup_{};
     Sq limit_sum_ = lit<Sq>(0.0);
     Sq peak_sum_ = lit<Sq>(0.0);
-    Sq overall_sum_ = lit<Sq>(0.0);
+    RunSum<Sq> overall_sum_{};  // compensated in float (run_sum.hpp)
     std::uint64_t total_steps_ = 0;
     std::uint64_t samples_ = 0;
     double speed_kmh_ = 0.0;

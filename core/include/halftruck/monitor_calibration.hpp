@@ -93,18 +93,29 @@ constexpr CalibrationCheck check_calibration(const MonitorCalibration& c) {
     if (!not_negative(c.min_on_s)) return {"min_on_s"};
     if (!not_negative(c.min_off_s)) return {"min_off_s"};
     if (!positive(c.window_length_m) || c.window_length_m > 10000.0) return {"window_length_m"};
-    if (!positive(c.window_hop_m) || c.window_hop_m > c.window_length_m) return {"window_hop_m"};
+    // Windows must overlap: the overlap is the run-up before an obstacle at a
+    // window's start (lookahead_limits.hpp); hop == length leaves none.
+    if (!positive(c.window_hop_m) || !(c.window_hop_m < c.window_length_m)) return {"window_hop_m"};
     if (!not_negative(c.lead_time_s) || c.lead_time_s > 600.0) return {"lead_time_s"};
     if (!not_negative(c.min_lookahead_m)) return {"min_lookahead_m"};
     if (!positive(c.feature_threshold_m)) return {"feature_threshold_m"};
     if (!not_negative(c.window_start_search_m) || c.window_start_search_m > 100.0)
         return {"window_start_search_m"};
-    if (!positive(c.sweep.v_lo_kmh)) return {"sweep.v_lo_kmh"};
-    if (!is_finite(c.sweep.v_hi_kmh) || !(c.sweep.v_hi_kmh > c.sweep.v_lo_kmh)) return {"sweep.v_hi_kmh"};
-    if (!positive(c.sweep.sweep_step_kmh) ||
-        (c.sweep.v_hi_kmh - c.sweep.v_lo_kmh) / c.sweep.sweep_step_kmh > 1000.0)
+    switch (check_sweep(c.sweep)) {  // a search that can end (speed_limit_sweep.hpp)
+        case SweepField::v_lo_kmh:
+            return {"sweep.v_lo_kmh"};
+        case SweepField::v_hi_kmh:
+            return {"sweep.v_hi_kmh"};
+        case SweepField::sweep_step_kmh:
+            return {"sweep.sweep_step_kmh"};
+        case SweepField::resolution_kmh:
+            return {"sweep.resolution_kmh"};
+        case SweepField::none:
+            break;
+    }
+    // And one a window's search can afford: at most 1000 sweep speeds.
+    if ((c.sweep.v_hi_kmh - c.sweep.v_lo_kmh) / c.sweep.sweep_step_kmh > 1000.0)
         return {"sweep.sweep_step_kmh"};
-    if (!positive(c.sweep.resolution_kmh)) return {"sweep.resolution_kmh"};
     // The twin needs its steps of a nominal tick, the search at least one more.
     if (static_cast<double>(c.budget_steps_per_tick) < c.tick_period_s / c.model_dt_s + 1.0)
         return {"budget_steps_per_tick"};

@@ -18,6 +18,66 @@ struct SweepConfig {
     double resolution_kmh = 0.1;
 };
 
+// The finest bisection resolution, km/h. Bisection halves [lo, hi] until it is
+// no wider than the resolution: one below the spacing of doubles at hi (2.8e-14
+// km/h at 150 km/h) is never reached and the search never ends. 1e-3 km/h is
+// far above that spacing up to kMaxSweepTopKmh (1.1e-13 km/h there), above the
+// resolution of a float speed (1.1e-4 km/h, so every bisection speed is a new
+// run), and finer than anything a speed limit means (a J1939 speed resolves
+// 1/256 km/h; the warning's margin is 2 km/h). A fixed floor, not one relative
+// to v_hi: the same number for every calibration and every command.
+inline constexpr double kMinResolutionKmh = 1e-3;
+// The highest sweep top, km/h.
+inline constexpr double kMaxSweepTopKmh = 1000.0;
+// Bisection starts on one sweep step, no wider than the sweep's span (below
+// kMaxSweepTopKmh), and ends at the resolution: 1000 / 2^20 < kMinResolutionKmh,
+// so at most 20 halvings. report() stops there whatever the arithmetic does.
+inline constexpr int kMaxBisectionHalvings = 20;
+// The most sweep speeds one search may try.
+inline constexpr double kMaxSweepSpeeds = 100000.0;
+
+// The field of a SweepConfig that cannot work, if any.
+enum class SweepField { none, v_lo_kmh, v_hi_kmh, sweep_step_kmh, resolution_kmh };
+
+constexpr SweepField check_sweep(const SweepConfig& c) {
+    if (!is_finite(c.v_lo_kmh) || !(c.v_lo_kmh > 0.0)) return SweepField::v_lo_kmh;
+    if (!is_finite(c.v_hi_kmh) || !(c.v_hi_kmh > c.v_lo_kmh) || c.v_hi_kmh > kMaxSweepTopKmh)
+        return SweepField::v_hi_kmh;
+    if (!is_finite(c.sweep_step_kmh) || !(c.sweep_step_kmh > 0.0) ||
+        !((c.v_hi_kmh - c.v_lo_kmh) / c.sweep_step_kmh < kMaxSweepSpeeds))
+        return SweepField::sweep_step_kmh;
+    if (!is_finite(c.resolution_kmh) || !(c.resolution_kmh >= kMinResolutionKmh))
+        return SweepField::resolution_kmh;
+    return SweepField::none;
+}
+
+constexpr const char* sweep_field_name(SweepField f) {
+    switch (f) {
+        case SweepField::none:
+            return "none";
+        case SweepField::v_lo_kmh:
+            return "v_lo_kmh";
+        case SweepField::v_hi_kmh:
+            return "v_hi_kmh";
+        case SweepField::sweep_step_kmh:
+            return "sweep_step_kmh";
+        case SweepField::resolution_kmh:
+            return "resolution_kmh";
+    }
+    return "unknown";
+}
+
+// How many speeds the sweep tries at most (of a valid config).
+constexpr std::uint64_t sweep_speed_count(const SweepConfig& c) {
+    return static_cast<std::uint64_t>((c.v_hi_kmh - c.v_lo_kmh) / c.sweep_step_kmh + 1e-9) + 1;
+}
+
+// The fastest speed a search with this (valid) config runs: its last sweep
+// speed (bisection stays between sweep speeds). Up to 1e-9 steps above v_hi.
+constexpr double sweep_top_speed_kmh(const SweepConfig& c) {
+    return c.v_lo_kmh + static_cast<double>(sweep_speed_count(c) - 1) * c.sweep_step_kmh;
+}
+
 enum class LimitStatus {
     running,
     found,        // limit_kmh is the largest comfortable speed, to the resolution
@@ -51,12 +111,9 @@ public:
         lo_kmh_ = config.v_lo_kmh;
         hi_kmh_ = config.v_hi_kmh;
         lo_rcl_db_ = 0.0;
-        const double span = (config.v_hi_kmh - config.v_lo_kmh) / config.sweep_step_kmh;
-        const bool valid = is_finite(config.v_lo_kmh) && is_finite(config.v_hi_kmh) &&
-                           config.v_lo_kmh > 0.0 && config.v_hi_kmh > config.v_lo_kmh &&
-                           is_finite(config.sweep_step_kmh) && config.sweep_step_kmh > 0.0 &&
-                           span < 100000.0 && is_finite(config.resolution_kmh) && config.resolution_kmh > 0.0;
-        count_ = valid ? static_cast<std::uint64_t>(span + 1e-9) + 1 : 0;
+        halvings_ = 0;
+        const bool valid = check_sweep(config) == SweepField::none;
+        count_ = valid ? sweep_speed_count(config) : 0;
         next_kmh_ = config.v_lo_kmh;
         status_ = valid ? LimitStatus::running : LimitStatus::invalid;
         return status_;
@@ -93,8 +150,10 @@ public:
             lo_kmh_ = speed;
             lo_rcl_db_ = peak_rcl_db;
         }
-        if (hi_kmh_ - lo_kmh_ <= config_.resolution_kmh) return status_ = LimitStatus::found;
+        if (hi_kmh_ - lo_kmh_ <= config_.resolution_kmh || halvings_ >= kMaxBisectionHalvings)
+            return status_ = LimitStatus::found;
         next_kmh_ = 0.5 * (lo_kmh_ + hi_kmh_);
+        ++halvings_;
         return status_;
     }
 
@@ -108,6 +167,7 @@ public:
     // The lowest speed known over the limit (past v_hi when none is).
     double first_over_kmh() const { return hi_kmh_; }
     bool bisecting() const { return bisecting_; }
+    int halvings() const { return halvings_; }  // bisection speeds asked for so far
 
 private:
     SweepConfig config_{};
@@ -118,6 +178,7 @@ private:
     double lo_kmh_ = 0.0;
     double hi_kmh_ = 0.0;
     double lo_rcl_db_ = 0.0;
+    int halvings_ = 0;
     bool bisecting_ = false;
 };
 

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <memory>
 
+#include "halftruck/calibration_range.hpp"
 #include "halftruck/comfort_limit_search.hpp"
+#include "host_fixed.hpp"
 #include "input_error.hpp"
 #include "input_text.hpp"
 
@@ -27,6 +29,15 @@ LimitResult find_comfort_limit(const HostRoad& road, const RideRunConfig& base, 
         fail("step-kmh", sweep.sweep_step_kmh, "makes 100000 or more sweep speeds (fewer, please)");
     if (!std::isfinite(sweep.resolution_kmh) || !(sweep.resolution_kmh > 0.0))
         fail("resolution-kmh", sweep.resolution_kmh, "must be > 0");
+    // The core's bounds on a search that ends (speed_limit_sweep.hpp).
+    if (check_sweep(sweep) == SweepField::v_hi_kmh)
+        fail("to-kmh", sweep.v_hi_kmh, "must be at most " + text::format_number(kMaxSweepTopKmh));
+    if (check_sweep(sweep) == SweepField::resolution_kmh)
+        fail(
+            "resolution-kmh", sweep.resolution_kmh,
+            "must be at least " + text::format_number(kMinResolutionKmh) + " (a finer bisection never ends)");
+    if (base.scalar == Scalar::fixed_point && !sweep_fits<HostFixed>(sweep))
+        fail("to-kmh", sweep.v_hi_kmh, fixed_point_speed_range());
     SpeedLimitSweep check;
     if (check.start(sweep) != LimitStatus::running) fail("from-kmh", sweep.v_lo_kmh, "speed range refused");
     RideRunConfig probe = base;

@@ -1,6 +1,7 @@
 #include "host_fixed.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "input_error.hpp"
 #include "input_text.hpp"
@@ -31,6 +32,13 @@ void require_fixed_point_height(double height_m, const std::string& where) {
                      std::to_string(std::lround(kFixedPointRoadRangeM)) +
                      " m (half the length format's range, the rest is headroom for the motion; "
                      "see docs/fixed-point.md); use --scalar double or float, or --detrend");
+}
+
+std::string fixed_point_speed_range() {
+    char range[32];
+    std::snprintf(range, sizeof range, "%.1f", kFixedPointMaxSpeedKmh);
+    return std::string("above the fixed-point speed range (") + range +
+           " km/h, the velocity format's +-64 m/s); use --scalar double or float";
 }
 
 }  // namespace halftruck::host

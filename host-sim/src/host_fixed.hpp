@@ -24,4 +24,10 @@ inline constexpr double kFixedPointRoadRangeM = 0.5 * Quantities<HostFixed>::len
 // InputError "<where>, beyond the fixed-point range ..." unless |height_m| fits.
 void require_fixed_point_height(double height_m, const std::string& where);
 
+// The fastest speed a fixed-point run holds (its velocity format's range), km/h.
+inline constexpr double kFixedPointMaxSpeedKmh = 3.6 * Quantities<HostFixed>::velocity::kMax;
+
+// "above the fixed-point speed range (230.4 km/h)": why a speed is refused.
+std::string fixed_point_speed_range();
+
 }  // namespace halftruck::host

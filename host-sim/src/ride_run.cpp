@@ -3,7 +3,9 @@
 #include <cmath>
 #include <memory>
 
+#include "halftruck/calibration_range.hpp"
 #include "halftruck/run_length.hpp"
+#include "host_fixed.hpp"
 #include "input_error.hpp"
 #include "input_text.hpp"
 
@@ -34,6 +36,9 @@ RideRunInfo plan_ride(const HostRoad& road, const RideRunConfig& config) {
     if (!std::isfinite(config.speed_kmh) || config.speed_kmh < 0.0)
         throw InputError("--speed-kmh " + text::format_number(config.speed_kmh) +
                          ": must be finite and not negative");
+    if (config.scalar == Scalar::fixed_point && !holds_speed_kmh<HostFixed>(config.speed_kmh))
+        throw InputError("--speed-kmh " + text::format_number(config.speed_kmh) + ": " +
+                         fixed_point_speed_range());
     if (!std::isfinite(config.dt_s) || !(config.dt_s > 0.0))
         throw InputError("--dt " + text::format_number(config.dt_s) +
                          ": must be finite and greater than zero");

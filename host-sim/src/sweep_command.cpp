@@ -5,8 +5,11 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "gnuplot_plot.hpp"
+#include "halftruck/calibration_range.hpp"
 #include "halftruck/ride_comfort.hpp"
+#include "host_fixed.hpp"
 #include "input_error.hpp"
+#include "input_text.hpp"
 #include "json_object.hpp"
 #include "output_file.hpp"
 #include "run_options.hpp"
@@ -56,6 +59,11 @@ int sweep_command(const std::vector<std::string>& args) {
     const HostRoad road = road_from(options);
     const auto speeds = sweep_speeds(required(options, "from-kmh"), required(options, "to-kmh"),
                                      required(options, "step-kmh"));
+    if (config.scalar == Scalar::fixed_point) {
+        const double to_kmh = required(options, "to-kmh");
+        if (!holds_speed_kmh<HostFixed>(to_kmh) || !holds_speed_kmh<HostFixed>(speeds.back()))
+            throw InputError("--to-kmh " + text::format_number(to_kmh) + ": " + fixed_point_speed_range());
+    }
     // Every input error before any file is created or any run is made.
     plan_sweep(road, config, speeds);
     if (const auto png = options.value("plot")) check_plot_target(*png);

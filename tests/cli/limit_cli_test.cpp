@@ -217,6 +217,13 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"--to-kmh fast", "'fast' is not a number"},
                       BadInput{"--resolution-kmh 0", "--resolution-kmh 0"},
                       BadInput{"--resolution-kmh -0.1", "--resolution-kmh -0.1"},
+                      // Below the spacing of doubles: the bisection never ended (issue 17).
+                      BadInput{"--resolution-kmh 2e-15", "--resolution-kmh 2e-15: must be at least 0.001"},
+                      BadInput{"--resolution-kmh 0.0009", "--resolution-kmh 0.0009: must be at least 0.001"},
+                      BadInput{"--to-kmh 2000", "--to-kmh 2000: must be at most 1000"},
+                      // Beyond fixed point's velocity format: every run there failed (issue 17).
+                      BadInput{"--scalar fixed --to-kmh 300",
+                               "--to-kmh 300: above the fixed-point speed range (230.4 km/h"},
                       BadInput{"--tau 0", "--tau 0"}, BadInput{"--tau 1e9", "--tau 1000000000"},
                       BadInput{"--dt 0", "--dt 0"}, BadInput{"--bogus 1", "unknown option '--bogus'"},
                       BadInput{"--out x.csv", "unknown option '--out'"},

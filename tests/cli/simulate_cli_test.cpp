@@ -100,6 +100,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"simulate --road trapezoid:height=0.1,length=1,ramp=0.6 --speed-kmh 10", "ramp"},
         BadInput{"simulate --road half-sine:height=abc,length=1 --speed-kmh 10", "abc"},
         BadInput{"simulate --road flat --speed-kmh -5", "--speed-kmh -5"},
+        BadInput{"simulate --road flat --speed-kmh 300 --scalar fixed",
+                 "--speed-kmh 300: above the fixed-point speed range (230.4 km/h"},
         BadInput{"simulate --road flat --speed-kmh nan", "--speed-kmh: 'nan' is not a finite number"},
         BadInput{"simulate --road flat --speed-kmh inf", "'inf' is not a finite number"},
         BadInput{"simulate --road half-sine:height=0.1,length=1 --speed-kmh 0", "give --duration"},

@@ -239,6 +239,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"--from-kmh ten --to-kmh 30 --step-kmh 10", "'ten' is not a number"},
                       BadInput{"--from-kmh 10 --to-kmh inf --step-kmh 10", "'inf'"},
                       BadInput{"--from-kmh 0 --to-kmh 1e9 --step-kmh 1", "at most 100000"},
+                      // Beyond fixed point's velocity format (issue 17).
+                      BadInput{"--from-kmh 10 --to-kmh 300 --step-kmh 100 --scalar fixed",
+                               "--to-kmh 300: above the fixed-point speed range (230.4 km/h"},
+                      BadInput{"--from-kmh 10 --to-kmh 240 --step-kmh 200 --scalar fixed",
+                               "--to-kmh 240: above the fixed-point speed range"},
                       BadInput{"--from-kmh 10 --to-kmh 30 --step-kmh 10 --bogus", "unknown option '--bogus'"},
                       BadInput{"--from-kmh 10 --to-kmh 30 --step-kmh 10 --resolution-kmh 0",
                                "unknown option '--resolution-kmh'"},

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <string>
 
 #include "halftruck/comfort_monitor.hpp"
 #include "monitor_test_support.hpp"
@@ -93,6 +95,49 @@ TEST(MonitorSpeedFault, HeldSpeedWarningEndsAfterTheHoldTime) {
     EXPECT_TRUE(log[fault_at + hold_ticks - 100].warning);
     // ...but not for ever: off once the hold time is over, and off to the end.
     for (std::size_t i = fault_at + hold_ticks + 10; i < log.size(); ++i) ASSERT_FALSE(log[i].warning) << i;
+}
+
+}  // namespace
+}  // namespace halftruck
+
+namespace halftruck {
+namespace {
+
+// The monitor's set-up refuses, naming the field, the calibrations issue 17
+// showed could not work: a sweep top the fixed-point velocity cannot hold
+// (windows' limits came out 0: 14.8 s of false warning over a 3 mm bump), a
+// bisection that never ends, windows that do not overlap (a 9 m look-ahead
+// under min_lookahead_m), a minimum look-ahead the ring cannot serve.
+TEST(MonitorSetup, RefusesCalibrationsThatCannotWork) {
+    const test_support::TestRoute r(200.0, [](double) { return 0.0; });
+    const auto field_of = [&](const MonitorCalibration& c, bool fixed) -> std::string {
+        MonitorSetup s;
+        if (fixed) {
+            auto m = std::make_unique<ComfortMonitor<FixedScalar<SaturateOnOverflow>>>();
+            s = m->initialize(damped_example_truck(), ModelFeatures::nonlinear(), r.route, c);
+        } else {
+            auto m = std::make_unique<ComfortMonitor<double>>();
+            s = m->initialize(damped_example_truck(), ModelFeatures::nonlinear(), r.route, c);
+        }
+        if (s.ok()) return "ok";
+        EXPECT_EQ(s.status, MonitorStatus::invalid_calibration);
+        return s.calibration_field != nullptr ? s.calibration_field : "?";
+    };
+    MonitorCalibration fast;
+    fast.sweep.v_hi_kmh = 300.0;
+    fast.max_speed_kmh = 150.0;
+    EXPECT_EQ(field_of(fast, true), "sweep.v_hi_kmh");
+    EXPECT_EQ(field_of(fast, false), "ok");  // double holds it
+    MonitorCalibration fine;
+    fine.sweep.resolution_kmh = 2e-15;
+    EXPECT_EQ(field_of(fine, false), "sweep.resolution_kmh");
+    MonitorCalibration apart;
+    apart.window_hop_m = apart.window_length_m;
+    EXPECT_EQ(field_of(apart, false), "window_hop_m");
+    MonitorCalibration far;
+    far.min_lookahead_m = 500.0;  // 14 windows of 30 m less a wheelbase: 415 m at most
+    EXPECT_EQ(field_of(far, false), "min_lookahead_m");
+    EXPECT_EQ(field_of(kDefaultMonitorCalibration, true), "ok");
 }
 
 }  // namespace

@@ -16,9 +16,11 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "halftruck/calibration_range.hpp"
 #include "halftruck/comfort_warning.hpp"
 #include "halftruck/compact_route.hpp"
 #include "halftruck/input_faults.hpp"
+#include "halftruck/lookahead_fit.hpp"
 #include "halftruck/lookahead_limits.hpp"
 #include "halftruck/monitor_calibration.hpp"
 #include "halftruck/monitor_signals.hpp"
@@ -94,10 +96,14 @@ public:
             setup_.status = s;
             return setup_;
         };
-        setup_.calibration_field = check_calibration(cal).field;
+        // What the scalar can hold (a fixed-point sweep top past 230 km/h), and
+        // what the ring of windows can serve (the minimum look-ahead).
+        setup_.calibration_field = check_calibration_for<T>(cal).field;
         if (setup_.calibration_field != nullptr) return fail(MonitorStatus::invalid_calibration);
         setup_.params = check_params(params);
         if (!setup_.params.ok()) return fail(MonitorStatus::invalid_params);
+        setup_.calibration_field = check_lookahead_fits(cal, WindowCapacity, params.wheelbase_m()).field;
+        if (setup_.calibration_field != nullptr) return fail(MonitorStatus::invalid_calibration);
         setup_.route = check_route(route);
         if (setup_.route != RouteStatus::ok) return fail(MonitorStatus::invalid_route);
         params_ = params;

@@ -96,6 +96,7 @@ public:
         next_ = 0;
         searched_ = 0;
         reseeds_ = 0;
+        scanned_ = 0;
         job_ = Job{};
         worst_steps_ = worst_window_steps(params.wheelbase_m());
         // One trial start finds every set-up error before the first tick.
@@ -114,7 +115,10 @@ public:
         while (units >= kScanSamplesPerStep && next_ < windows_ && next_ - oldest_ < WindowCapacity) {
             if (job_.phase == Phase::idle) job_ = begin_job(next_);
             WindowLimit done;
-            if (!advance(job_, units, config_, search_, done)) break;
+            const std::uint64_t scanned_before = job_.scanned;
+            const bool finished = advance(job_, units, config_, search_, done);
+            scanned_ += job_.scanned - scanned_before;
+            if (!finished) break;
             ring_[next_ % WindowCapacity] = done;
             job_.phase = Phase::idle;
             ++next_;
@@ -221,6 +225,8 @@ public:
     std::uint64_t window_steps(std::size_t k) const { return ring_[k % WindowCapacity].steps; }
     LimitStatus window_status(std::size_t k) const { return ring_[k % WindowCapacity].status; }
     std::size_t next_window() const { return next_; }
+    // Route samples scanned by work() so far (level checks, clean starts, onsets).
+    std::uint64_t samples_scanned() const { return scanned_; }
     // How often the ring was re-seeded after an odometer jump.
     std::size_t reseeds() const { return reseeds_; }
     // Route samples a scan may check for the cost of one model step: a sample
@@ -310,6 +316,7 @@ private:
         std::size_t scan_end = 0;  // the scan's last sample
         RouteChord line{};         // the line being departed from
         LimitStatus status = LimitStatus::invalid;
+        std::uint64_t scanned = 0;  // samples scanned so far
     };
 
     Job begin_job(std::size_t k) const {
@@ -331,6 +338,7 @@ private:
         for (; j.cursor < j.scan_end; ++j.cursor) {
             if (units == 0) return -1;
             --units;
+            ++j.scanned;
             if (j.line.departs(*route_, j.cursor, threshold_counts)) return 1;
         }
         return 0;
@@ -492,6 +500,7 @@ private:
     std::size_t start_search_samples_ = 0;
     Job job_{};  // the window being worked on (next_)
     std::size_t reseeds_ = 0;
+    std::uint64_t scanned_ = 0;
     static constexpr double kLevelM = 0.5e-3;  // a level window's largest departure
     static constexpr double kJoinM = 0.5;      // rough ranges this close are one rough road
 };

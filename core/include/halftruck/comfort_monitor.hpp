@@ -5,9 +5,12 @@
 //  3. the truck's position: the odometer when given, else the speed integrated;
 //  4. the digital twin: the model over the route at the measured speed, as many
 //     1 ms steps as the tick holds, feeding a running RMS: the predicted RCL;
-//  5. the look-ahead (lookahead_limits.hpp): the rest of the tick's budget of
-//     model steps searches the windows ahead; the limit ahead is the lowest
-//     that applies from the front axle to the end of the look-ahead;
+//  5. the limit ahead: with a comfort-limit map (comfort_limit_map.hpp, built
+//     on the host by `halftruck map`) the lowest of its cells from the front
+//     axle to the end of the look-ahead, for the payloads around the load;
+//     else (no map, a map refused, a load outside its payloads) the look-ahead
+//     (lookahead_limits.hpp): the rest of the tick's budget of model steps
+//     searches the windows ahead, the lowest that applies in the range;
 //  6. the warning (comfort_warning.hpp) from the speed against that limit and
 //     from the measured RCL.
 // Memory is fixed by the template parameters; work per tick by the budget.
@@ -17,6 +20,7 @@
 #include <cstdint>
 
 #include "halftruck/calibration_range.hpp"
+#include "halftruck/comfort_limit_map.hpp"
 #include "halftruck/comfort_warning.hpp"
 #include "halftruck/compact_route.hpp"
 #include "halftruck/input_faults.hpp"
@@ -140,6 +144,10 @@ public:
         have_odometer_ = false;
         odometer_jumps_ = 0;
         features_ = features;
+        map_ = ComfortLimitMap{};
+        map_status_ = MapStatus::not_open;
+        map_refused_ = false;
+        searching_since_map_ = false;
         measured_samples_ = 0;
         ready_ = true;
         setup_.status = MonitorStatus::ok;
@@ -148,6 +156,19 @@ public:
     // The calibration is kept by address: a temporary would dangle.
     MonitorSetup initialize(const VehicleParams&, const ModelFeatures&, const CompactRoute&,
                             const MonitorCalibration&&) = delete;
+
+    // A comfort-limit map for the route (flash, caller-owned, must outlive the
+    // monitor), after initialize(). One that does not open against the route
+    // (CRC, route checksum, format) is refused: the fault map_refused stays
+    // on, and the monitor keeps its own search. O(image + route), once.
+    MapStatus attach_map(const std::uint8_t* bytes, std::size_t n) {
+        map_status_ = ready_ ? map_.open(bytes, n, *route_) : MapStatus::not_open;
+        if (map_status_ != MapStatus::ok) map_ = ComfortLimitMap{};
+        map_refused_ = ready_ && map_status_ != MapStatus::ok;
+        return map_status_;
+    }
+    MapStatus map_status() const { return map_status_; }
+    bool has_map() const { return map_.is_open(); }
 
     const MonitorOutputs& step(const MonitorInputs& in) {
         if (!ready_) return out_;
@@ -215,14 +236,32 @@ public:
         }
         const bool measured_valid = measured_samples_ >= measured_window_samples();
 
-        // 5. The look-ahead.
+        // 5. The limit ahead: from the map when it can serve, else the search.
         const double wheelbase_m = params_.wheelbase_m();
-        const std::uint64_t searched = ahead_.work(budget - n, x_m_ - wheelbase_m);
         double lookahead_m = speed_mps * c.lead_time_s;
         if (lookahead_m < c.min_lookahead_m) lookahead_m = c.min_lookahead_m;
-        const double most_m = ahead_.max_lookahead_m(wheelbase_m);
-        if (lookahead_m > most_m) lookahead_m = most_m;
-        const LimitAhead limit = ahead_.query(x_m_, x_m_ + lookahead_m);
+        LimitAhead limit;
+        bool load_outside = false;
+        bool from_map = false;
+        std::uint64_t searched = 0;
+        if (map_.is_open()) {
+            const double mass_kg = c.has_load_sensor ? in.sprung_mass_kg : params_.sprung_mass_kg;
+            const bool load_ok = !c.has_load_sensor || in.load_valid;
+            from_map = load_ok && map_limit(static_cast<float>(mass_kg), x_m_, x_m_ + lookahead_m, limit);
+            load_outside = !from_map;
+            if (from_map) searching_since_map_ = false;
+        }
+        if (!from_map) {
+            // The search from where the truck is (after map ticks its ring is stale).
+            if (map_.is_open() && !searching_since_map_) {
+                ahead_.restart();
+                searching_since_map_ = true;
+            }
+            searched = ahead_.work(budget - n, x_m_ - wheelbase_m);
+            const double most_m = ahead_.max_lookahead_m(wheelbase_m);
+            if (lookahead_m > most_m) lookahead_m = most_m;
+            limit = ahead_.query(x_m_, x_m_ + lookahead_m);
+        }
 
         // 6. The warning.
         WarningDemand d;
@@ -250,8 +289,10 @@ public:
         out_.lookahead_m = lookahead_m;
         out_.measured_rcl_db = d.rcl_db;
         out_.measured_rcl_valid = measured_valid;
-        out_.fault_bits = faults_.bits();
-        out_.fault_reason = faults_.first();
+        out_.fault_bits = faults_.bits() | (map_refused_ ? fault_bit(FaultReason::map_refused) : 0u) |
+                          (load_outside ? fault_bit(FaultReason::load_outside_map) : 0u);
+        out_.fault_reason = first_fault(out_.fault_bits);
+        out_.limit_from_map = from_map;
         out_.fault = out_.fault_bits != 0;
         out_.twin_steps_this_tick = n;
         out_.steps_this_tick = n + static_cast<std::uint32_t>(searched);
@@ -281,6 +322,44 @@ public:
     std::size_t odometer_jumps() const { return odometer_jumps_; }
 
 private:
+    static FaultReason first_fault(std::uint32_t bits) {
+        for (int i = 1; i < kFaultReasonCount; ++i)
+            if (bits & fault_bit(static_cast<FaultReason>(i))) return static_cast<FaultReason>(i);
+        return FaultReason::none;
+    }
+
+    // The lowest of the map's cells over [from, to] for the payloads around the
+    // mass (the lower of the two); false when the mass is outside the map's
+    // payloads. O(cells in the look-ahead): 34 at 150 km/h, 4 s, 5 m cells.
+    bool map_limit(float mass_kg, double from_m, double to_m, LimitAhead& a) const {
+        const PayloadPick pick = map_.pick_payloads(mass_kg);
+        if (pick.status != LoadStatus::ok) return false;
+        a = LimitAhead{};
+        if (from_m > route_->end_m()) {
+            a.state = LimitState::none_ahead;
+            return true;
+        }
+        a.state = LimitState::ready;
+        a.known = true;
+        const std::size_t first = map_.cell_of(from_m), last = map_.cell_of(to_m);
+        std::uint16_t lowest = 0xFFFF;
+        std::size_t at = first;
+        for (std::size_t cell = first; cell <= last; ++cell) {
+            const std::size_t around[2] = {pick.lower, pick.upper};
+            for (const std::size_t p : around) {
+                const CellLimit l = map_.limit(p, cell);
+                if (l.limit_dkmh < lowest) {
+                    lowest = l.limit_dkmh;
+                    at = cell;
+                }
+            }
+        }
+        a.limit_kmh = static_cast<double>(lowest) * 0.1;
+        const double cell_from_m = map_.route_begin_m() + map_.cell_m() * static_cast<double>(at);
+        a.from_m = cell_from_m > from_m ? cell_from_m : from_m;
+        return true;
+    }
+
     // Fixed point: a road the monitor runs (the twin's whole route, each
     // window) stays within half the length format's range, since the model's
     // displacements follow the road. Set-up only: O(the route's samples) a road.
@@ -368,6 +447,10 @@ private:
     bool have_odometer_ = false;
     std::size_t odometer_jumps_ = 0;
     ModelFeatures features_{};
+    ComfortLimitMap map_{};
+    MapStatus map_status_ = MapStatus::not_open;
+    bool map_refused_ = false;
+    bool searching_since_map_ = false;
     std::size_t measured_samples_ = 0;
     bool started_ = false;
     bool ready_ = false;

@@ -128,6 +128,13 @@ public:
         return (used + kScanSamplesPerStep - 1) / kScanSamplesPerStep;
     }
 
+    // Empties the ring: the next work() starts again where the truck is (after
+    // ticks served by a comfort-limit map). O(1).
+    void restart() {
+        oldest_ = next_ = 0;
+        job_.phase = Phase::idle;
+    }
+
     // Re-seeds the ring where the truck is when the odometer jumped: back past
     // the windows it dropped (they are searched again: not_ready till then), or
     // forward past the ring. O(1), plus at most WindowCapacity drops.

@@ -71,7 +71,10 @@ struct MonitorCalibration {
     double odometer_correction_mps = 0.5;
 
     // Input faults.
-    bool has_accelerometer = false;     // acc_missing is a fault only when there is one
+    bool has_accelerometer = false;  // acc_missing is a fault only when there is one
+    // A load sensor gives the sprung mass that picks the map's payloads; without
+    // one the map is read for the calibrated vehicle's mass.
+    bool has_load_sensor = false;
     double max_speed_kmh = 150.0;       // above: speed_implausible
     double max_accel_mps2 = 4.0;        // a laden truck's best acceleration
     double max_decel_mps2 = 10.0;       // full braking, with some slack

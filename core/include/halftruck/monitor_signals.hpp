@@ -20,6 +20,10 @@ struct MonitorInputs {
     // Distance along the route, where an odometer gives it; replaces integrating the speed.
     double odometer_m = 0.0;
     bool odometer_valid = false;
+    // The sprung mass from the axle loads, where the truck measures it: picks the
+    // comfort-limit map's payload (without a load sensor, the calibrated mass).
+    double sprung_mass_kg = 0.0;
+    bool load_valid = false;
 };
 
 enum class WarningReason : std::uint8_t { none, limit_ahead, measured_rcl };
@@ -48,7 +52,9 @@ enum class FaultReason : std::uint8_t {
     tick_late,          // the tick came later than its due time plus the tolerance
     acc_missing,        // no valid acceleration, on a truck that has the sensor
     acc_not_finite,
-    acc_implausible,  // beyond the calibration's maximum magnitude
+    acc_implausible,   // beyond the calibration's maximum magnitude
+    map_refused,       // the comfort-limit map did not open (CRC, route checksum, ...): own search
+    load_outside_map,  // the load input is missing or outside the map's payloads: own search
     count_,
 };
 
@@ -78,6 +84,10 @@ constexpr const char* fault_reason_name(FaultReason r) {
             return "acc_not_finite";
         case FaultReason::acc_implausible:
             return "acc_implausible";
+        case FaultReason::map_refused:
+            return "map_refused";
+        case FaultReason::load_outside_map:
+            return "load_outside_map";
         case FaultReason::count_:
             break;
     }
@@ -137,6 +147,9 @@ struct MonitorOutputs {
     std::uint64_t total_steps = 0;
     std::uint64_t windows_searched = 0;
     std::uint64_t ticks = 0;
+    // Where this tick's limit ahead came from: the comfort-limit map (and its
+    // payloads around the load), or the monitor's own search.
+    bool limit_from_map = false;
 };
 
 }  // namespace halftruck

@@ -1,5 +1,6 @@
 #include "gnuplot_plot.hpp"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,72 +11,66 @@
 #include <fstream>
 
 #include "input_error.hpp"
+#include "input_text.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 
 namespace {
 
-// gnuplot strings in single quotes: double any embedded quote.
-std::string quoted(const std::string& text) {
+// Text shown in the plot (titles, labels), as a gnuplot single-quoted string.
+// In single quotes gnuplot expands nothing (no backslash escapes, no `...`, no
+// @macros): only a quote ends the string, and a doubled one stands for itself.
+// A newline would end the command, so control characters never get there.
+std::string shown(const std::string& text) {
     std::string out = "'";
-    for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+    for (char c : text::printable_line(text)) out += c == '\'' ? std::string("''") : std::string(1, c);
     return out + "'";
 }
 
-}  // namespace
+// The temporary files of one plot, all named by us: the user's file names
+// never reach the script, only the titles shown, through shown().
+struct PlotFiles {
+    std::string dir, data, script, png, log;
+    PlotFiles() {
+        char pattern[] = "/tmp/halftruck-plot-XXXXXX";
+        if (::mkdtemp(pattern)) dir = pattern;
+        data = dir + "/data.txt";
+        script = dir + "/plot.gp";
+        png = dir + "/plot.png";
+        log = dir + "/gnuplot.log";
+    }
+    ~PlotFiles() {
+        for (const std::string* f : {&data, &script, &png, &log}) std::remove(f->c_str());
+        if (!dir.empty()) ::rmdir(dir.c_str());
+    }
+    PlotFiles(const PlotFiles&) = delete;
+    PlotFiles& operator=(const PlotFiles&) = delete;
+};
 
-bool gnuplot_available() {
-    return std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+// gnuplot on our script, without a shell, its output in the log. The exit
+// status, or -1 when it could not be run.
+int run_gnuplot(const PlotFiles& files) {
+    const pid_t pid = ::fork();
+    if (pid < 0) return -1;
+    if (pid == 0) {
+        const int in = ::open("/dev/null", O_RDONLY);
+        const int log = ::open(files.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        if (in < 0 || log < 0) ::_exit(127);
+        ::dup2(in, 0);
+        ::dup2(log, 1);  // never onto our stdout: it may carry --json
+        ::dup2(log, 2);
+        ::execlp("gnuplot", "gnuplot", files.script.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR) return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-void check_plot_target(const std::string& png_path) {
-    if (!gnuplot_available())
-        throw InputError("cannot draw '" + png_path +
-                         "': gnuplot is not installed (apt-get install gnuplot-nox)");
-    std::FILE* probe = std::fopen(png_path.c_str(), "ab");
-    if (!probe) throw InputError("cannot create '" + png_path + "': " + std::strerror(errno));
-    std::fclose(probe);
-}
-
-void write_png_plot(const PlotSpec& spec, const std::string& png_path) {
-    check_plot_target(png_path);
-    char data_path[] = "/tmp/halftruck-plot-XXXXXX";
-    const int fd = ::mkstemp(data_path);
-    if (fd < 0) throw InputError("cannot draw '" + png_path + "': no temporary file");
-    ::close(fd);
-    const std::string log_path = std::string(data_path) + ".log";
-    {
-        std::ofstream data(data_path);
-        data.precision(10);
-        for (const PlotSeries& s : spec.series) {
-            for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
-                data << s.x[i] << ' ' << s.y[i] << '\n';
-            data << "\n\n";  // a blank pair of lines separates gnuplot data sets
-        }
-    }
-    // noenhanced: file names' underscores are not subscripts.
-    std::string script = "set terminal pngcairo noenhanced size " + std::to_string(spec.width_px) + "," +
-                         std::to_string(spec.height_px) + " font 'Sans,11'\n";
-    script += "set output " + quoted(png_path) + "\n";
-    script += "set title " + quoted(spec.title) + "\n";
-    script += "set xlabel " + quoted(spec.x_label) + "\nset ylabel " + quoted(spec.y_label) + "\n";
-    script += "set grid\nset key outside right top\n";
-    script += "plot ";
-    for (std::size_t i = 0; i < spec.series.size(); ++i) {
-        script += (i ? ", " : "") + quoted(data_path) + " index " + std::to_string(i) + " with " +
-                  spec.series[i].style + " lw 2 title " + quoted(spec.series[i].title);
-    }
-    for (double y : spec.horizontal_lines)
-        script += ", " + std::to_string(y) + " with lines dt 2 lw 2 lc rgb 'red' title " +
-                  quoted(spec.horizontal_label);
-    script += "\n";
-
-    // gnuplot's own output goes to a log, never onto our stdout (it may carry --json).
-    std::FILE* pipe = ::popen(("gnuplot >'" + log_path + "' 2>&1").c_str(), "w");
-    if (!pipe) throw InputError("cannot draw '" + png_path + "': cannot start gnuplot");
-    std::fputs(script.c_str(), pipe);
-    const int status = ::pclose(pipe);
-    std::remove(data_path);
+// gnuplot's first line that says something (its complaints underline with ^).
+std::string first_complaint(const std::string& log_path) {
     std::string complaint;
     if (std::FILE* log = std::fopen(log_path.c_str(), "r")) {
         char line[256];
@@ -86,10 +81,83 @@ void write_png_plot(const PlotSpec& spec, const std::string& png_path) {
         }
         std::fclose(log);
     }
-    std::remove(log_path.c_str());
-    if (status != 0)
-        throw InputError("gnuplot failed drawing '" + png_path + "'" +
+    return text::printable_line(complaint);
+}
+
+bool read_whole(const std::string& path, std::string& bytes) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return !in.bad();
+}
+
+}  // namespace
+
+bool gnuplot_available() {
+    return std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+}
+
+void check_plot_target(const std::string& png_path) {
+    if (!gnuplot_available())
+        throw InputError("cannot draw " + text::quote(png_path) +
+                         ": gnuplot is not installed (apt-get install gnuplot-nox)");
+    std::FILE* probe = std::fopen(png_path.c_str(), "ab");
+    if (!probe) throw InputError("cannot create " + text::quote(png_path) + ": " + std::strerror(errno));
+    std::fclose(probe);
+}
+
+void write_png_plot(const PlotSpec& spec, const std::string& png_path) {
+    check_plot_target(png_path);
+    const std::string what = "cannot draw " + text::quote(png_path);
+    const PlotFiles files;
+    if (files.dir.empty()) throw InputError(what + ": no temporary directory: " + std::strerror(errno));
+    {
+        std::ofstream data(files.data);
+        data.precision(10);
+        for (const PlotSeries& s : spec.series) {
+            for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+                data << s.x[i] << ' ' << s.y[i] << '\n';
+            data << "\n\n";  // a blank pair of lines separates gnuplot data sets
+        }
+        if (!data.flush()) throw InputError(what + ": cannot write its data");
+    }
+    // noenhanced: underscores in titles are not subscripts.
+    std::string script = "set terminal pngcairo noenhanced size " + std::to_string(spec.width_px) + "," +
+                         std::to_string(spec.height_px) + " font 'Sans,11'\n";
+    script += "set output '" + files.png + "'\n";
+    script += "set title " + shown(spec.title) + "\n";
+    script += "set xlabel " + shown(spec.x_label) + "\nset ylabel " + shown(spec.y_label) + "\n";
+    script += "set grid\nset key outside right top\n";
+    script += "plot ";
+    for (std::size_t i = 0; i < spec.series.size(); ++i) {
+        script += (i ? ", " : "") + std::string("'") + files.data + "' index " + std::to_string(i) +
+                  " with " + spec.series[i].style + " lw 2 title " + shown(spec.series[i].title);
+    }
+    for (double y : spec.horizontal_lines)
+        script += ", " + std::to_string(y) + " with lines dt 2 lw 2 lc rgb 'red' title " +
+                  shown(spec.horizontal_label);
+    script += "\nunset output\n";  // closes the PNG before gnuplot exits
+    {
+        std::ofstream out(files.script);
+        out << script;
+        if (!out.flush()) throw InputError(what + ": cannot write its gnuplot script");
+    }
+
+    const int status = run_gnuplot(files);
+    if (status != 0) {
+        const std::string complaint = first_complaint(files.log);
+        throw InputError("gnuplot failed drawing " + text::quote(png_path) +
                          (complaint.empty() ? "" : ": " + complaint));
+    }
+    // Only a PNG gnuplot really wrote is copied to where the user asked.
+    std::string png;
+    if (!read_whole(files.png, png) || png.rfind("\x89PNG\r\n\x1a\n", 0) != 0)
+        throw InputError(what + ": gnuplot exited without writing a PNG");
+    std::FILE* out = std::fopen(png_path.c_str(), "wb");
+    if (!out) throw InputError("cannot create " + text::quote(png_path) + ": " + std::strerror(errno));
+    const bool written = std::fwrite(png.data(), 1, png.size(), out) == png.size();
+    if (std::fclose(out) != 0 || !written)
+        throw InputError("cannot write " + text::quote(png_path) + ": " + std::strerror(errno));
 }
 
 }  // namespace halftruck::host

@@ -1,0 +1,138 @@
+// File names are data, never commands: names built to break out of gnuplot's
+// quoting (a newline, then a command) draw the plot and run nothing, and a
+// plot that gnuplot did not write is an error, never "wrote p.png".
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "cli_runner.hpp"
+
+namespace halftruck::test {
+namespace {
+
+// One shell word, whatever the bytes (a newline included).
+std::string shell_word(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+bool exists(const std::string& path) {
+    struct stat st {};
+    return ::stat(path.c_str(), &st) == 0;
+}
+
+bool is_png(const std::string& path) {
+    return read_text(path).rfind("\x89PNG\r\n\x1a\n", 0) == 0;
+}
+
+// Runs the tool in `dir` (where a hostile gnuplot script would run its
+// commands), with `path_prefix` before PATH when given.
+CliResult run_in(const std::string& dir, const std::string& args, const std::string& path_prefix = "") {
+    const std::string base = dir + "/run";
+    const std::string env = path_prefix.empty() ? "" : "PATH=" + shell_word(path_prefix) + ":\"$PATH\" ";
+    const std::string command = "cd " + shell_word(dir) + " && " + env + HALFTRUCK_BIN + " " + args + " >" +
+                                shell_word(base + ".out") + " 2>" + shell_word(base + ".err");
+    const int status = std::system(command.c_str());
+    CliResult r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = read_text(base + ".out");
+    r.err = read_text(base + ".err");
+    return r;
+}
+
+std::string fresh_dir(const std::string& name) {
+    const std::string dir = scratch_dir() + "/" + name;
+    std::system(("rm -rf " + shell_word(dir) + " && mkdir -p " + shell_word(dir)).c_str());
+    return dir;
+}
+
+void write_flat_route(const std::string& path) {
+    std::string csv = "distance_m,elevation_m\n";
+    for (int i = 0; i <= 4000; ++i) csv += std::to_string(0.05 * i) + ",0\n";
+    write_text(path, csv);
+}
+
+void write_drive(const std::string& path) {
+    std::string csv = "time_s,speed_kmh\n";
+    for (int i = 0; i <= 10; ++i) csv += std::to_string(i) + ",30\n";
+    write_text(path, csv);
+}
+
+// Names that close gnuplot's quote or end its line, then give it a command.
+const char* const kHostileNames[] = {
+    "drive\nsystem \"touch PWNED\"\n#.csv", "drive'\nsystem \"touch PWNED\"\n#'.csv",
+    "drive\nset output \"X.png\"\n#.csv",   "drive\rsystem \"touch PWNED\"\r#.csv",
+    "it's a \\ back'slash \\'.csv",         "drive `touch PWNED` @x.csv",
+};
+
+TEST(HostileNames, ReplayPlotRunsNoCommandFromTheDriveName) {
+    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+    int k = 0;
+    for (const char* name : kHostileNames) {
+        const std::string dir = fresh_dir("replay_plot_" + std::to_string(k++));
+        write_flat_route(dir + "/route.csv");
+        write_drive(dir + "/" + name);
+        const CliResult r =
+            run_in(dir, "replay --road-file route.csv --drive " + shell_word(name) + " --plot p.png");
+        EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+        EXPECT_FALSE(exists(dir + "/PWNED")) << "a command in the name ran: " << name;
+        EXPECT_FALSE(exists(dir + "/X.png")) << "the plot went elsewhere: " << name;
+        EXPECT_TRUE(is_png(dir + "/p.png")) << "no PNG where the tool said: " << name;
+    }
+}
+
+TEST(HostileNames, ReplayPlotToAHostileOutputNameDrawsThere) {
+    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+    int k = 0;
+    for (const std::string png :
+         {"p\nsystem \"touch PWNED\"\n#.png", "p'\nset output \"X.png\"\n#'.png", "p \\'quote.png"}) {
+        const std::string dir = fresh_dir("replay_png_" + std::to_string(k++));
+        write_flat_route(dir + "/route.csv");
+        write_drive(dir + "/drive.csv");
+        const CliResult r =
+            run_in(dir, "replay --road-file route.csv --drive drive.csv --plot " + shell_word(png));
+        EXPECT_EQ(r.exit_code, 0) << png << ": " << r.err;
+        EXPECT_FALSE(exists(dir + "/PWNED")) << "a command in the name ran: " << png;
+        EXPECT_FALSE(exists(dir + "/X.png")) << "the plot went elsewhere: " << png;
+        EXPECT_TRUE(is_png(dir + "/" + png)) << "no PNG where the tool said: " << png;
+    }
+}
+
+TEST(HostileNames, SweepPlotRunsNoCommandFromTheRoadName) {
+    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+    int k = 0;
+    for (const std::string name :
+         {"road\nsystem \"touch PWNED\"\n#.csv", "road'\nset output \"X.png\"\n#'.csv"}) {
+        const std::string dir = fresh_dir("sweep_plot_" + std::to_string(k++));
+        write_flat_route(dir + "/" + name);
+        const CliResult r =
+            run_in(dir, "sweep --road-file " + shell_word(name) +
+                            " --from-kmh 20 --to-kmh 30 --step-kmh 10 --duration 1 --plot p.png");
+        EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+        EXPECT_FALSE(exists(dir + "/PWNED")) << "a command in the name ran: " << name;
+        EXPECT_FALSE(exists(dir + "/X.png")) << "the plot went elsewhere: " << name;
+        EXPECT_TRUE(is_png(dir + "/p.png")) << "no PNG where the tool said: " << name;
+    }
+}
+
+TEST(HostileNames, APlotGnuplotDidNotWriteIsAnError) {
+    // A gnuplot that reads its script, succeeds and draws nothing.
+    const std::string dir = fresh_dir("silent_gnuplot");
+    std::system(("mkdir -p " + shell_word(dir + "/bin")).c_str());
+    write_text(dir + "/bin/gnuplot", "#!/bin/sh\ncat >/dev/null\nexit 0\n");
+    std::system(("chmod +x " + shell_word(dir + "/bin/gnuplot")).c_str());
+    write_flat_route(dir + "/route.csv");
+    write_drive(dir + "/drive.csv");
+    const CliResult r =
+        run_in(dir, "replay --road-file route.csv --drive drive.csv --plot p.png", dir + "/bin");
+    EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+    EXPECT_NE(r.err.find("p.png"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("wrote p.png"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace halftruck::test

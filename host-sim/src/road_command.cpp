@@ -26,20 +26,24 @@ struct ElevationStats {
     std::size_t count = 0;
 };
 
+// Two passes: the mean first, then the mean square about it. The one-pass
+// mean of squares minus the squared mean cancels a 0.2 mm texture at 2 500 m.
 ElevationStats stats_of(const std::vector<double>& values) {
     ElevationStats s;
-    double sum = 0.0, sum_sq = 0.0;
+    double sum = 0.0;
     for (double v : values) {
         if (std::isnan(v)) continue;
         s.min = s.count ? std::min(s.min, v) : v;
         s.max = s.count ? std::max(s.max, v) : v;
         sum += v;
-        sum_sq += v * v;
         ++s.count;
     }
     if (s.count) {
         s.mean = sum / static_cast<double>(s.count);
-        s.rms = std::sqrt(std::max(0.0, sum_sq / static_cast<double>(s.count) - s.mean * s.mean));
+        double sum_sq = 0.0;
+        for (double v : values)
+            if (!std::isnan(v)) sum_sq += (v - s.mean) * (v - s.mean);
+        s.rms = std::sqrt(sum_sq / static_cast<double>(s.count));
     }
     return s;
 }
@@ -87,7 +91,7 @@ int road_info(const std::vector<std::string>& args) {
             line, sizeof line,
             "format        OpenCRG %s\nlength        %g m (u %g to %g m), spacing %g m, %zu rows\n"
             "lateral       v %g to %g m, %zu long sections\nreference     %s line%s\n"
-            "elevation     min %.4f, max %.4f, mean %.4f, std %.4f m\nmissing       %zu values (NaN)\n",
+            "elevation     min %.4f, max %.4f, mean %.4f, std %.3g m\nmissing       %zu values (NaN)\n",
             s.format.c_str(), s.u_end_m - s.u_start_m, s.u_start_m, s.u_end_m, s.u_increment_m, s.rows,
             s.v_m.front(), s.v_m.back(), s.cols, s.curved ? "curved" : "straight",
             s.slope.empty() ? "" : ", with a slope channel", e.min, e.max, e.mean, e.rms, s.nan_count);
@@ -109,7 +113,7 @@ int road_info(const std::vector<std::string>& args) {
         report.add("elevation", stats_json(e));
         std::snprintf(line, sizeof line,
                       "format        CSV profile\nlength        %g m (%g to %g m), %zu samples\n"
-                      "spacing       %g to %g m\nelevation     min %.4f, max %.4f, mean %.4f, std %.4f m\n",
+                      "spacing       %g to %g m\nelevation     min %.4f, max %.4f, mean %.4f, std %.3g m\n",
                       x.back() - x.front(), x.front(), x.back(), x.size(), min_dx, max_dx, e.min, e.max,
                       e.mean, e.rms);
         text = line;

@@ -5,6 +5,7 @@
 #include "halftruck/scalar_traits.hpp"
 #include "input_error.hpp"
 #include "input_text.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 
@@ -39,10 +40,11 @@ HostRoad HostRoad::from_profile(RoadProfile profile, const std::string& source_n
     }
     road.source_name_ = source_name;
     const auto& x = road.profile_.distance_m;
-    road.description_ = !description.empty() ? description
-                                             : "profile '" + source_name + "': " + std::to_string(x.size()) +
-                                                   " samples from " + text::format_number(x.front()) +
-                                                   " m to " + text::format_number(x.back()) + " m";
+    road.description_ = !description.empty()
+                            ? description
+                            : "profile " + text::quote_name(source_name) + ": " + std::to_string(x.size()) +
+                                  " samples from " + text::format_number(x.front()) + " m to " +
+                                  text::format_number(x.back()) + " m";
     return road;
 }
 

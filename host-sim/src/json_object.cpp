@@ -4,12 +4,14 @@
 #include <cstdio>
 
 #include "input_text.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 
 std::string json_string(const std::string& text) {
     std::string out = "\"";
-    for (unsigned char c : text) {
+    // JSON is UTF-8: a byte that is not part of valid UTF-8 becomes U+FFFD.
+    for (unsigned char c : text::valid_utf8(text)) {
         switch (c) {
             case '"':
                 out += "\\\"";

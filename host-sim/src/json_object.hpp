@@ -33,6 +33,8 @@ private:
     std::vector<Member> members_;
 };
 
+// `text` as a JSON string: valid UTF-8 whatever its bytes (each byte that is
+// not part of well-formed UTF-8 becomes U+FFFD), control characters escaped.
 std::string json_string(const std::string& text);
 // JSON has no NaN or infinity: those become null.
 std::string json_number(double value);

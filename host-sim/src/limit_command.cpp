@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "halftruck/ride_comfort.hpp"
 #include "input_error.hpp"
+#include "input_files_json.hpp"
 #include "json_object.hpp"
 #include "run_options.hpp"
 
@@ -70,6 +71,7 @@ int limit_command(const std::vector<std::string>& args) {
         report.add("scalar", scalar_name(config.scalar));
         if (config.scalar == Scalar::fixed_point) report.add("saturations", r.saturations);
         report.add("road", road.description());
+        add_input_files(report, options);
         report.add("tau_s", config.tau_s);
         report.add("dt_s", config.dt_s);
         std::printf("%s\n", report.str().c_str());

@@ -76,6 +76,7 @@ int parity_command(const std::vector<std::string>& args) {
         JsonObject o;
         o.add("cases", static_cast<std::uint64_t>(report.cases.size()));
         o.add("truck", "damped");
+        o.add("belgian_csv", belgian);
         o.add("float", scalar_json(s.float_peak, s.float_rcl_db, s.float_smooth, s.float_rough,
                                    s.float_limit_kmh, with_limits, 0));
         o.add("fixed", scalar_json(s.fixed_peak, s.fixed_rcl_db, s.fixed_smooth, s.fixed_rough,

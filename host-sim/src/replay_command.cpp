@@ -219,6 +219,9 @@ int replay_command(const std::vector<std::string>& args) {
         if (config.scalar == Scalar::fixed_point) report.add("saturations", s.saturations);
         report.add("model", model_name(config.features));
         report.add("route", road.description);
+        report.add("route_file", *road_file);
+        report.add("drive_file", *drive_file);
+        if (const auto params = options.value("params")) report.add("params_file", *params);
         report.add("route_samples", static_cast<std::uint64_t>(route.route().count));
         report.add("route_quantum_m", route.route().quantum_m);
         report.add("route_bytes", static_cast<std::uint64_t>(route.bytes()));

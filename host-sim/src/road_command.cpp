@@ -16,6 +16,7 @@
 #include "road_file.hpp"
 #include "route_compose.hpp"
 #include "run_options.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 
@@ -221,8 +222,8 @@ int road_compose(const std::vector<std::string>& args) {
     const auto out = options.value("out");
     if (!out) throw InputError("road compose: --out ROUTE.csv is required");
     const ComposedRoute route = read_route_spec(path);
-    std::string comment =
-        "composed by halftruck road compose from " + path + "; stretches (from_m to_m: segment):";
+    std::string comment = "composed by halftruck road compose from " + text::quote_name(path) +
+                          "; stretches (from_m to_m: segment):";
     for (const RouteStretch& s : route.stretches)
         comment += "\n" + text::format_number(s.from_m) + " " + text::format_number(s.to_m) + ": " + s.text;
     write_road_csv(*out, route.profile, comment);

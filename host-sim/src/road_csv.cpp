@@ -6,6 +6,7 @@
 #include "input_error.hpp"
 #include "input_text.hpp"
 #include "output_file.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 namespace {
@@ -96,7 +97,9 @@ void write_road_csv(const std::string& path, const RoadProfile& profile, const s
     std::size_t start = 0;
     while (start <= comment.size() && !comment.empty()) {
         const auto end = comment.find('\n', start);
-        out.print("# %s\n", comment.substr(start, end - start).c_str());
+        // Each line of the comment stays one comment line: a carriage return in
+        // a file name would end it for other readers (text::printable_line).
+        out.print("# %s\n", text::printable_line(comment.substr(start, end - start)).c_str());
         if (end == std::string::npos) break;
         start = end + 1;
     }

@@ -4,6 +4,7 @@
 #include "input_text.hpp"
 #include "opencrg_reader.hpp"
 #include "profile_preparation.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 
@@ -41,7 +42,7 @@ RoadFile read_road_file(const std::string& path, const RoadFileOptions& options)
         if (options.track_v_m || options.band_v_m)
             throw InputError(text::quote(path) + ": --track-v and --band apply to OpenCRG (.crg) files only");
         road.profile = read_road_csv(path);
-        road.description = "profile " + text::quote(path);
+        road.description = "profile " + text::quote_name(path);
     } else if (ending == ".crg") {
         if (options.track_v_m && options.band_v_m)
             throw InputError("give either --track-v or --band, not both");
@@ -62,13 +63,14 @@ RoadFile read_road_file(const std::string& path, const RoadFileOptions& options)
         }
         if (options.band_v_m) {
             road.profile = crg_band_mean(surface, options.band_v_m->first, options.band_v_m->second);
-            road.description = "OpenCRG " + text::quote(path) +
+            road.description = "OpenCRG " + text::quote_name(path) +
                                " mean of v = " + text::format_number(options.band_v_m->first) + " to " +
                                text::format_number(options.band_v_m->second) + " m";
         } else {
             const double v = options.track_v_m.value_or(0.0);  // the reference line unless told
             road.profile = crg_track(surface, v);
-            road.description = "OpenCRG " + text::quote(path) + " track v = " + text::format_number(v) + " m";
+            road.description =
+                "OpenCRG " + text::quote_name(path) + " track v = " + text::format_number(v) + " m";
         }
     } else {
         throw InputError(text::quote(path) + ": unknown road file type " + text::quote(ending) +

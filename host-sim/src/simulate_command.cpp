@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "halftruck/ride_comfort.hpp"
 #include "input_error.hpp"
+#include "input_files_json.hpp"
 #include "json_object.hpp"
 #include "ride_csv_writer.hpp"
 #include "ride_run.hpp"
@@ -121,6 +122,7 @@ int simulate_command(const std::vector<std::string>& args) {
         if (config.scalar == Scalar::fixed_point) report.add("saturations", info.saturations);
         report.add("features", features_json(config.features));
         report.add("road", road_json(road));
+        add_input_files(report, options);
         report.add("speed_kmh", config.speed_kmh);
         report.add("dt_s", config.dt_s);
         report.add("duration_s", info.duration_s);

@@ -7,6 +7,7 @@
 #include "gnuplot_plot.hpp"
 #include "halftruck/ride_comfort.hpp"
 #include "input_error.hpp"
+#include "input_files_json.hpp"
 #include "json_object.hpp"
 #include "output_file.hpp"
 #include "run_options.hpp"
@@ -110,6 +111,7 @@ int sweep_command(const std::vector<std::string>& args) {
             report.add("saturations", saturations);
         }
         report.add("road", road.description());
+        add_input_files(report, options);
         report.add("tau_s", config.tau_s);
         report.add("dt_s", config.dt_s);
         report.add("points", rows);

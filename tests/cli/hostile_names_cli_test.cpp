@@ -134,5 +134,44 @@ TEST(HostileNames, APlotGnuplotDidNotWriteIsAnError) {
     EXPECT_EQ(r.out.find("wrote p.png"), std::string::npos) << r.out;
 }
 
+// A CSV file we write is read by others' tools (a spreadsheet, pandas), where a
+// carriage return ends a line too: a name in a comment stays in its comment.
+bool every_line_is_comment_header_or_numbers(const std::string& csv, std::string& bad) {
+    std::size_t start = 0;
+    while (start < csv.size()) {
+        const std::size_t end = csv.find_first_of("\r\n", start);
+        const std::string line =
+            csv.substr(start, end == std::string::npos ? std::string::npos : end - start);
+        if (end != std::string::npos && csv[end] == '\r') {
+            bad = "a carriage return in: " + line;
+            return false;
+        }
+        const bool ok = line.empty() || line[0] == '#' || line == "distance_m,elevation_m" ||
+                        line.find_first_not_of("0123456789.,-e") == std::string::npos;
+        if (!ok) {
+            bad = line;
+            return false;
+        }
+        start = end == std::string::npos ? csv.size() : end + 1;
+    }
+    return true;
+}
+
+TEST(HostileNames, NamesInCsvCommentsStayInTheirComment) {
+    const std::string dir = fresh_dir("csv_comments");
+    const std::string spec = "spec\r5,0.3\r\nstill a comment?.txt";
+    write_text(dir + "/" + spec, "spacing 0.05\nflat 10\n");
+    const CliResult composed = run_in(dir, "road compose " + shell_word(spec) + " --out route.csv");
+    ASSERT_EQ(composed.exit_code, 0) << composed.err;
+    std::string bad;
+    EXPECT_TRUE(every_line_is_comment_header_or_numbers(read_text(dir + "/route.csv"), bad)) << bad;
+
+    const std::string road = "road\r7,0.4\r.csv";
+    write_flat_route(dir + "/" + road);
+    const CliResult exported = run_in(dir, "road export " + shell_word(road) + " --out exported.csv");
+    ASSERT_EQ(exported.exit_code, 0) << exported.err;
+    EXPECT_TRUE(every_line_is_comment_header_or_numbers(read_text(dir + "/exported.csv"), bad)) << bad;
+}
+
 }  // namespace
 }  // namespace halftruck::test

@@ -54,6 +54,19 @@ std::pair<double, double> parse_late_tick(const std::string& text) {
     return {at, ms * 1e-3};
 }
 
+// A late tick the drive never reaches would be silently dropped, and one
+// before its start moved to the first tick: both are refused.
+void check_late_ticks_inside(const std::vector<std::string>& texts, const Drive& drive) {
+    const double first_s = drive.frames.front().time_s, last_s = drive.frames.back().time_s;
+    for (const std::string& late : texts) {
+        const double at_s = parse_late_tick(late).first;
+        if (at_s < first_s || at_s > last_s)
+            throw InputError("replay: --late-tick " + text::quote(late) + ": drive time " +
+                             text::format_number(at_s) + " s lies outside the drive, " +
+                             text::format_number(first_s) + " to " + text::format_number(last_s) + " s");
+    }
+}
+
 JsonObject event_json(const ReplayEvent& e) {
     JsonObject o;
     o.add("t_s", e.t_s).add("x_m", e.x_m).add("speed_kmh", e.speed_kmh);
@@ -167,6 +180,7 @@ int replay_command(const std::vector<std::string>& args) {
     const RoadFile road = read_road_file(*road_file, road_file_options_from(options));
     const RouteTable route = RouteTable::from_profile(road.profile, *road_file, spacing);
     const Drive drive = read_drive_file(*drive_file);
+    check_late_ticks_inside(options.values("late-tick"), drive);
     config.calibration.has_accelerometer = drive.has_acc_column;
     if (const auto plot = options.value("plot")) check_plot_target(*plot);
 

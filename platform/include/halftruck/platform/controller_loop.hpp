@@ -1,8 +1,9 @@
 // The monitor's task at a fixed rate, as the ECU runs it (Simulink-style
 // model_initialize() / model_step()): initialize() once, then step() once per
 // tick: wait for the tick, read the inputs, step the monitor, drive the warning,
-// publish the outputs, and flag an overrun when the step ended after the next
-// tick was due. Same code on the host (replay) and the ECU.
+// publish the outputs, and flag an overrun when the step ended at or after the
+// next tick's due time (that tick and any other passed are skipped). Same code
+// on the host (replay) and the ECU.
 #pragma once
 
 #include <cstdint>
@@ -47,11 +48,15 @@ public:
         platform_.set_warning(out.warning, out.warning_reason);
         platform_.publish(out);
         next_due_us_ += period_us_;
-        overrun_ = platform_.now_us() > next_due_us_;
+        const std::uint64_t now = platform_.now_us();
+        overrun_ = now >= next_due_us_;
         if (overrun_) {
             if (overruns_ == 0) platform_.log_line("overrun: a step ended after the next tick was due");
             ++overruns_;
-            next_due_us_ = platform_.now_us();  // no burst of catch-up ticks
+            // The ticks whose time has come are skipped, as the ECU's fixed-rate
+            // loop does: no burst of catch-up ticks, the next on the tick grid
+            // after now, so that no two ticks ever run at the same time.
+            next_due_us_ += period_us_ * ((now - next_due_us_) / period_us_ + 1);
         }
         return true;
     }

@@ -14,14 +14,27 @@
 namespace halftruck::host {
 
 MonitorCalibration calibration_for_rate(double rate_hz) {
-    if (!std::isfinite(rate_hz) || !(rate_hz >= 1.0) || !(rate_hz <= 1000.0))
+    // The measured RCL is the RMS of the last rms_tau_s of ticks: a whole
+    // number of ticks only at whole rates.
+    if (!std::isfinite(rate_hz) || !(rate_hz >= 1.0) || !(rate_hz <= 1000.0) ||
+        rate_hz != std::floor(rate_hz))
         throw InputError("replay: --rate-hz " + text::format_number(rate_hz) +
-                         ": expected 1 to 1000 ticks a second (the model steps at 1 ms)");
+                         ": expected 1 to 1000 ticks a second, a whole number (the measured RCL is "
+                         "the RMS of 1 s of ticks; the model steps at 1 ms)");
     MonitorCalibration c;
     const double scale = (1.0 / rate_hz) / c.tick_period_s;
     c.tick_period_s = 1.0 / rate_hz;
     c.late_tick_tolerance_s = 0.5 * c.tick_period_s;
     c.budget_steps_per_tick = static_cast<std::uint32_t>(std::lround(c.budget_steps_per_tick * scale));
+    // One block size serves the twin (1000 model steps in 1 s) and the
+    // measured RMS (rate ticks in 1 s): a divisor of both, so that each window
+    // is a whole number of blocks, the largest up to the ECU's 10 (at multiples
+    // of 10 Hz the ECU's own: 100 entries for the twin, rate / 10 measured).
+    const auto rate = static_cast<std::uint32_t>(rate_hz);
+    const std::uint32_t model_steps_a_second = 1000;
+    std::uint32_t block = c.rms_block_samples;
+    while (block > 1 && (rate % block != 0 || model_steps_a_second % block != 0)) --block;
+    c.rms_block_samples = block;
     return c;
 }
 
@@ -45,7 +58,7 @@ std::string setup_message(const MonitorSetup& s) {
 template <typename T>
 ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const ReplayConfig& config,
                         const TickSink& on_tick) {
-    using Monitor = ComfortMonitor<T>;
+    using Monitor = ComfortMonitor<T, kReplayRmsCapacity>;
     ReplaySummary sum;
     sum.worst_predicted_rcl_db = -HUGE_VAL;
     sum.worst_measured_rcl_db = std::nan("");

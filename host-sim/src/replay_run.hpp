@@ -4,6 +4,7 @@
 // every tick's outputs go to a callback (the log writer, the plot).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -28,9 +29,15 @@ struct ReplayConfig {
 };
 
 // The monitor's tick rate: the calibration for `rate_hz` ticks a second, with
-// the same model steps a second for the look-ahead as the 1 kHz default.
-// InputError for a rate out of 1 to 1000 Hz (the model steps at 1 ms).
+// the same model steps a second for the look-ahead as the 1 kHz default, and
+// running-RMS blocks that make the measured window exactly 1 s of ticks (and
+// the twin's 1 s of model steps). InputError unless the rate is a whole number
+// of ticks a second from 1 to 1000 (the model steps at 1 ms).
 MonitorCalibration calibration_for_rate(double rate_hz);
+
+// The replay's monitor holds up to this many running-RMS block entries: 1 s of
+// 1 ms model steps in blocks of 1 (the ECU's 100 suffice at multiples of 10 Hz).
+inline constexpr std::size_t kReplayRmsCapacity = 1000;
 
 struct ReplayEvent {
     double t_s = 0.0;

@@ -55,7 +55,12 @@ RoadProfile iso8608_profile(char road_class, double length_m, double spacing_m, 
     // the variance per line is G_d(n) dn.
     const double dn = 1.0 / length_m;
     const long first = static_cast<long>(std::ceil(kNMin / dn));
-    const long last = static_cast<long>(std::floor(kNMax / dn));
+    // Only lines the spacing can carry: at or above its Nyquist frequency
+    // 1 / (2 spacing) a line's samples fold onto a line below and add to its
+    // variance (at 0.25 m by 30 to 90 % above 1.4 cycle/m).
+    const double nyquist = 0.5 / spacing_m;
+    long last = static_cast<long>(std::floor(kNMax / dn));
+    while (last >= first && static_cast<double>(last) * dn >= nyquist) --last;
     std::vector<double> amplitude, omega, phase;
     std::uint64_t state = seed;
     for (long k = first; k <= last; ++k) {

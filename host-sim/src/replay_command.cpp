@@ -133,6 +133,10 @@ void print_text(const ReplaySummary& s, const RouteTable& route, const std::stri
                 s.seconds_predicted_over_limit, c.calibration.limit_db);
     if (std::isfinite(s.worst_measured_rcl_db))
         std::printf("measured   worst RCL %.2f dB\n", s.worst_measured_rcl_db);
+    else if (s.worst_measured_rms_mps2 == 0.0)
+        std::printf("measured   worst RMS 0 m/s^2: the accelerometer read 0 throughout (no RCL in dB)\n");
+    else if (drive.has_acc_column)
+        std::printf("measured   no RCL: never a full 1 s of valid accelerometer readings\n");
     std::printf("look-ahead limit not ready for %.1f s\n", s.seconds_limit_not_ready);
     std::printf("work       %llu model steps, at most %u in a tick, %llu windows searched, %llu overruns\n",
                 static_cast<unsigned long long>(s.total_steps), s.max_steps_per_tick,
@@ -211,10 +215,10 @@ int replay_command(const std::vector<std::string>& args) {
         report.add("seconds_limit_not_ready", s.seconds_limit_not_ready);
         report.add("seconds_predicted_over_limit", s.seconds_predicted_over_limit);
         report.add("worst_predicted_rcl_db", s.worst_predicted_rcl_db);
-        if (std::isfinite(s.worst_measured_rcl_db))
-            report.add("worst_measured_rcl_db", s.worst_measured_rcl_db);
-        else
-            report.add_null("worst_measured_rcl_db");
+        // null: no value (JSON has no -inf); the RMS tells zeros (0) from none (null).
+        report.add("accelerometer", drive.has_acc_column);
+        report.add("worst_measured_rcl_db", s.worst_measured_rcl_db);
+        report.add("worst_measured_rms_mps2", s.worst_measured_rms_mps2);
         report.add("realtime_factor", s.realtime_factor);
         report.add("duration_s", s.duration_s);
         report.add("wall_s", s.wall_s);

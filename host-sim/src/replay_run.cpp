@@ -6,6 +6,7 @@
 
 #include "halftruck/comfort_monitor.hpp"
 #include "halftruck/platform/controller_loop.hpp"
+#include "halftruck/ride_comfort.hpp"
 #include "host_fixed.hpp"
 #include "input_error.hpp"
 #include "input_text.hpp"
@@ -62,6 +63,7 @@ ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const Repla
     ReplaySummary sum;
     sum.worst_predicted_rcl_db = -HUGE_VAL;
     sum.worst_measured_rcl_db = std::nan("");
+    sum.worst_measured_rms_mps2 = std::nan("");
     MonitorOutputs previous{};
     bool first = true;
     std::unique_ptr<ReplayPlatform> platform;
@@ -103,8 +105,13 @@ ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const Repla
         if (out.predicted_rcl_db > config.calibration.limit_db) sum.seconds_predicted_over_limit += dt;
         if (out.predicted_rcl_db > sum.worst_predicted_rcl_db)
             sum.worst_predicted_rcl_db = out.predicted_rcl_db;
-        if (out.measured_rcl_valid && !(out.measured_rcl_db <= sum.worst_measured_rcl_db))
+        if (out.measured_rcl_valid && !(out.measured_rcl_db <= sum.worst_measured_rcl_db)) {
             sum.worst_measured_rcl_db = out.measured_rcl_db;
+            // An RMS of 0 has no level in dB (-inf): the RMS says it as a number.
+            sum.worst_measured_rms_mps2 = std::isfinite(out.measured_rcl_db)
+                                              ? kReferenceAccMps2 * std::pow(10.0, out.measured_rcl_db / 20.0)
+                                              : 0.0;
+        }
         if (out.steps_this_tick > sum.max_steps_per_tick) sum.max_steps_per_tick = out.steps_this_tick;
         previous = out;
         first = false;

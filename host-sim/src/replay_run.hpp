@@ -73,7 +73,9 @@ struct ReplaySummary {
     double seconds_limit_not_ready = 0.0;
     double seconds_predicted_over_limit = 0.0;  // the twin's RCL above 113 dB
     double worst_predicted_rcl_db = 0.0;
-    double worst_measured_rcl_db = 0.0;  // NaN without a sound accelerometer
+    double worst_measured_rcl_db = 0.0;  // NaN without a sound accelerometer; -inf for one reading 0
+    // The same as an RMS: 0 for an accelerometer of zeros, NaN with no valid window.
+    double worst_measured_rms_mps2 = 0.0;
     double duration_s = 0.0;
     double wall_s = 0.0;
     double realtime_factor = 0.0;

@@ -1,5 +1,7 @@
 #include "ride_csv_writer.hpp"
 
+#include <cmath>
+
 namespace halftruck::host {
 
 const char* RideCsvWriter::header() {
@@ -23,13 +25,18 @@ void RideCsvWriter::write(const RideSample& s) {
     file_.print(
         "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%."
         "8g,"
-        "%.8g,%.8g,%.8g,%.8g,%.8g,%.10g,%.10g,%d,%d,%.6f\n",
+        "%.8g,%.8g,%.8g,%.8g,%.8g,%.10g,%.10g,%d,%d,",
         s.t_s, s.front_x_m, y.z_m, y.theta_rad, y.zf_m, y.zr_m, e.comfort_acc_mps2, y.vz_mps, y.vtheta_radps,
         y.vzf_mps, y.vzr_mps, s.road_front.elevation_m, s.road_rear.elevation_m, e.front.spring * body,
         e.rear.spring * body, e.front.damper * body, e.rear.damper * body, e.front.bump_stop * body,
         e.rear.bump_stop * body, e.front.suspension * body, e.rear.suspension * body, e.front.tire * mf,
         e.rear.tire * mr, e.front.suspension_travel_m, e.rear.suspension_travel_m, e.front.tire > 0.0 ? 1 : 0,
-        e.rear.tire > 0.0 ? 1 : 0, s.running_rcl_db);
+        e.rear.tire > 0.0 ? 1 : 0);
+    // No level (-inf dB while the body is at rest): an empty cell, as every CSV of ours says it.
+    if (std::isfinite(s.running_rcl_db))
+        file_.print("%.6f\n", s.running_rcl_db);
+    else
+        file_.print("\n");
 }
 
 }  // namespace halftruck::host

@@ -66,9 +66,15 @@ int sweep_command(const std::vector<std::string>& args) {
 
     if (csv) {
         csv->print("speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class\n");
+        // No level (-inf dB on a road that never moves the body): an empty cell.
+        const auto db = [](double v) {
+            char text[32] = "";
+            if (std::isfinite(v)) std::snprintf(text, sizeof text, "%.6f", v);
+            return std::string(text);
+        };
         for (const auto& p : points)
-            csv->print("%.6g,%.6f,%.6f,%.8g,%s\n", p.speed_kmh, p.peak_rcl_db, p.overall_rcl_db,
-                       p.peak_acc_mps2, class_of(p.peak_rcl_db).c_str());
+            csv->print("%.6g,%s,%s,%.8g,%s\n", p.speed_kmh, db(p.peak_rcl_db).c_str(),
+                       db(p.overall_rcl_db).c_str(), p.peak_acc_mps2, class_of(p.peak_rcl_db).c_str());
         csv->close();
     }
     if (const auto png = options.value("plot")) {

@@ -17,6 +17,7 @@ namespace halftruck::host {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr long kMinBumpSpacings = 4;
 
 std::vector<std::string> words_of(std::string_view line) {
     std::vector<std::string> words;
@@ -73,6 +74,15 @@ public:
         } else if (kind == "bump") {
             expect(w, 3, "bump H L");
             const double h = height_at(w, 1), l = length_at(w, 2);
+            // Drawn by straight lines between samples, a half-sine of n spacings
+            // is off by up to h (pi / n)^2 / 8: with fewer than 4, by more than
+            // 10 % of its height (with 1, it vanishes).
+            const long spacings = std::lround(l / route_.spacing_m);
+            if (spacings < kMinBumpSpacings)
+                throw InputError(at_ + ": " + text + ": " + std::to_string(spacings) +
+                                 (spacings == 1 ? " spacing" : " spacings") +
+                                 "; a half-sine needs at least " + std::to_string(kMinBumpSpacings) +
+                                 " to be drawn within 10 % of its height");
             append(kind, text, l, [=](double u) { return h * std::sin(kPi * u / l); });
         } else if (kind == "trapezoid" || kind == "pothole") {
             expect(w, 4, kind + (kind == "pothole" ? " D L R" : " H L R"));
@@ -80,6 +90,13 @@ public:
             const double l = length_at(w, 2), r = number_at(w, 3, "ramp");
             if (!(r >= 0.0) || !(2.0 * r <= l))
                 throw InputError(at_ + ": ramp " + w[3] + ": must satisfy 0 <= R <= L/2");
+            // The corners on samples: then the samples draw the shape exactly.
+            if (r == 0.0)
+                throw InputError(at_ +
+                                 ": ramp 0: a vertical step cannot be sampled; the shortest ramp at "
+                                 "this spacing is " +
+                                 text::format_number(route_.spacing_m) + " m");
+            whole_spacings(r, w[3], "ramp");
             append(kind, text, l, [=](double u) {
                 if (u < r) return h * u / r;
                 if (u > l - r) return h * (l - u) / r;
@@ -117,6 +134,13 @@ public:
                 throw InputError(at_ + ": " + e.what());
             }
             const double l = f.profile.distance_m.back() - f.profile.distance_m.front();
+            // Resampled at the spacing, the file's end lands on the nearest
+            // sample: one shorter than half a spacing would leave none.
+            if (l < 0.5 * route_.spacing_m)
+                throw InputError(at_ + ": file " + text::quote(file) + " is " + text::format_number(l) +
+                                 " m long, less than half the spacing (" +
+                                 text::format_number(route_.spacing_m) +
+                                 " m): it would vanish from the route");
             append(kind, text, l, [&f](double u) { return profile_height(f.profile, u); });
         } else {
             throw InputError(at_ + ": unknown segment " + text::quote(kind) +
@@ -147,7 +171,18 @@ private:
         if (!(l >= route_.spacing_m) || l > 1e6)
             throw InputError(at_ + ": length " + w[i] +
                              ": expected at least the spacing and at most 1000 km");
+        whole_spacings(l, w[i], "length");
         return l;
+    }
+    // A length cut to the nearest sample would cut the shape off its level
+    // (a bump 0.08 3.52 at 0.05 m ended 1.4 mm up).
+    void whole_spacings(double v, const std::string& word, const char* what) const {
+        const double s = route_.spacing_m;
+        const double n = v / s;
+        if (std::fabs(n - std::round(n)) <= 1e-6) return;
+        throw InputError(at_ + ": " + what + " " + word + ": not a whole number of spacings (" +
+                         text::format_number(s) + " m): " + text::format_number(std::floor(n) * s) + " or " +
+                         text::format_number(std::ceil(n) * s) + " would be");
     }
     double height_at(const std::vector<std::string>& w, std::size_t i) const {
         const double h = number_at(w, i, "height");
@@ -174,6 +209,8 @@ private:
     // Samples after the segment's start up to its end, continuing from the last height.
     void append(const std::string& kind, const std::string& text, double length_m,
                 const std::function<double(double)>& height) {
+        // Shapes that return to their start level: flat, bump, trapezoid, pothole.
+        const bool ends_level = kind != "iso8608" && kind != "file";
         auto& d = route_.profile.distance_m;
         auto& z = route_.profile.elevation_m;
         if (d.empty()) {
@@ -186,9 +223,11 @@ private:
         const auto n = static_cast<std::size_t>(std::llround(length_m / s));
         if (first + n > 50000000) throw InputError(at_ + ": the route would pass 5e7 samples");
         for (std::size_t i = 1; i <= n; ++i) {
-            const double u = std::min(static_cast<double>(i) * s, length_m);
+            // The last sample is the segment's end: exactly there, and exactly
+            // at the shape's end level (a half-sine's sin(pi) is not quite 0).
+            const double u = i == n ? length_m : std::min(static_cast<double>(i) * s, length_m);
             d.push_back(static_cast<double>(first + i) * s);
-            z.push_back(z0 + height(u));
+            z.push_back(z0 + (i == n && ends_level ? 0.0 : height(u)));
         }
         route_.stretches.push_back(
             {kind, text, static_cast<double>(first) * s, static_cast<double>(first + n) * s});

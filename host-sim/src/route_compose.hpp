@@ -10,7 +10,10 @@
 //     iso8608 B 300 7              # ISO 8608 random road: class, length L, seed
 //     file belgian.crg track-v=-0.9 detrend envelope-m=0.25   # a road file (relative to the spec)
 //
-// `#` starts a comment. Every error names the spec file and line.
+// `#` starts a comment. Every error names the spec file and line. Each shape
+// starts and ends at its level; lengths and ramps must be whole numbers of
+// spacings, ramps at least one, bumps at least 4 spacings long, and a file at
+// least half a spacing (docs/replay.md says why).
 #pragma once
 
 #include <string>

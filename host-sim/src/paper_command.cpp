@@ -19,6 +19,7 @@
 #include "road_spec.hpp"
 #include "run_options.hpp"
 #include "speed_sweep.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 
@@ -316,7 +317,9 @@ int paper_command(const std::vector<std::string>& args) {
         md.print("![Fig. 10, damped truck](paper/fig10_linear_nonlinear_damped.png)\n");
     }
     md.close();
-    std::printf("wrote %s/paper.md%s\n", dir.c_str(), plots ? (" and " + dir + "/paper/*.png").c_str() : "");
+    const std::string shown = text::printable_line(dir);
+    std::printf("wrote %s/paper.md%s\n", shown.c_str(),
+                plots ? (" and " + shown + "/paper/*.png").c_str() : "");
     return 0;
 }
 

@@ -16,6 +16,7 @@
 #include "road_file.hpp"
 #include "route_table.hpp"
 #include "run_options.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 
@@ -118,8 +119,8 @@ void print_text(const ReplaySummary& s, const RouteTable& route, const std::stri
     std::printf("route      %s\n", route_name.c_str());
     std::printf("           %zu samples at %g m, %g mm a count: %zu bytes of table\n", r.count, r.spacing_m,
                 r.quantum_m * 1000.0, route.bytes());
-    std::printf("drive      %s: %zu rows, %.1f s%s\n", drive_name.c_str(), drive.frames.size(), s.duration_s,
-                drive.has_acc_column ? ", with acceleration" : "");
+    std::printf("drive      %s: %zu rows, %.1f s%s\n", text::printable_line(drive_name).c_str(),
+                drive.frames.size(), s.duration_s, drive.has_acc_column ? ", with acceleration" : "");
     std::printf(
         "monitor    %s core, %g Hz, budget %u steps a tick; windows %g m every %g m, at worst %llu steps "
         "each (keeps up to %.0f km/h)\n",
@@ -249,10 +250,14 @@ int replay_command(const std::vector<std::string>& args) {
         std::printf("%s\n", report.str().c_str());
     } else {
         print_text(s, route, road.description, *drive_file, drive, config);
-        if (const auto out = options.value("out")) std::printf("wrote %s\n", out->c_str());
-        if (const auto events = options.value("events")) std::printf("wrote %s\n", events->c_str());
-        if (const auto windows = options.value("windows")) std::printf("wrote %s\n", windows->c_str());
-        if (const auto plot = options.value("plot")) std::printf("wrote %s\n", plot->c_str());
+        if (const auto out = options.value("out"))
+            std::printf("wrote %s\n", text::printable_line(*out).c_str());
+        if (const auto events = options.value("events"))
+            std::printf("wrote %s\n", text::printable_line(*events).c_str());
+        if (const auto windows = options.value("windows"))
+            std::printf("wrote %s\n", text::printable_line(*windows).c_str());
+        if (const auto plot = options.value("plot"))
+            std::printf("wrote %s\n", text::printable_line(*plot).c_str());
     }
     return 0;
 }

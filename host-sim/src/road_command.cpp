@@ -141,7 +141,7 @@ int road_export(const std::vector<std::string>& args) {
     if (!out) throw InputError("road export: --out FILE.csv is required");
     const RoadFile f = read_road_file(path, road_file_options_from(options));
     write_road_csv(*out, f.profile, "exported by halftruck road export from " + f.description);
-    std::printf("wrote %s: %s\n", out->c_str(), f.description.c_str());
+    std::printf("wrote %s: %s\n", text::printable_line(*out).c_str(), f.description.c_str());
     return 0;
 }
 
@@ -193,13 +193,13 @@ int road_iso8608(const std::vector<std::string>& args) {
                   "ISO 8608 class %c, %g m at %g m, seed %llu (halftruck road iso8608)", c, *length, spacing,
                   seed);
     write_road_csv(*out, first, comment);
-    std::printf("wrote %s: %s\n", out->c_str(), comment);
+    std::printf("wrote %s: %s\n", text::printable_line(*out).c_str(), comment);
     if (second) {
         std::snprintf(comment, sizeof comment,
                       "ISO 8608 class %c, %g m at %g m, seed %llu, second track, correlation %g", c, *length,
                       spacing, seed, correlation);
         write_road_csv(*options.value("second-out"), *second, comment);
-        std::printf("wrote %s: %s\n", options.value("second-out")->c_str(), comment);
+        std::printf("wrote %s: %s\n", text::printable_line(*options.value("second-out")).c_str(), comment);
     }
     return 0;
 }
@@ -227,10 +227,10 @@ int road_compose(const std::vector<std::string>& args) {
     for (const RouteStretch& s : route.stretches)
         comment += "\n" + text::format_number(s.from_m) + " " + text::format_number(s.to_m) + ": " + s.text;
     write_road_csv(*out, route.profile, comment);
-    std::printf("wrote %s: %zu samples at %g m, %g m long\n", out->c_str(), route.profile.distance_m.size(),
-                route.spacing_m, route.profile.distance_m.back());
+    std::printf("wrote %s: %zu samples at %g m, %g m long\n", text::printable_line(*out).c_str(),
+                route.profile.distance_m.size(), route.spacing_m, route.profile.distance_m.back());
     for (const RouteStretch& s : route.stretches)
-        std::printf("  %9.2f %9.2f  %s\n", s.from_m, s.to_m, s.text.c_str());
+        std::printf("  %9.2f %9.2f  %s\n", s.from_m, s.to_m, text::printable_line(s.text).c_str());
     return 0;
 }
 

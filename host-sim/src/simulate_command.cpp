@@ -11,6 +11,7 @@
 #include "ride_run.hpp"
 #include "ride_summary.hpp"
 #include "run_options.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 
@@ -144,7 +145,8 @@ int simulate_command(const std::vector<std::string>& args) {
         std::printf("%s\n", report.str().c_str());
     } else {
         print_text(config, road, info, summary);
-        if (const auto out = options.value("out")) std::printf("wrote %s\n", out->c_str());
+        if (const auto out = options.value("out"))
+            std::printf("wrote %s\n", text::printable_line(*out).c_str());
     }
     return 0;
 }

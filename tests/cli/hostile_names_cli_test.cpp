@@ -173,5 +173,23 @@ TEST(HostileNames, NamesInCsvCommentsStayInTheirComment) {
     EXPECT_TRUE(every_line_is_comment_header_or_numbers(read_text(dir + "/exported.csv"), bad)) << bad;
 }
 
+TEST(HostileNames, TextOutputShowsNamesOnOneLineWithoutTerminalCodes) {
+    // An escape sequence (here: clear the screen) or a newline in a name must
+    // not reach the terminal as such, nor fake a line of the summary.
+    const std::string dir = fresh_dir("text_output");
+    write_flat_route(dir + "/route.csv");
+    const std::string drive = "d\x1b[2J\nfaults     0\r.csv";
+    write_drive(dir + "/" + drive);
+    const std::string log = "log\x1b]0;x\x07\n.csv";
+    const CliResult r = run_in(
+        dir, "replay --road-file route.csv --drive " + shell_word(drive) + " --out " + shell_word(log));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find('\r'), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("drive      d\\x1b[2J\\x0afaults     0\\x0d.csv: 11 rows"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("wrote log\\x1b]0;x\\x07\\x0a.csv\n"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace halftruck::test

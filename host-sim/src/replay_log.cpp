@@ -2,12 +2,14 @@
 
 #include <cmath>
 
+#include "halftruck/ride_comfort.hpp"
+
 namespace halftruck::host {
 
 const char* ReplayLogWriter::header() {
     return "t_s,x_m,speed_kmh,limit_ahead_kmh,limit_state,limit_from_m,lookahead_m,predicted_acc_mps2,"
            "predicted_rcl_db,measured_rcl_db,warning,warning_reason,fault,fault_reason,fault_bits,steps,"
-           "twin_steps";
+           "twin_steps,measured_rms_mps2";
 }
 
 ReplayLogWriter::ReplayLogWriter(const std::string& path) : file_(path) {
@@ -36,9 +38,16 @@ void ReplayLogWriter::write(const ReplayTick& t) {
     file_.print(",%.1f,%.6f", o.lookahead_m, o.predicted_acc_mps2);
     cell(file_, true, o.predicted_rcl_db, 3);
     cell(file_, o.measured_rcl_valid, o.measured_rcl_db, 3);
-    file_.print(",%d,%s,%d,%s,%u,%u,%u\n", o.warning ? 1 : 0, warning_reason_name(o.warning_reason),
+    file_.print(",%d,%s,%d,%s,%u,%u,%u", o.warning ? 1 : 0, warning_reason_name(o.warning_reason),
                 o.fault ? 1 : 0, fault_reason_name(o.fault_reason), o.fault_bits, o.steps_this_tick,
                 o.twin_steps_this_tick);
+    // The measured RMS itself: 0 for an accelerometer of zeros, whose level in
+    // dB (-inf) is an empty measured_rcl_db cell as no reading is.
+    const double rms = std::isfinite(o.measured_rcl_db)
+                           ? kReferenceAccMps2 * std::pow(10.0, o.measured_rcl_db / 20.0)
+                           : (o.measured_rcl_db < 0.0 ? 0.0 : std::nan(""));
+    cell(file_, o.measured_rcl_valid, rms, 6);
+    file_.print("\n");
 }
 
 void write_replay_events(OutputFile& f, const std::vector<ReplayEvent>& events) {

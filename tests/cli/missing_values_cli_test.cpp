@@ -116,5 +116,35 @@ TEST(MissingValues, TheTextSummaryTellsZerosFromNoAccelerometer) {
     EXPECT_NE(r.out.find("measured   worst RMS 0 m/s^2"), std::string::npos) << r.out;
 }
 
+TEST(MissingValues, TheReplayLogTellsZerosFromNoAccelerometer) {
+    const std::string dir = scratch_dir() + "/missing_log";
+    std::system(("mkdir -p " + dir).c_str());
+    std::string route = "distance_m,elevation_m\n";
+    for (int i = 0; i <= 4000; ++i) route += std::to_string(0.05 * i) + ",0\n";
+    write_text(dir + "/route.csv", route);
+    std::string zeros = "time_s,speed_kmh,acc_mps2\n", none = "time_s,speed_kmh\n";
+    for (int i = 0; i <= 5; ++i) {
+        zeros += std::to_string(i) + ",30,0\n";
+        none += std::to_string(i) + ",30\n";
+    }
+    write_text(dir + "/zeros.csv", zeros);
+    write_text(dir + "/none.csv", none);
+    for (const char* drive : {"zeros", "none"}) {
+        const CliResult r = run_halftruck("replay --road-file " + dir + "/route.csv --drive " + dir + "/" +
+                                          drive + ".csv --out " + dir + "/" + drive + "_log.csv");
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+    }
+    const auto with_zeros = column(read_text(dir + "/zeros_log.csv"), "measured_rms_mps2");
+    const auto without = column(read_text(dir + "/none_log.csv"), "measured_rms_mps2");
+    ASSERT_GT(with_zeros.size(), 4000u);
+    ASSERT_EQ(without.size(), with_zeros.size());
+    // Before a full second of readings: no value either way; after it, zeros read 0.
+    EXPECT_EQ(with_zeros[10], "");
+    EXPECT_EQ(with_zeros.back(), "0.000000");
+    EXPECT_EQ(without.back(), "");
+    // The level in dB of an RMS of 0 does not exist: empty, not -inf.
+    EXPECT_EQ(column(read_text(dir + "/zeros_log.csv"), "measured_rcl_db").back(), "");
+}
+
 }  // namespace
 }  // namespace halftruck::test

@@ -120,6 +120,9 @@ TEST(JsonUtf8, EveryCommandsJsonIsStrictAndNamesItsInputsWhole) {
     for (const Name& n : hostile_names()) {
         const std::string road = named_file(k, n.bytes, flat_route_csv());
         const std::string drive = named_file(k + 1000, n.bytes, "time_s,speed_kmh\n0,30\n5,30\n");
+        const std::string params =
+            named_file(k + 4000, n.bytes,
+                       read_text(std::string(HALFTRUCK_SOURCE_DIR) + "/data/params/paper_truck.params"));
         ++k;
         const std::string dir = road.substr(0, road.rfind('/') + 1);
         const std::string r = shell_word(road);
@@ -128,9 +131,10 @@ TEST(JsonUtf8, EveryCommandsJsonIsStrictAndNamesItsInputsWhole) {
             std::vector<std::string> paths, expected;
         };
         const std::vector<Case> cases = {
-            {"simulate --road-file " + r + " --speed-kmh 30 --duration 0.5 --json",
-             {"road.file"},
-             {dir + n.expected}},
+            {"simulate --road-file " + r + " --params " + shell_word(params) +
+                 " --speed-kmh 30 --duration 0.5 --json",
+             {"road.file", "road_file", "params_file"},
+             {dir + n.expected, dir + n.expected, params.substr(0, params.rfind('/') + 1) + n.expected}},
             {"limit --road-file " + r + " --from-kmh 20 --to-kmh 30 --step-kmh 10 --json",
              {"road_file"},
              {dir + n.expected}},

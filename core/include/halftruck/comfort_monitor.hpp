@@ -16,9 +16,11 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "halftruck/calibration_range.hpp"
 #include "halftruck/comfort_warning.hpp"
 #include "halftruck/compact_route.hpp"
 #include "halftruck/input_faults.hpp"
+#include "halftruck/lookahead_fit.hpp"
 #include "halftruck/lookahead_limits.hpp"
 #include "halftruck/monitor_calibration.hpp"
 #include "halftruck/monitor_signals.hpp"
@@ -64,6 +66,7 @@ struct MonitorSetup {
     ParamCheck params{};
     RouteStatus route = RouteStatus::ok;
     RoadStatus road = RoadStatus::ok;
+    double road_at_m = 0.0;  // height_out_of_range: where the road that leaves it starts
     constexpr bool ok() const { return status == MonitorStatus::ok; }
 };
 
@@ -93,10 +96,14 @@ public:
             setup_.status = s;
             return setup_;
         };
-        setup_.calibration_field = check_calibration(cal).field;
+        // What the scalar can hold (a fixed-point sweep top past 230 km/h), and
+        // what the ring of windows can serve (the minimum look-ahead).
+        setup_.calibration_field = check_calibration_for<T>(cal).field;
         if (setup_.calibration_field != nullptr) return fail(MonitorStatus::invalid_calibration);
         setup_.params = check_params(params);
         if (!setup_.params.ok()) return fail(MonitorStatus::invalid_params);
+        setup_.calibration_field = check_lookahead_fits(cal, WindowCapacity, params.wheelbase_m()).field;
+        if (setup_.calibration_field != nullptr) return fail(MonitorStatus::invalid_calibration);
         setup_.route = check_route(route);
         if (setup_.route != RouteStatus::ok) return fail(MonitorStatus::invalid_route);
         params_ = params;
@@ -105,6 +112,7 @@ public:
         const RoadSource<T> whole = RoadSource<T>::route(&route, P(route.begin_m), P(route.end_m()));
         setup_.road = whole.check();
         if (setup_.road != RoadStatus::ok) return fail(MonitorStatus::invalid_route);
+        if (!fits_range(whole, route.begin_m)) return fail(MonitorStatus::invalid_route);
         const SimSetup sim = twin_.initialize(params_, features, whole, 0.0, cal.model_dt_s, route.begin_m);
         if (!sim.ok()) return fail(MonitorStatus::invalid_route);
         const double block = static_cast<double>(cal.rms_block_samples);
@@ -114,6 +122,9 @@ public:
             return fail(MonitorStatus::window_not_fitting);
         if (!ahead_.initialize(params_, features, route, cal))
             return fail(MonitorStatus::search_not_starting);
+        for (std::size_t k = 0; k < ahead_.window_count(); ++k)
+            if (!fits_range(ahead_.window_road(k), ahead_.window_from_m(k)))
+                return fail(MonitorStatus::invalid_route);
         faults_.reset(cal);
         warning_.reset(cal);
         out_ = MonitorOutputs{};
@@ -124,6 +135,11 @@ public:
         monitor_s_ = 0.0;
         twin_s_ = 0.0;
         x_m_ = route.begin_m;
+        pending_m_ = 0.0;
+        last_odometer_m_ = 0.0;
+        have_odometer_ = false;
+        odometer_jumps_ = 0;
+        features_ = features;
         measured_samples_ = 0;
         ready_ = true;
         setup_.status = MonitorStatus::ok;
@@ -158,11 +174,10 @@ public:
         const double speed_kmh = faults_.speed_kmh();
         const double speed_mps = speed_kmh / 3.6;
 
-        // 3. Position along the route.
-        if (in.odometer_valid && is_finite(in.odometer_m) && in.odometer_m > -1e9 && in.odometer_m < 1e9)
-            x_m_ = in.odometer_m;
-        else
-            x_m_ += speed_mps * elapsed_s;
+        // 3. Position along the route: the speed integrated, corrected towards
+        // the odometer at a bounded rate; a reading far off is a jump.
+        const bool jumped = follow_odometer(in, speed_mps, elapsed_s);
+        if (jumped) restart_twin(speed_mps);
 
         // 4. The twin, following the position: at the measured speed, corrected
         // (beyond a 1 mm dead band) when the odometer or a capped tick moved it away.
@@ -218,7 +233,7 @@ public:
         d.limit_kmh = limit.limit_kmh;
         d.rcl_valid = measured_valid;
         d.rcl_db = measured_valid ? db_of(measured_rms_) : 0.0;
-        d.frozen = !faults_.speed_sound();
+        d.speed_fault = !faults_.speed_sound();
         warning_.update(monitor_s_, d);
 
         out_.time_us = in.time_us;
@@ -263,7 +278,61 @@ public:
         return 3.6 * hop_m / window_s;
     }
 
+    std::size_t odometer_jumps() const { return odometer_jumps_; }
+
 private:
+    // Fixed point: a road the monitor runs (the twin's whole route, each
+    // window) stays within half the length format's range, since the model's
+    // displacements follow the road. Set-up only: O(the route's samples) a road.
+    bool fits_range(const RoadSource<T>& road, double from_m) {
+        using L = typename Quantities<T>::length;
+        const double range_m = 0.5 * ScalarTraits<L>::max_value;
+        if (range_m > 1e6 || road.route_extent_m() <= range_m) return true;
+        setup_.road = RoadStatus::height_out_of_range;
+        setup_.road_at_m = from_m;
+        return false;
+    }
+
+    // The position from the integrated speed and the odometer; true on a jump.
+    bool follow_odometer(const MonitorInputs& in, double speed_mps, double elapsed_s) {
+        const MonitorCalibration& c = *cal_;
+        x_m_ += speed_mps * elapsed_s;
+        const bool usable =
+            in.odometer_valid && is_finite(in.odometer_m) && in.odometer_m > -1e9 && in.odometer_m < 1e9;
+        bool jumped = false;
+        if (usable && (!have_odometer_ || in.odometer_m != last_odometer_m_)) {
+            const double error_m = in.odometer_m - x_m_;
+            if (!have_odometer_ || error_m > c.odometer_jump_m || error_m < -c.odometer_jump_m) {
+                jumped = have_odometer_;
+                x_m_ = in.odometer_m;
+                pending_m_ = 0.0;
+            } else {
+                pending_m_ = error_m;
+            }
+            have_odometer_ = true;
+            last_odometer_m_ = in.odometer_m;
+        }
+        const double most_m =
+            (c.odometer_correction_share * speed_mps + c.odometer_correction_mps) * elapsed_s;
+        const double step_m = pending_m_ > most_m ? most_m : (pending_m_ < -most_m ? -most_m : pending_m_);
+        x_m_ += step_m;
+        pending_m_ -= step_m;
+        if (jumped) ++odometer_jumps_;
+        return jumped;
+    }
+
+    // After a jump the twin starts again where the truck is, at rest on the
+    // road there, and its window starts empty.
+    void restart_twin(double speed_mps) {
+        const RoadSource<T> whole = RoadSource<T>::route(route_, P(route_->begin_m), P(route_->end_m()));
+        double start = x_m_;
+        if (start < route_->begin_m) start = route_->begin_m;
+        twin_.initialize(params_, features_, whole, speed_mps < 0.0 ? 0.0 : speed_mps, cal_->model_dt_s,
+                         start);
+        twin_rms_.reset();
+        twin_s_ = monitor_s_;
+    }
+
     std::size_t measured_window_samples() const {
         return measured_rms_.window_entries() * measured_rms_.block_samples();
     }
@@ -294,6 +363,11 @@ private:
     double monitor_s_ = 0.0;        // the same in seconds
     double twin_s_ = 0.0;           // the time the twin has reached
     double x_m_ = 0.0;              // front axle along the route
+    double pending_m_ = 0.0;        // the odometer's correction still to make
+    double last_odometer_m_ = 0.0;
+    bool have_odometer_ = false;
+    std::size_t odometer_jumps_ = 0;
+    ModelFeatures features_{};
     std::size_t measured_samples_ = 0;
     bool started_ = false;
     bool ready_ = false;

@@ -16,6 +16,7 @@
 #include "road_file.hpp"
 #include "route_table.hpp"
 #include "run_options.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 
@@ -52,6 +53,19 @@ std::pair<double, double> parse_late_tick(const std::string& text) {
         throw InputError("replay: --late-tick " + text::quote(text) +
                          ": expected T:MS, a drive time in s and a delay of 0 to 60000 ms, e.g. 12.5:4");
     return {at, ms * 1e-3};
+}
+
+// A late tick the drive never reaches would be silently dropped, and one
+// before its start moved to the first tick: both are refused.
+void check_late_ticks_inside(const std::vector<std::string>& texts, const Drive& drive) {
+    const double first_s = drive.frames.front().time_s, last_s = drive.frames.back().time_s;
+    for (const std::string& late : texts) {
+        const double at_s = parse_late_tick(late).first;
+        if (at_s < first_s || at_s > last_s)
+            throw InputError("replay: --late-tick " + text::quote(late) + ": drive time " +
+                             text::format_number(at_s) + " s lies outside the drive, " +
+                             text::format_number(first_s) + " to " + text::format_number(last_s) + " s");
+    }
 }
 
 JsonObject event_json(const ReplayEvent& e) {
@@ -105,8 +119,8 @@ void print_text(const ReplaySummary& s, const RouteTable& route, const std::stri
     std::printf("route      %s\n", route_name.c_str());
     std::printf("           %zu samples at %g m, %g mm a count: %zu bytes of table\n", r.count, r.spacing_m,
                 r.quantum_m * 1000.0, route.bytes());
-    std::printf("drive      %s: %zu rows, %.1f s%s\n", drive_name.c_str(), drive.frames.size(), s.duration_s,
-                drive.has_acc_column ? ", with acceleration" : "");
+    std::printf("drive      %s: %zu rows, %.1f s%s\n", text::printable_line(drive_name).c_str(),
+                drive.frames.size(), s.duration_s, drive.has_acc_column ? ", with acceleration" : "");
     std::printf(
         "monitor    %s core, %g Hz, budget %u steps a tick; windows %g m every %g m, at worst %llu steps "
         "each (keeps up to %.0f km/h)\n",
@@ -120,6 +134,10 @@ void print_text(const ReplaySummary& s, const RouteTable& route, const std::stri
                 s.seconds_predicted_over_limit, c.calibration.limit_db);
     if (std::isfinite(s.worst_measured_rcl_db))
         std::printf("measured   worst RCL %.2f dB\n", s.worst_measured_rcl_db);
+    else if (s.worst_measured_rms_mps2 == 0.0)
+        std::printf("measured   worst RMS 0 m/s^2: the accelerometer read 0 throughout (no RCL in dB)\n");
+    else if (drive.has_acc_column)
+        std::printf("measured   no RCL: never a full 1 s of valid accelerometer readings\n");
     std::printf("look-ahead limit not ready for %.1f s\n", s.seconds_limit_not_ready);
     std::printf("work       %llu model steps, at most %u in a tick, %llu windows searched, %llu overruns\n",
                 static_cast<unsigned long long>(s.total_steps), s.max_steps_per_tick,
@@ -167,6 +185,7 @@ int replay_command(const std::vector<std::string>& args) {
     const RoadFile road = read_road_file(*road_file, road_file_options_from(options));
     const RouteTable route = RouteTable::from_profile(road.profile, *road_file, spacing);
     const Drive drive = read_drive_file(*drive_file);
+    check_late_ticks_inside(options.values("late-tick"), drive);
     config.calibration.has_accelerometer = drive.has_acc_column;
     if (const auto plot = options.value("plot")) check_plot_target(*plot);
 
@@ -197,10 +216,10 @@ int replay_command(const std::vector<std::string>& args) {
         report.add("seconds_limit_not_ready", s.seconds_limit_not_ready);
         report.add("seconds_predicted_over_limit", s.seconds_predicted_over_limit);
         report.add("worst_predicted_rcl_db", s.worst_predicted_rcl_db);
-        if (std::isfinite(s.worst_measured_rcl_db))
-            report.add("worst_measured_rcl_db", s.worst_measured_rcl_db);
-        else
-            report.add_null("worst_measured_rcl_db");
+        // null: no value (JSON has no -inf); the RMS tells zeros (0) from none (null).
+        report.add("accelerometer", drive.has_acc_column);
+        report.add("worst_measured_rcl_db", s.worst_measured_rcl_db);
+        report.add("worst_measured_rms_mps2", s.worst_measured_rms_mps2);
         report.add("realtime_factor", s.realtime_factor);
         report.add("duration_s", s.duration_s);
         report.add("wall_s", s.wall_s);
@@ -219,6 +238,9 @@ int replay_command(const std::vector<std::string>& args) {
         if (config.scalar == Scalar::fixed_point) report.add("saturations", s.saturations);
         report.add("model", model_name(config.features));
         report.add("route", road.description);
+        report.add("route_file", *road_file);
+        report.add("drive_file", *drive_file);
+        if (const auto params = options.value("params")) report.add("params_file", *params);
         report.add("route_samples", static_cast<std::uint64_t>(route.route().count));
         report.add("route_quantum_m", route.route().quantum_m);
         report.add("route_bytes", static_cast<std::uint64_t>(route.bytes()));
@@ -228,10 +250,14 @@ int replay_command(const std::vector<std::string>& args) {
         std::printf("%s\n", report.str().c_str());
     } else {
         print_text(s, route, road.description, *drive_file, drive, config);
-        if (const auto out = options.value("out")) std::printf("wrote %s\n", out->c_str());
-        if (const auto events = options.value("events")) std::printf("wrote %s\n", events->c_str());
-        if (const auto windows = options.value("windows")) std::printf("wrote %s\n", windows->c_str());
-        if (const auto plot = options.value("plot")) std::printf("wrote %s\n", plot->c_str());
+        if (const auto out = options.value("out"))
+            std::printf("wrote %s\n", text::printable_line(*out).c_str());
+        if (const auto events = options.value("events"))
+            std::printf("wrote %s\n", text::printable_line(*events).c_str());
+        if (const auto windows = options.value("windows"))
+            std::printf("wrote %s\n", text::printable_line(*windows).c_str());
+        if (const auto plot = options.value("plot"))
+            std::printf("wrote %s\n", text::printable_line(*plot).c_str());
     }
     return 0;
 }

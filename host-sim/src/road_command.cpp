@@ -16,6 +16,7 @@
 #include "road_file.hpp"
 #include "route_compose.hpp"
 #include "run_options.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 
@@ -26,20 +27,24 @@ struct ElevationStats {
     std::size_t count = 0;
 };
 
+// Two passes: the mean first, then the mean square about it. The one-pass
+// mean of squares minus the squared mean cancels a 0.2 mm texture at 2 500 m.
 ElevationStats stats_of(const std::vector<double>& values) {
     ElevationStats s;
-    double sum = 0.0, sum_sq = 0.0;
+    double sum = 0.0;
     for (double v : values) {
         if (std::isnan(v)) continue;
         s.min = s.count ? std::min(s.min, v) : v;
         s.max = s.count ? std::max(s.max, v) : v;
         sum += v;
-        sum_sq += v * v;
         ++s.count;
     }
     if (s.count) {
         s.mean = sum / static_cast<double>(s.count);
-        s.rms = std::sqrt(std::max(0.0, sum_sq / static_cast<double>(s.count) - s.mean * s.mean));
+        double sum_sq = 0.0;
+        for (double v : values)
+            if (!std::isnan(v)) sum_sq += (v - s.mean) * (v - s.mean);
+        s.rms = std::sqrt(sum_sq / static_cast<double>(s.count));
     }
     return s;
 }
@@ -87,7 +92,7 @@ int road_info(const std::vector<std::string>& args) {
             line, sizeof line,
             "format        OpenCRG %s\nlength        %g m (u %g to %g m), spacing %g m, %zu rows\n"
             "lateral       v %g to %g m, %zu long sections\nreference     %s line%s\n"
-            "elevation     min %.4f, max %.4f, mean %.4f, std %.4f m\nmissing       %zu values (NaN)\n",
+            "elevation     min %.4f, max %.4f, mean %.4f, std %.3g m\nmissing       %zu values (NaN)\n",
             s.format.c_str(), s.u_end_m - s.u_start_m, s.u_start_m, s.u_end_m, s.u_increment_m, s.rows,
             s.v_m.front(), s.v_m.back(), s.cols, s.curved ? "curved" : "straight",
             s.slope.empty() ? "" : ", with a slope channel", e.min, e.max, e.mean, e.rms, s.nan_count);
@@ -109,7 +114,7 @@ int road_info(const std::vector<std::string>& args) {
         report.add("elevation", stats_json(e));
         std::snprintf(line, sizeof line,
                       "format        CSV profile\nlength        %g m (%g to %g m), %zu samples\n"
-                      "spacing       %g to %g m\nelevation     min %.4f, max %.4f, mean %.4f, std %.4f m\n",
+                      "spacing       %g to %g m\nelevation     min %.4f, max %.4f, mean %.4f, std %.3g m\n",
                       x.back() - x.front(), x.front(), x.back(), x.size(), min_dx, max_dx, e.min, e.max,
                       e.mean, e.rms);
         text = line;
@@ -136,7 +141,7 @@ int road_export(const std::vector<std::string>& args) {
     if (!out) throw InputError("road export: --out FILE.csv is required");
     const RoadFile f = read_road_file(path, road_file_options_from(options));
     write_road_csv(*out, f.profile, "exported by halftruck road export from " + f.description);
-    std::printf("wrote %s: %s\n", out->c_str(), f.description.c_str());
+    std::printf("wrote %s: %s\n", text::printable_line(*out).c_str(), f.description.c_str());
     return 0;
 }
 
@@ -188,13 +193,13 @@ int road_iso8608(const std::vector<std::string>& args) {
                   "ISO 8608 class %c, %g m at %g m, seed %llu (halftruck road iso8608)", c, *length, spacing,
                   seed);
     write_road_csv(*out, first, comment);
-    std::printf("wrote %s: %s\n", out->c_str(), comment);
+    std::printf("wrote %s: %s\n", text::printable_line(*out).c_str(), comment);
     if (second) {
         std::snprintf(comment, sizeof comment,
                       "ISO 8608 class %c, %g m at %g m, seed %llu, second track, correlation %g", c, *length,
                       spacing, seed, correlation);
         write_road_csv(*options.value("second-out"), *second, comment);
-        std::printf("wrote %s: %s\n", options.value("second-out")->c_str(), comment);
+        std::printf("wrote %s: %s\n", text::printable_line(*options.value("second-out")).c_str(), comment);
     }
     return 0;
 }
@@ -217,15 +222,15 @@ int road_compose(const std::vector<std::string>& args) {
     const auto out = options.value("out");
     if (!out) throw InputError("road compose: --out ROUTE.csv is required");
     const ComposedRoute route = read_route_spec(path);
-    std::string comment =
-        "composed by halftruck road compose from " + path + "; stretches (from_m to_m: segment):";
+    std::string comment = "composed by halftruck road compose from " + text::quote_name(path) +
+                          "; stretches (from_m to_m: segment):";
     for (const RouteStretch& s : route.stretches)
         comment += "\n" + text::format_number(s.from_m) + " " + text::format_number(s.to_m) + ": " + s.text;
     write_road_csv(*out, route.profile, comment);
-    std::printf("wrote %s: %zu samples at %g m, %g m long\n", out->c_str(), route.profile.distance_m.size(),
-                route.spacing_m, route.profile.distance_m.back());
+    std::printf("wrote %s: %zu samples at %g m, %g m long\n", text::printable_line(*out).c_str(),
+                route.profile.distance_m.size(), route.spacing_m, route.profile.distance_m.back());
     for (const RouteStretch& s : route.stretches)
-        std::printf("  %9.2f %9.2f  %s\n", s.from_m, s.to_m, s.text.c_str());
+        std::printf("  %9.2f %9.2f  %s\n", s.from_m, s.to_m, text::printable_line(s.text).c_str());
     return 0;
 }
 

@@ -5,11 +5,13 @@
 #include "commands.hpp"
 #include "halftruck/ride_comfort.hpp"
 #include "input_error.hpp"
+#include "input_files_json.hpp"
 #include "json_object.hpp"
 #include "ride_csv_writer.hpp"
 #include "ride_run.hpp"
 #include "ride_summary.hpp"
 #include "run_options.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 
@@ -121,6 +123,7 @@ int simulate_command(const std::vector<std::string>& args) {
         if (config.scalar == Scalar::fixed_point) report.add("saturations", info.saturations);
         report.add("features", features_json(config.features));
         report.add("road", road_json(road));
+        add_input_files(report, options);
         report.add("speed_kmh", config.speed_kmh);
         report.add("dt_s", config.dt_s);
         report.add("duration_s", info.duration_s);
@@ -142,7 +145,8 @@ int simulate_command(const std::vector<std::string>& args) {
         std::printf("%s\n", report.str().c_str());
     } else {
         print_text(config, road, info, summary);
-        if (const auto out = options.value("out")) std::printf("wrote %s\n", out->c_str());
+        if (const auto out = options.value("out"))
+            std::printf("wrote %s\n", text::printable_line(*out).c_str());
     }
     return 0;
 }

@@ -5,8 +5,12 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "gnuplot_plot.hpp"
+#include "halftruck/calibration_range.hpp"
 #include "halftruck/ride_comfort.hpp"
+#include "host_fixed.hpp"
 #include "input_error.hpp"
+#include "input_files_json.hpp"
+#include "input_text.hpp"
 #include "json_object.hpp"
 #include "output_file.hpp"
 #include "run_options.hpp"
@@ -56,6 +60,11 @@ int sweep_command(const std::vector<std::string>& args) {
     const HostRoad road = road_from(options);
     const auto speeds = sweep_speeds(required(options, "from-kmh"), required(options, "to-kmh"),
                                      required(options, "step-kmh"));
+    if (config.scalar == Scalar::fixed_point) {
+        const double to_kmh = required(options, "to-kmh");
+        if (!holds_speed_kmh<HostFixed>(to_kmh) || !holds_speed_kmh<HostFixed>(speeds.back()))
+            throw InputError("--to-kmh " + text::format_number(to_kmh) + ": " + fixed_point_speed_range());
+    }
     // Every input error before any file is created or any run is made.
     plan_sweep(road, config, speeds);
     if (const auto png = options.value("plot")) check_plot_target(*png);
@@ -65,9 +74,15 @@ int sweep_command(const std::vector<std::string>& args) {
 
     if (csv) {
         csv->print("speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class\n");
+        // No level (-inf dB on a road that never moves the body): an empty cell.
+        const auto db = [](double v) {
+            char text[32] = "";
+            if (std::isfinite(v)) std::snprintf(text, sizeof text, "%.6f", v);
+            return std::string(text);
+        };
         for (const auto& p : points)
-            csv->print("%.6g,%.6f,%.6f,%.8g,%s\n", p.speed_kmh, p.peak_rcl_db, p.overall_rcl_db,
-                       p.peak_acc_mps2, class_of(p.peak_rcl_db).c_str());
+            csv->print("%.6g,%s,%s,%.8g,%s\n", p.speed_kmh, db(p.peak_rcl_db).c_str(),
+                       db(p.overall_rcl_db).c_str(), p.peak_acc_mps2, class_of(p.peak_rcl_db).c_str());
         csv->close();
     }
     if (const auto png = options.value("plot")) {
@@ -110,6 +125,7 @@ int sweep_command(const std::vector<std::string>& args) {
             report.add("saturations", saturations);
         }
         report.add("road", road.description());
+        add_input_files(report, options);
         report.add("tau_s", config.tau_s);
         report.add("dt_s", config.dt_s);
         report.add("points", rows);

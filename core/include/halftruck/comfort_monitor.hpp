@@ -5,9 +5,12 @@
 //  3. the truck's position: the odometer when given, else the speed integrated;
 //  4. the digital twin: the model over the route at the measured speed, as many
 //     1 ms steps as the tick holds, feeding a running RMS: the predicted RCL;
-//  5. the look-ahead (lookahead_limits.hpp): the rest of the tick's budget of
-//     model steps searches the windows ahead; the limit ahead is the lowest
-//     that applies from the front axle to the end of the look-ahead;
+//  5. the limit ahead: with a comfort-limit map (comfort_limit_map.hpp, built
+//     on the host by `halftruck map`) the lowest of its cells from the front
+//     axle to the end of the look-ahead, for the payloads around the load;
+//     else (no map, a map refused, a load outside its payloads) the look-ahead
+//     (lookahead_limits.hpp): the rest of the tick's budget of model steps
+//     searches the windows ahead, the lowest that applies in the range;
 //  6. the warning (comfort_warning.hpp) from the speed against that limit and
 //     from the measured RCL.
 // Memory is fixed by the template parameters; work per tick by the budget.
@@ -16,9 +19,12 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "halftruck/calibration_range.hpp"
+#include "halftruck/comfort_limit_map.hpp"
 #include "halftruck/comfort_warning.hpp"
 #include "halftruck/compact_route.hpp"
 #include "halftruck/input_faults.hpp"
+#include "halftruck/lookahead_fit.hpp"
 #include "halftruck/lookahead_limits.hpp"
 #include "halftruck/monitor_calibration.hpp"
 #include "halftruck/monitor_signals.hpp"
@@ -64,6 +70,7 @@ struct MonitorSetup {
     ParamCheck params{};
     RouteStatus route = RouteStatus::ok;
     RoadStatus road = RoadStatus::ok;
+    double road_at_m = 0.0;  // height_out_of_range: where the road that leaves it starts
     constexpr bool ok() const { return status == MonitorStatus::ok; }
 };
 
@@ -93,10 +100,14 @@ public:
             setup_.status = s;
             return setup_;
         };
-        setup_.calibration_field = check_calibration(cal).field;
+        // What the scalar can hold (a fixed-point sweep top past 230 km/h), and
+        // what the ring of windows can serve (the minimum look-ahead).
+        setup_.calibration_field = check_calibration_for<T>(cal).field;
         if (setup_.calibration_field != nullptr) return fail(MonitorStatus::invalid_calibration);
         setup_.params = check_params(params);
         if (!setup_.params.ok()) return fail(MonitorStatus::invalid_params);
+        setup_.calibration_field = check_lookahead_fits(cal, WindowCapacity, params.wheelbase_m()).field;
+        if (setup_.calibration_field != nullptr) return fail(MonitorStatus::invalid_calibration);
         setup_.route = check_route(route);
         if (setup_.route != RouteStatus::ok) return fail(MonitorStatus::invalid_route);
         params_ = params;
@@ -105,6 +116,7 @@ public:
         const RoadSource<T> whole = RoadSource<T>::route(&route, P(route.begin_m), P(route.end_m()));
         setup_.road = whole.check();
         if (setup_.road != RoadStatus::ok) return fail(MonitorStatus::invalid_route);
+        if (!fits_range(whole, route.begin_m)) return fail(MonitorStatus::invalid_route);
         const SimSetup sim = twin_.initialize(params_, features, whole, 0.0, cal.model_dt_s, route.begin_m);
         if (!sim.ok()) return fail(MonitorStatus::invalid_route);
         const double block = static_cast<double>(cal.rms_block_samples);
@@ -114,6 +126,9 @@ public:
             return fail(MonitorStatus::window_not_fitting);
         if (!ahead_.initialize(params_, features, route, cal))
             return fail(MonitorStatus::search_not_starting);
+        for (std::size_t k = 0; k < ahead_.window_count(); ++k)
+            if (!fits_range(ahead_.window_road(k), ahead_.window_from_m(k)))
+                return fail(MonitorStatus::invalid_route);
         faults_.reset(cal);
         warning_.reset(cal);
         out_ = MonitorOutputs{};
@@ -124,6 +139,15 @@ public:
         monitor_s_ = 0.0;
         twin_s_ = 0.0;
         x_m_ = route.begin_m;
+        pending_m_ = 0.0;
+        last_odometer_m_ = 0.0;
+        have_odometer_ = false;
+        odometer_jumps_ = 0;
+        features_ = features;
+        map_ = ComfortLimitMap{};
+        map_status_ = MapStatus::not_open;
+        map_refused_ = false;
+        searching_since_map_ = false;
         measured_samples_ = 0;
         ready_ = true;
         setup_.status = MonitorStatus::ok;
@@ -132,6 +156,19 @@ public:
     // The calibration is kept by address: a temporary would dangle.
     MonitorSetup initialize(const VehicleParams&, const ModelFeatures&, const CompactRoute&,
                             const MonitorCalibration&&) = delete;
+
+    // A comfort-limit map for the route (flash, caller-owned, must outlive the
+    // monitor), after initialize(). One that does not open against the route
+    // (CRC, route checksum, format) is refused: the fault map_refused stays
+    // on, and the monitor keeps its own search. O(image + route), once.
+    MapStatus attach_map(const std::uint8_t* bytes, std::size_t n) {
+        map_status_ = ready_ ? map_.open(bytes, n, *route_) : MapStatus::not_open;
+        if (map_status_ != MapStatus::ok) map_ = ComfortLimitMap{};
+        map_refused_ = ready_ && map_status_ != MapStatus::ok;
+        return map_status_;
+    }
+    MapStatus map_status() const { return map_status_; }
+    bool has_map() const { return map_.is_open(); }
 
     const MonitorOutputs& step(const MonitorInputs& in) {
         if (!ready_) return out_;
@@ -158,11 +195,10 @@ public:
         const double speed_kmh = faults_.speed_kmh();
         const double speed_mps = speed_kmh / 3.6;
 
-        // 3. Position along the route.
-        if (in.odometer_valid && is_finite(in.odometer_m) && in.odometer_m > -1e9 && in.odometer_m < 1e9)
-            x_m_ = in.odometer_m;
-        else
-            x_m_ += speed_mps * elapsed_s;
+        // 3. Position along the route: the speed integrated, corrected towards
+        // the odometer at a bounded rate; a reading far off is a jump.
+        const bool jumped = follow_odometer(in, speed_mps, elapsed_s);
+        if (jumped) restart_twin(speed_mps);
 
         // 4. The twin, following the position: at the measured speed, corrected
         // (beyond a 1 mm dead band) when the odometer or a capped tick moved it away.
@@ -200,14 +236,32 @@ public:
         }
         const bool measured_valid = measured_samples_ >= measured_window_samples();
 
-        // 5. The look-ahead.
+        // 5. The limit ahead: from the map when it can serve, else the search.
         const double wheelbase_m = params_.wheelbase_m();
-        const std::uint64_t searched = ahead_.work(budget - n, x_m_ - wheelbase_m);
         double lookahead_m = speed_mps * c.lead_time_s;
         if (lookahead_m < c.min_lookahead_m) lookahead_m = c.min_lookahead_m;
-        const double most_m = ahead_.max_lookahead_m(wheelbase_m);
-        if (lookahead_m > most_m) lookahead_m = most_m;
-        const LimitAhead limit = ahead_.query(x_m_, x_m_ + lookahead_m);
+        LimitAhead limit;
+        bool load_outside = false;
+        bool from_map = false;
+        std::uint64_t searched = 0;
+        if (map_.is_open()) {
+            const double mass_kg = c.has_load_sensor ? in.sprung_mass_kg : params_.sprung_mass_kg;
+            const bool load_ok = !c.has_load_sensor || in.load_valid;
+            from_map = load_ok && map_limit(static_cast<float>(mass_kg), x_m_, x_m_ + lookahead_m, limit);
+            load_outside = !from_map;
+            if (from_map) searching_since_map_ = false;
+        }
+        if (!from_map) {
+            // The search from where the truck is (after map ticks its ring is stale).
+            if (map_.is_open() && !searching_since_map_) {
+                ahead_.restart();
+                searching_since_map_ = true;
+            }
+            searched = ahead_.work(budget - n, x_m_ - wheelbase_m);
+            const double most_m = ahead_.max_lookahead_m(wheelbase_m);
+            if (lookahead_m > most_m) lookahead_m = most_m;
+            limit = ahead_.query(x_m_, x_m_ + lookahead_m);
+        }
 
         // 6. The warning.
         WarningDemand d;
@@ -218,7 +272,7 @@ public:
         d.limit_kmh = limit.limit_kmh;
         d.rcl_valid = measured_valid;
         d.rcl_db = measured_valid ? db_of(measured_rms_) : 0.0;
-        d.frozen = !faults_.speed_sound();
+        d.speed_fault = !faults_.speed_sound();
         warning_.update(monitor_s_, d);
 
         out_.time_us = in.time_us;
@@ -235,8 +289,10 @@ public:
         out_.lookahead_m = lookahead_m;
         out_.measured_rcl_db = d.rcl_db;
         out_.measured_rcl_valid = measured_valid;
-        out_.fault_bits = faults_.bits();
-        out_.fault_reason = faults_.first();
+        out_.fault_bits = faults_.bits() | (map_refused_ ? fault_bit(FaultReason::map_refused) : 0u) |
+                          (load_outside ? fault_bit(FaultReason::load_outside_map) : 0u);
+        out_.fault_reason = first_fault(out_.fault_bits);
+        out_.limit_from_map = from_map;
         out_.fault = out_.fault_bits != 0;
         out_.twin_steps_this_tick = n;
         out_.steps_this_tick = n + static_cast<std::uint32_t>(searched);
@@ -263,7 +319,99 @@ public:
         return 3.6 * hop_m / window_s;
     }
 
+    std::size_t odometer_jumps() const { return odometer_jumps_; }
+
 private:
+    static FaultReason first_fault(std::uint32_t bits) {
+        for (int i = 1; i < kFaultReasonCount; ++i)
+            if (bits & fault_bit(static_cast<FaultReason>(i))) return static_cast<FaultReason>(i);
+        return FaultReason::none;
+    }
+
+    // The lowest of the map's cells over [from, to] for the payloads around the
+    // mass (the lower of the two); false when the mass is outside the map's
+    // payloads. O(cells in the look-ahead): 34 at 150 km/h, 4 s, 5 m cells.
+    bool map_limit(float mass_kg, double from_m, double to_m, LimitAhead& a) const {
+        const PayloadPick pick = map_.pick_payloads(mass_kg);
+        if (pick.status != LoadStatus::ok) return false;
+        a = LimitAhead{};
+        if (from_m > route_->end_m()) {
+            a.state = LimitState::none_ahead;
+            return true;
+        }
+        a.state = LimitState::ready;
+        a.known = true;
+        const std::size_t first = map_.cell_of(from_m), last = map_.cell_of(to_m);
+        std::uint16_t lowest = 0xFFFF;
+        std::size_t at = first;
+        for (std::size_t cell = first; cell <= last; ++cell) {
+            const std::size_t around[2] = {pick.lower, pick.upper};
+            for (const std::size_t p : around) {
+                const CellLimit l = map_.limit(p, cell);
+                if (l.limit_dkmh < lowest) {
+                    lowest = l.limit_dkmh;
+                    at = cell;
+                }
+            }
+        }
+        a.limit_kmh = static_cast<double>(lowest) * 0.1;
+        const double cell_from_m = map_.route_begin_m() + map_.cell_m() * static_cast<double>(at);
+        a.from_m = cell_from_m > from_m ? cell_from_m : from_m;
+        return true;
+    }
+
+    // Fixed point: a road the monitor runs (the twin's whole route, each
+    // window) stays within half the length format's range, since the model's
+    // displacements follow the road. Set-up only: O(the route's samples) a road.
+    bool fits_range(const RoadSource<T>& road, double from_m) {
+        using L = typename Quantities<T>::length;
+        const double range_m = 0.5 * ScalarTraits<L>::max_value;
+        if (range_m > 1e6 || road.route_extent_m() <= range_m) return true;
+        setup_.road = RoadStatus::height_out_of_range;
+        setup_.road_at_m = from_m;
+        return false;
+    }
+
+    // The position from the integrated speed and the odometer; true on a jump.
+    bool follow_odometer(const MonitorInputs& in, double speed_mps, double elapsed_s) {
+        const MonitorCalibration& c = *cal_;
+        x_m_ += speed_mps * elapsed_s;
+        const bool usable =
+            in.odometer_valid && is_finite(in.odometer_m) && in.odometer_m > -1e9 && in.odometer_m < 1e9;
+        bool jumped = false;
+        if (usable && (!have_odometer_ || in.odometer_m != last_odometer_m_)) {
+            const double error_m = in.odometer_m - x_m_;
+            if (!have_odometer_ || error_m > c.odometer_jump_m || error_m < -c.odometer_jump_m) {
+                jumped = have_odometer_;
+                x_m_ = in.odometer_m;
+                pending_m_ = 0.0;
+            } else {
+                pending_m_ = error_m;
+            }
+            have_odometer_ = true;
+            last_odometer_m_ = in.odometer_m;
+        }
+        const double most_m =
+            (c.odometer_correction_share * speed_mps + c.odometer_correction_mps) * elapsed_s;
+        const double step_m = pending_m_ > most_m ? most_m : (pending_m_ < -most_m ? -most_m : pending_m_);
+        x_m_ += step_m;
+        pending_m_ -= step_m;
+        if (jumped) ++odometer_jumps_;
+        return jumped;
+    }
+
+    // After a jump the twin starts again where the truck is, at rest on the
+    // road there, and its window starts empty.
+    void restart_twin(double speed_mps) {
+        const RoadSource<T> whole = RoadSource<T>::route(route_, P(route_->begin_m), P(route_->end_m()));
+        double start = x_m_;
+        if (start < route_->begin_m) start = route_->begin_m;
+        twin_.initialize(params_, features_, whole, speed_mps < 0.0 ? 0.0 : speed_mps, cal_->model_dt_s,
+                         start);
+        twin_rms_.reset();
+        twin_s_ = monitor_s_;
+    }
+
     std::size_t measured_window_samples() const {
         return measured_rms_.window_entries() * measured_rms_.block_samples();
     }
@@ -294,6 +442,15 @@ private:
     double monitor_s_ = 0.0;        // the same in seconds
     double twin_s_ = 0.0;           // the time the twin has reached
     double x_m_ = 0.0;              // front axle along the route
+    double pending_m_ = 0.0;        // the odometer's correction still to make
+    double last_odometer_m_ = 0.0;
+    bool have_odometer_ = false;
+    std::size_t odometer_jumps_ = 0;
+    ModelFeatures features_{};
+    ComfortLimitMap map_{};
+    MapStatus map_status_ = MapStatus::not_open;
+    bool map_refused_ = false;
+    bool searching_since_map_ = false;
     std::size_t measured_samples_ = 0;
     bool started_ = false;
     bool ready_ = false;

@@ -34,6 +34,9 @@ struct MonitorCalibration {
     double measured_rcl_hysteresis_db = 1.0;
     double min_on_s = 2.0;   // a warning once raised stays at least this long
     double min_off_s = 1.0;  // and once cleared stays off at least this long
+    // A speed fault holds the speed warning as it was for at most this long;
+    // the measured-RCL warning keeps working through it.
+    double speed_fault_hold_s = 5.0;
 
     // Look-ahead: the route is cut into windows of window_length_m every
     // window_hop_m; each is searched alone for its comfort limit. A window stands
@@ -57,8 +60,21 @@ struct MonitorCalibration {
     // search gets the rest.
     std::uint32_t budget_steps_per_tick = 200;
 
+    // Position: the speed integrated, corrected towards the odometer where the
+    // truck has one. A new reading's difference from the integrated position is
+    // made up at most odometer_correction_share of the speed plus
+    // odometer_correction_mps, so a coarse odometer (1 m, 5 m steps as J1939
+    // gives) moves the twin smoothly; a difference beyond odometer_jump_m is a
+    // jump: the position takes the reading, and the twin and look-ahead restart there.
+    double odometer_jump_m = 20.0;
+    double odometer_correction_share = 0.2;
+    double odometer_correction_mps = 0.5;
+
     // Input faults.
-    bool has_accelerometer = false;     // acc_missing is a fault only when there is one
+    bool has_accelerometer = false;  // acc_missing is a fault only when there is one
+    // A load sensor gives the sprung mass that picks the map's payloads; without
+    // one the map is read for the calibrated vehicle's mass.
+    bool has_load_sensor = false;
     double max_speed_kmh = 150.0;       // above: speed_implausible
     double max_accel_mps2 = 4.0;        // a laden truck's best acceleration
     double max_decel_mps2 = 10.0;       // full braking, with some slack
@@ -92,22 +108,39 @@ constexpr CalibrationCheck check_calibration(const MonitorCalibration& c) {
     if (!not_negative(c.measured_rcl_hysteresis_db)) return {"measured_rcl_hysteresis_db"};
     if (!not_negative(c.min_on_s)) return {"min_on_s"};
     if (!not_negative(c.min_off_s)) return {"min_off_s"};
+    if (!not_negative(c.speed_fault_hold_s) || c.speed_fault_hold_s > 3600.0) return {"speed_fault_hold_s"};
     if (!positive(c.window_length_m) || c.window_length_m > 10000.0) return {"window_length_m"};
-    if (!positive(c.window_hop_m) || c.window_hop_m > c.window_length_m) return {"window_hop_m"};
+    // Windows must overlap: the overlap is the run-up before an obstacle at a
+    // window's start (lookahead_limits.hpp); hop == length leaves none.
+    if (!positive(c.window_hop_m) || !(c.window_hop_m < c.window_length_m)) return {"window_hop_m"};
     if (!not_negative(c.lead_time_s) || c.lead_time_s > 600.0) return {"lead_time_s"};
     if (!not_negative(c.min_lookahead_m)) return {"min_lookahead_m"};
     if (!positive(c.feature_threshold_m)) return {"feature_threshold_m"};
     if (!not_negative(c.window_start_search_m) || c.window_start_search_m > 100.0)
         return {"window_start_search_m"};
-    if (!positive(c.sweep.v_lo_kmh)) return {"sweep.v_lo_kmh"};
-    if (!is_finite(c.sweep.v_hi_kmh) || !(c.sweep.v_hi_kmh > c.sweep.v_lo_kmh)) return {"sweep.v_hi_kmh"};
-    if (!positive(c.sweep.sweep_step_kmh) ||
-        (c.sweep.v_hi_kmh - c.sweep.v_lo_kmh) / c.sweep.sweep_step_kmh > 1000.0)
+    switch (check_sweep(c.sweep)) {  // a search that can end (speed_limit_sweep.hpp)
+        case SweepField::v_lo_kmh:
+            return {"sweep.v_lo_kmh"};
+        case SweepField::v_hi_kmh:
+            return {"sweep.v_hi_kmh"};
+        case SweepField::sweep_step_kmh:
+            return {"sweep.sweep_step_kmh"};
+        case SweepField::resolution_kmh:
+            return {"sweep.resolution_kmh"};
+        case SweepField::none:
+            break;
+    }
+    // And one a window's search can afford: at most 1000 sweep speeds.
+    if ((c.sweep.v_hi_kmh - c.sweep.v_lo_kmh) / c.sweep.sweep_step_kmh > 1000.0)
         return {"sweep.sweep_step_kmh"};
-    if (!positive(c.sweep.resolution_kmh)) return {"sweep.resolution_kmh"};
     // The twin needs its steps of a nominal tick, the search at least one more.
     if (static_cast<double>(c.budget_steps_per_tick) < c.tick_period_s / c.model_dt_s + 1.0)
         return {"budget_steps_per_tick"};
+    if (!positive(c.odometer_jump_m) || c.odometer_jump_m > 1e6) return {"odometer_jump_m"};
+    if (!not_negative(c.odometer_correction_share) || c.odometer_correction_share > 10.0)
+        return {"odometer_correction_share"};
+    if (!not_negative(c.odometer_correction_mps) || c.odometer_correction_mps > 100.0)
+        return {"odometer_correction_mps"};
     if (!positive(c.max_speed_kmh) || c.max_speed_kmh > 1000.0) return {"max_speed_kmh"};
     if (!positive(c.max_accel_mps2)) return {"max_accel_mps2"};
     if (!positive(c.max_decel_mps2)) return {"max_decel_mps2"};

@@ -285,7 +285,7 @@ private:
 
     // Window k's result, from the search that ran it from sample `first`.
     template <std::size_t N>
-    WindowLimit result_of(std::size_t k, std::size_t first, std::size_t onset, LimitStatus s,
+    WindowLimit result_of(std::size_t k, std::size_t first, std::size_t onset, bool clean, LimitStatus s,
                           const ComfortLimitSearch<T, N>& search) const {
         WindowLimit slot;
         slot.status = s;
@@ -299,7 +299,8 @@ private:
             const double over_m = static_cast<double>(search.over_front_x_m());
             slot.apply_from_m = sample_m(onset);
             slot.apply_to_m = over_m;
-            if (onset == first && slot.apply_to_m < core_to_m(k)) slot.apply_to_m = core_to_m(k);
+            // Rough from a start that could not be cleaned: the window stands for its core.
+            if (!clean && onset == first && slot.apply_to_m < core_to_m(k)) slot.apply_to_m = core_to_m(k);
         } else if (s == LimitStatus::invalid) {
             slot.limit_kmh = 0.0;  // a search that could not run never says "comfortable"
         }
@@ -324,6 +325,7 @@ private:
         RouteChord line{};         // the line being departed from
         LimitStatus status = LimitStatus::invalid;
         std::uint64_t scanned = 0;  // samples scanned so far
+        bool clean = false;         // its start has 8 m of straight run-up before it
     };
 
     Job begin_job(std::size_t k) const {
@@ -394,6 +396,9 @@ private:
                             break;
                         }
                         j.first = nominal;  // no clean start near: the nominal one
+                    } else {
+                        // 8 m of straight run-up checked (the route's first 8 m cannot be).
+                        j.clean = j.first >= kRunUpSamples;
                     }
                     const RoadSource<T> road =
                         RoadSource<T>::route(route_, P(sample_m(j.first)), P(window_to_m(j.k)));
@@ -410,7 +415,7 @@ private:
                     units -= (search.steps() - before) * kScanSamplesPerStep;
                     if (j.status == LimitStatus::running) return false;
                     if (j.status != LimitStatus::found && j.status != LimitStatus::below_range) {
-                        out = result_of(j.k, j.first, j.first, j.status, search);
+                        out = result_of(j.k, j.first, j.first, j.clean, j.status, search);
                         return true;
                     }
                     // The onset: from the start, along its run-up grade, up to x_over.
@@ -429,7 +434,7 @@ private:
                     const int r = scan(j, units, feature_counts_);
                     if (r < 0) return false;
                     const std::size_t onset = r == 1 ? j.cursor - 1 : j.first;
-                    out = result_of(j.k, j.first, onset, j.status, search);
+                    out = result_of(j.k, j.first, onset, j.clean, j.status, search);
                     return true;
                 }
             }

@@ -150,8 +150,13 @@ public:
         if (deadline_us > now_us_) now_us_ = deadline_us;
     }
     bool read_inputs(MonitorInputs& in) override {
-        if (now_us_ / 1000 >= kDriveTicks) return false;
-        drive_inputs(now_us_, in);
+        // The drive's clock starts at the loop's first tick (as the firmware's).
+        if (!started_) {
+            start_us_ = now_us_;
+            started_ = true;
+        }
+        if ((now_us_ - start_us_) / 1000 >= kDriveTicks) return false;
+        drive_inputs(now_us_ - start_us_, in);
         return true;
     }
     void set_warning(bool, WarningReason) override {}
@@ -161,6 +166,8 @@ public:
 private:
     DigestRecorder& recorder_;
     std::uint64_t now_us_ = 0;
+    std::uint64_t start_us_ = 0;
+    bool started_ = false;
 };
 
 }  // namespace halftruck::selftest

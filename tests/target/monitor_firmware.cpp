@@ -25,14 +25,23 @@ using platform::semihost_write;
 class CompiledDrive final : public platform::InputSource {
 public:
     bool read(std::uint64_t now_us, MonitorInputs& in) override {
-        if (now_us / 1000 >= kDriveTicks) return false;
-        drive_inputs(now_us, in);
+        // The drive's clock starts at the loop's first tick, as the host's
+        // does: however long the monitor's set-up took, no tick of it is lost.
+        if (!started_) {
+            start_us_ = now_us;
+            started_ = true;
+        }
+        const std::uint64_t drive_us = now_us - start_us_;
+        if (drive_us / 1000 >= kDriveTicks) return false;
+        drive_inputs(drive_us, in);
         step_began_us_ = platform::now_us();
         return true;
     }
     std::uint64_t step_began_us() const { return step_began_us_; }
 
 private:
+    std::uint64_t start_us_ = 0;
+    bool started_ = false;
     std::uint64_t step_began_us_ = 0;
 };
 

@@ -356,6 +356,8 @@ private:
             return {lit<L>(end_height_m_ + end_grade_ * past), lit<C>(end_grade_)};
         }
         const RouteHeight h = route_height_at(*route_, x_m);
+        // A level run-up (most windows, every level route): no line to take out.
+        if (start_grade_ == 0.0) return {lit<L>(h.elevation_m - route_reference_m_), lit<C>(h.slope)};
         const double along = static_cast<double>(x_m - start_m_);
         return {lit<L>(h.elevation_m - route_reference_m_ - start_grade_ * along),
                 lit<C>(h.slope - start_grade_)};

@@ -47,11 +47,11 @@ int main(int argc, char** argv) {
             usage(stdout);
             return 0;
         }
-        std::fprintf(
-            stderr,
-            "halftruck: error: unknown command '%s' (commands: simulate, sweep, limit, paper, road, replay, map; "
-            "see 'halftruck --help')\n",
-            command.c_str());
+        std::fprintf(stderr,
+                     "halftruck: error: unknown command '%s' (commands: simulate, sweep, limit, paper, road, "
+                     "replay, map; "
+                     "see 'halftruck --help')\n",
+                     command.c_str());
         return 2;
     } catch (const halftruck::host::InputError& e) {
         std::fprintf(stderr, "halftruck: error: %s\n", e.what());

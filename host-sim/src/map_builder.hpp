@@ -41,7 +41,7 @@ struct RouteMap {
     double window_length_m = 0.0;
     double window_hop_m = 0.0;
     std::vector<double> window_to_m;  // where window k ends (its start is its result's start_m)
-    std::uint64_t steps = 0;  // model steps of every search
+    std::uint64_t steps = 0;          // model steps of every search
     double elapsed_s = 0.0;
 };
 

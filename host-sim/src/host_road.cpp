@@ -50,7 +50,9 @@ HostRoad HostRoad::from_profile(RoadProfile profile, const std::string& source_n
 
 HostRoad HostRoad::from_file(const std::string& path, const RoadFileOptions& options) {
     RoadFile file = read_road_file(path, options);
-    return from_profile(std::move(file.profile), path, file.description);
+    HostRoad road = from_profile(std::move(file.profile), path, file.description);
+    road.run_out_grade_ = file.run_out_grade;
+    return road;
 }
 
 template <typename T>
@@ -72,21 +74,24 @@ template <>
 RoadSource<double> HostRoad::source<double>() const {
     if (kind_ != RoadKind::profile) return obstacle<double>(spec_);
     return RoadSource<double>::profile({profile_.distance_m.data(), profile_.distance_m.size()},
-                                       {profile_.elevation_m.data(), profile_.elevation_m.size()});
+                                       {profile_.elevation_m.data(), profile_.elevation_m.size()})
+        .with_run_out_grade(run_out_grade_);
 }
 
 template <>
 RoadSource<float> HostRoad::source<float>() const {
     if (kind_ != RoadKind::profile) return obstacle<float>(spec_);
     return RoadSource<float>::profile({profile_.distance_m.data(), profile_.distance_m.size()},
-                                      {elevation_f_.data(), elevation_f_.size()});
+                                      {elevation_f_.data(), elevation_f_.size()})
+        .with_run_out_grade(run_out_grade_);
 }
 
 template <>
 RoadSource<HostFixed> HostRoad::source<HostFixed>() const {
     if (kind_ != RoadKind::profile) return obstacle<HostFixed>(spec_);
     return RoadSource<HostFixed>::profile({profile_.distance_m.data(), profile_.distance_m.size()},
-                                          {elevation_q_.data(), elevation_q_.size()});
+                                          {elevation_q_.data(), elevation_q_.size()})
+        .with_run_out_grade(run_out_grade_);
 }
 
 void HostRoad::check_fits_fixed_point() const {

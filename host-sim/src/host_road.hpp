@@ -38,6 +38,7 @@ private:
     RoadProfile profile_{};
     std::vector<float> elevation_f_;  // the elevations in float, for float runs (distances stay double)
     std::vector<Quantities<HostFixed>::length> elevation_q_;  // and in fixed point
+    double run_out_grade_ = 0.0;   // --follow-grade: beyond the last sample (RoadSource::with_run_out_grade)
     double largest_rise_m_ = 0.0;  // largest |elevation - first elevation|, for the fixed-point range
     double largest_rise_x_m_ = 0.0;
     std::string source_name_;

@@ -28,6 +28,23 @@ void detrend(RoadProfile& profile) {
     for (std::size_t i = 0; i < x.size(); ++i) z[i] -= mean_z + slope * (x[i] - mean_x);
 }
 
+double follow_grade(RoadProfile& profile) {
+    auto& x = profile.distance_m;
+    auto& z = profile.elevation_m;
+    const std::size_t n = x.size();
+    if (n < 2) return 0.0;
+    constexpr double kChordM = 8.0;  // kRunUpSamples at 5 cm
+    std::size_t a = 1;
+    while (a + 1 < n && x[a] - x[0] < kChordM) ++a;
+    std::size_t b = n - 2;
+    while (b > 0 && x[n - 1] - x[b] < kChordM) --b;
+    const double run_up = (z[a] - z[0]) / (x[a] - x[0]);
+    const double run_out = (z[n - 1] - z[b]) / (x[n - 1] - x[b]) - run_up;
+    const double x0 = x[0], z0 = z[0];
+    for (std::size_t i = 0; i < n; ++i) z[i] -= z0 + run_up * (x[i] - x0);
+    return run_out;
+}
+
 namespace {
 
 // Integral of the piecewise-linear profile from x[0] to `at`, flat outside.

@@ -84,6 +84,10 @@ RoadFile read_road_file(const std::string& path, const RoadFileOptions& options)
         envelope(road.profile, *options.envelope_m);
         road.description += ", enveloped over " + text::format_number(*options.envelope_m) + " m";
     }
+    if (options.follow_grade) {
+        road.run_out_grade = follow_grade(road.profile);
+        road.description += ", on its run-up grade";
+    }
     const auto& x = road.profile.distance_m;
     road.description += ": " + std::to_string(x.size()) + " samples from " + text::format_number(x.front()) +
                         " m to " + text::format_number(x.back()) + " m";

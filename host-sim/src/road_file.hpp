@@ -15,11 +15,13 @@ struct RoadFileOptions {
     std::optional<std::pair<double, double>> band_v_m;  // OpenCRG: mean over v1..v2 instead
     bool detrend = false;
     std::optional<double> envelope_m;  // contact-patch length for enveloping
+    bool follow_grade = false;         // on its run-up grade, its run-out continued (follow_grade())
 };
 
 struct RoadFile {
     RoadProfile profile;
-    std::string description;  // what was read and how, for reports
+    std::string description;     // what was read and how, for reports
+    double run_out_grade = 0.0;  // --follow-grade: the grade beyond its last sample (m/m)
 };
 
 // By the file's ending: .csv or .crg. InputError for any other ending, for

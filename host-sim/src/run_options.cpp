@@ -23,6 +23,9 @@ std::vector<OptionSpec> road_options() {
          "flat | half-sine:height=H,length=L[,start=X0] | trapezoid:height=H,length=L[,ramp=R][,start=X0]"},
         {"road-file", true, false, "FILE",
          "recorded road: a .csv profile (distance_m,elevation_m) or an OpenCRG .crg"},
+        {"follow-grade", false, false, "",
+         "see a recorded road on the grade of its first 8 m and continue its last 8 m's grade for 150 m, "
+         "as the monitor sees a window (docs/monitor.md)"},
     };
 }
 
@@ -84,11 +87,12 @@ HostRoad road_from(const ParsedOptions& options) {
     const auto spec = options.value("road");
     const auto file = options.value("road-file");
     if (spec && file) throw InputError(options.command + ": give either --road or --road-file, not both");
-    const RoadFileOptions file_options = road_file_options_from(options);
-    if (!file &&
-        (file_options.track_v_m || file_options.band_v_m || file_options.detrend || file_options.envelope_m))
+    RoadFileOptions file_options = road_file_options_from(options);
+    file_options.follow_grade = options.has("follow-grade");
+    if (!file && (file_options.track_v_m || file_options.band_v_m || file_options.detrend ||
+                  file_options.envelope_m || file_options.follow_grade))
         throw InputError(options.command +
-                         ": --track-v, --band, --detrend and --envelope-m need --road-file");
+                         ": --track-v, --band, --detrend, --envelope-m and --follow-grade need --road-file");
     if (spec) return HostRoad::from_spec(parse_road_spec(*spec));
     if (file) return HostRoad::from_file(*file, file_options);
     throw InputError(options.command + ": no road: give --road SPEC or --road-file FILE.csv");

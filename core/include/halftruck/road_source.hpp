@@ -181,6 +181,15 @@ public:
     // How far beyond its end a route window continues its run-out grade.
     static constexpr double kRunOutM = 150.0;
 
+    // A profile that continues, beyond its last sample, with this grade for
+    // kRunOutM, then level (the spec's profile is level beyond its last
+    // sample): for a stretch seen as the monitor sees a route window, on its
+    // run-up grade (the host's --follow-grade). Set-up only.
+    RoadSource& with_run_out_grade(double grade) {
+        if (kind_ == RoadKind::profile && is_finite(grade)) end_grade_ = grade;
+        return *this;
+    }
+
     // Checks once, at set-up, what at() relies on; O(samples), never per step.
     RoadStatus check() const {
         switch (kind_) {
@@ -297,7 +306,13 @@ private:
         const std::size_t n = distance_m_.size();
         const L base = elevation_m_[0];  // elevations are relative to the first sample
         if (!(x_m > distance_m_[0])) return {lit<L>(0.0), lit<C>(0.0)};
-        if (!(x_m < distance_m_[n - 1])) return {elevation_m_[n - 1] - base, lit<C>(0.0)};
+        if (!(x_m < distance_m_[n - 1])) {
+            const L last = elevation_m_[n - 1] - base;
+            if (end_grade_ == 0.0) return {last, lit<C>(0.0)};
+            const double past = static_cast<double>(x_m - distance_m_[n - 1]);
+            if (!(past < kRunOutM)) return {last + lit<L>(end_grade_ * kRunOutM), lit<C>(0.0)};
+            return {last + lit<L>(end_grade_ * past), lit<C>(end_grade_)};
+        }
         std::size_t lo = 0;
         std::size_t hi = n - 1;
         if (inverse_spacing_ > 0.0) {
@@ -378,7 +393,7 @@ private:
     double route_reference_m_ = 0.0;       // route: the height at the window's start
     double start_grade_ = 0.0;             // route: the grade of its run-up, taken out
     double end_height_m_ = 0.0;            // route: the height at its end, as seen
-    double end_grade_ = 0.0;               // route: the run-out grade beyond its end, as seen
+    double end_grade_ = 0.0;               // route, profile: the run-out grade beyond its end, as seen
 };
 
 }  // namespace halftruck

@@ -212,7 +212,8 @@ struct PayloadPick {
 
 struct MapLimit {
     LoadStatus load = LoadStatus::not_open;
-    CellLimit limit{};  // invalid unless load is ok
+    CellLimit limit{};     // invalid unless load is ok
+    std::size_t cell = 0;  // the (first) cell where that limit is
 };
 
 class ComfortLimitMap {
@@ -349,9 +350,10 @@ public:
         if (last_cell >= cells_) last_cell = cells_ - 1;
         if (first_cell > last_cell) first_cell = last_cell;
         out.limit = limit(pick.lower, first_cell);
+        out.cell = first_cell;
         for (std::size_t c = first_cell; c <= last_cell; ++c) {
-            take_lower(out.limit, limit(pick.lower, c));
-            take_lower(out.limit, limit(pick.upper, c));
+            if (take_lower(out.limit, limit(pick.lower, c))) out.cell = c;
+            if (take_lower(out.limit, limit(pick.upper, c))) out.cell = c;
         }
         return out;
     }
@@ -363,8 +365,10 @@ private:
         return map_detail::float_of(
             map_detail::u32_at(bytes_ + kMapFixedHeaderBytes + kMapPayloadBytes * p + offset));
     }
-    static void take_lower(CellLimit& a, CellLimit b) {
-        if (b.limit_dkmh < a.limit_dkmh) a = b;
+    static bool take_lower(CellLimit& a, CellLimit b) {
+        if (!(b.limit_dkmh < a.limit_dkmh)) return false;
+        a = b;
+        return true;
     }
 
     const std::uint8_t* bytes_ = nullptr;

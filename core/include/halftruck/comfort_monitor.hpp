@@ -113,7 +113,7 @@ public:
         params_ = params;
         cal_ = &cal;
         route_ = &route;
-        const RoadSource<T> whole = RoadSource<T>::route(&route, P(route.begin_m), P(route.end_m()));
+        const RoadSource<T> whole = whole_route();
         setup_.road = whole.check();
         if (setup_.road != RoadStatus::ok) return fail(MonitorStatus::invalid_route);
         if (!fits_range(whole, route.begin_m)) return fail(MonitorStatus::invalid_route);
@@ -322,18 +322,12 @@ public:
     std::size_t odometer_jumps() const { return odometer_jumps_; }
 
 private:
-    static FaultReason first_fault(std::uint32_t bits) {
-        for (int i = 1; i < kFaultReasonCount; ++i)
-            if (bits & fault_bit(static_cast<FaultReason>(i))) return static_cast<FaultReason>(i);
-        return FaultReason::none;
-    }
-
     // The lowest of the map's cells over [from, to] for the payloads around the
     // mass (the lower of the two); false when the mass is outside the map's
     // payloads. O(cells in the look-ahead): 34 at 150 km/h, 4 s, 5 m cells.
     bool map_limit(float mass_kg, double from_m, double to_m, LimitAhead& a) const {
-        const PayloadPick pick = map_.pick_payloads(mass_kg);
-        if (pick.status != LoadStatus::ok) return false;
+        const MapLimit lowest = map_.lowest_for_mass(mass_kg, map_.cell_of(from_m), map_.cell_of(to_m));
+        if (lowest.load != LoadStatus::ok) return false;
         a = LimitAhead{};
         if (from_m > route_->end_m()) {
             a.state = LimitState::none_ahead;
@@ -341,21 +335,8 @@ private:
         }
         a.state = LimitState::ready;
         a.known = true;
-        const std::size_t first = map_.cell_of(from_m), last = map_.cell_of(to_m);
-        std::uint16_t lowest = 0xFFFF;
-        std::size_t at = first;
-        for (std::size_t cell = first; cell <= last; ++cell) {
-            const std::size_t around[2] = {pick.lower, pick.upper};
-            for (const std::size_t p : around) {
-                const CellLimit l = map_.limit(p, cell);
-                if (l.limit_dkmh < lowest) {
-                    lowest = l.limit_dkmh;
-                    at = cell;
-                }
-            }
-        }
-        a.limit_kmh = static_cast<double>(lowest) * 0.1;
-        const double cell_from_m = map_.route_begin_m() + map_.cell_m() * static_cast<double>(at);
+        a.limit_kmh = static_cast<double>(lowest.limit.limit_dkmh) * 0.1;
+        const double cell_from_m = map_.route_begin_m() + map_.cell_m() * static_cast<double>(lowest.cell);
         a.from_m = cell_from_m > from_m ? cell_from_m : from_m;
         return true;
     }
@@ -400,10 +381,15 @@ private:
         return jumped;
     }
 
+    // The twin's road: the whole route (route_ set).
+    RoadSource<T> whole_route() const {
+        return RoadSource<T>::route(route_, P(route_->begin_m), P(route_->end_m()));
+    }
+
     // After a jump the twin starts again where the truck is, at rest on the
     // road there, and its window starts empty.
     void restart_twin(double speed_mps) {
-        const RoadSource<T> whole = RoadSource<T>::route(route_, P(route_->begin_m), P(route_->end_m()));
+        const RoadSource<T> whole = whole_route();
         double start = x_m_;
         if (start < route_->begin_m) start = route_->begin_m;
         twin_.initialize(params_, features_, whole, speed_mps < 0.0 ? 0.0 : speed_mps, cal_->model_dt_s,

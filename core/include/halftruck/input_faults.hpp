@@ -99,11 +99,7 @@ public:
             if (latch_[i].active) b |= fault_bit(static_cast<FaultReason>(i));
         return b;
     }
-    FaultReason first() const {
-        for (int i = 1; i < kFaultReasonCount; ++i)
-            if (latch_[i].active) return static_cast<FaultReason>(i);
-        return FaultReason::none;
-    }
+    FaultReason first() const { return first_fault(bits()); }
 
     static constexpr std::uint32_t kSpeedBits =
         fault_bit(FaultReason::speed_invalid) | fault_bit(FaultReason::speed_not_finite) |

@@ -98,6 +98,13 @@ constexpr std::uint32_t fault_bit(FaultReason r) {
     return std::uint32_t{1} << static_cast<int>(r);
 }
 
+// The first reason, by priority, among fault bits.
+constexpr FaultReason first_fault(std::uint32_t bits) {
+    for (int i = 1; i < kFaultReasonCount; ++i)
+        if (bits & fault_bit(static_cast<FaultReason>(i))) return static_cast<FaultReason>(i);
+    return FaultReason::none;
+}
+
 // Whether the comfort limit ahead is known over the whole look-ahead.
 enum class LimitState : std::uint8_t {
     not_ready,  // a window in the look-ahead has not been searched yet: never "comfortable"

@@ -371,7 +371,9 @@ private:
             return {lit<L>(end_height_m_ + end_grade_ * past), lit<C>(end_grade_)};
         }
         const RouteHeight h = route_height_at(*route_, x_m);
-        // A level run-up (most windows, every level route): no line to take out.
+        // A level run-up (most windows, every level route): no line to take
+        // out, and no soft-double multiply on the ECUs (it costs the firmware
+        // 5 % a tick: M4F 161 k instructions instead of 153 k).
         if (start_grade_ == 0.0) return {lit<L>(h.elevation_m - route_reference_m_), lit<C>(h.slope)};
         const double along = static_cast<double>(x_m - start_m_);
         return {lit<L>(h.elevation_m - route_reference_m_ - start_grade_ * along),

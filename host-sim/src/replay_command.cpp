@@ -32,6 +32,11 @@ std::vector<OptionSpec> replay_options() {
     table.push_back({"drive", true, false, "DRIVE.csv", "the drive: time_s,speed_kmh[,acc_mps2] (required)"});
     table.push_back(
         {"rate-hz", true, false, "F", "ticks a second of the monitor's task, 1 to 1000 (default 1000)"});
+    table.push_back({"search", true, false, "band|full",
+                     "the look-ahead's search: the speeds around the truck's (band, default) or every "
+                     "window's whole sweep (full, the limits a map holds)"});
+    table.push_back({"budget-steps", true, false, "N",
+                     "model steps a tick, the twin's and the search's (default 200; an ECU's is 20)"});
     table.push_back(
         {"late-tick", true, true, "T:MS", "inject a late tick: the tick due at T s comes MS ms late"});
     table.push_back({"out", true, false, "log.csv", "write one row per tick"});
@@ -138,7 +143,8 @@ void print_text(const ReplaySummary& s, const RouteTable& route, const std::stri
         std::printf("measured   worst RMS 0 m/s^2: the accelerometer read 0 throughout (no RCL in dB)\n");
     else if (drive.has_acc_column)
         std::printf("measured   no RCL: never a full 1 s of valid accelerometer readings\n");
-    std::printf("look-ahead limit not ready for %.1f s\n", s.seconds_limit_not_ready);
+    std::printf("look-ahead limit not ready for %.1f s (%.1f s of them moving)\n", s.seconds_limit_not_ready,
+                s.seconds_limit_not_ready_moving);
     std::printf("work       %llu model steps, at most %u in a tick, %llu windows searched, %llu overruns\n",
                 static_cast<unsigned long long>(s.total_steps), s.max_steps_per_tick,
                 static_cast<unsigned long long>(s.windows_searched),
@@ -178,6 +184,20 @@ int replay_command(const std::vector<std::string>& args) {
     if (!drive_file) throw InputError("replay: --drive DRIVE.csv is required");
     config.calibration = calibration_for_rate(options.number("rate-hz").value_or(1000.0));
     config.calibration.has_accelerometer = false;
+    if (const auto search = options.value("search")) {
+        if (*search != "band" && *search != "full")
+            throw InputError("replay: --search " + text::quote(*search) + ": expected band or full");
+        config.calibration.search_speed_band = *search == "band";
+    }
+    if (const auto budget = options.number("budget-steps")) {
+        // The twin needs the tick's steps, the search at least one more.
+        const double least = config.calibration.tick_period_s / config.calibration.model_dt_s + 1.0;
+        if (!(*budget >= least) || *budget > 1e6 || *budget != std::floor(*budget))
+            throw InputError("replay: --budget-steps " + text::format_number(*budget) +
+                             ": expected a whole number of steps from " + text::format_number(least) +
+                             " (the tick's twin steps and one) to 1000000");
+        config.calibration.budget_steps_per_tick = static_cast<std::uint32_t>(*budget);
+    }
     for (const std::string& late : options.values("late-tick"))
         config.late_ticks.push_back(parse_late_tick(late));
     const double spacing = positive_or(options, "route-spacing-m", 0.05);
@@ -214,6 +234,7 @@ int replay_command(const std::vector<std::string>& args) {
         report.add("seconds_over_limit", s.seconds_over_limit);
         report.add("seconds_warning", s.seconds_warning);
         report.add("seconds_limit_not_ready", s.seconds_limit_not_ready);
+        report.add("seconds_limit_not_ready_moving", s.seconds_limit_not_ready_moving);
         report.add("seconds_predicted_over_limit", s.seconds_predicted_over_limit);
         report.add("worst_predicted_rcl_db", s.worst_predicted_rcl_db);
         // null: no value (JSON has no -inf); the RMS tells zeros (0) from none (null).
@@ -231,6 +252,9 @@ int replay_command(const std::vector<std::string>& args) {
         report.add("budget_steps_per_tick",
                    static_cast<std::uint64_t>(config.calibration.budget_steps_per_tick));
         report.add("windows_searched", s.windows_searched);
+        report.add("search", config.calibration.search_speed_band ? "band" : "full");
+        report.add("speed_resets", s.speed_resets);
+        report.add("refinements", s.refinements);
         report.add("worst_window_steps", s.worst_window_steps);
         report.add("sustained_speed_kmh", s.sustained_speed_kmh);
         report.add("overruns", s.overruns);

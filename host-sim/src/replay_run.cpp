@@ -101,7 +101,11 @@ ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const Repla
         }
         if (out.limit_known && out.speed_kmh > out.limit_ahead_kmh) sum.seconds_over_limit += dt;
         if (out.warning) sum.seconds_warning += dt;
-        if (out.limit_state == LimitState::not_ready) sum.seconds_limit_not_ready += dt;
+        if (out.limit_state == LimitState::not_ready) {
+            sum.seconds_limit_not_ready += dt;
+            // Standing still, the search has all the time it needs: moving, it must keep up.
+            if (out.speed_kmh > 0.0) sum.seconds_limit_not_ready_moving += dt;
+        }
         if (out.predicted_rcl_db > config.calibration.limit_db) sum.seconds_predicted_over_limit += dt;
         if (out.predicted_rcl_db > sum.worst_predicted_rcl_db)
             sum.worst_predicted_rcl_db = out.predicted_rcl_db;
@@ -132,17 +136,21 @@ ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const Repla
     while (loop.step()) {
         if (ahead.windows_searched() == searched) continue;
         searched = ahead.windows_searched();
-        const std::size_t k = ahead.next_window() - 1;
-        ReplayWindow w;
-        w.from_m = ahead.window_start_m(k);
-        w.to_m = ahead.window_to_m(k);
-        w.apply_from_m = ahead.window_apply_from_m(k);
-        w.apply_to_m = ahead.window_apply_to_m(k);
-        w.limit_kmh = ahead.window_limit_kmh(k);
-        w.status = limit_status_name(ahead.window_status(k));
-        w.steps = ahead.window_steps(k);
-        w.done_t_s = platform->drive_time_s(monitor->outputs().time_us);
-        sum.windows.push_back(w);
+        // Every window the tick's search finished (several: level ones are quick; a
+        // re-searched one, when the speed left its band, is not the last new one).
+        for (std::size_t i = 0; i < ahead.windows_completed(); ++i) {
+            const std::size_t k = ahead.completed_window(i);
+            ReplayWindow w;
+            w.from_m = ahead.window_start_m(k);
+            w.to_m = ahead.window_to_m(k);
+            w.apply_from_m = ahead.window_apply_from_m(k);
+            w.apply_to_m = ahead.window_apply_to_m(k);
+            w.limit_kmh = ahead.window_limit_kmh(k);
+            w.status = limit_status_name(ahead.window_status(k));
+            w.steps = ahead.window_steps(k);
+            w.done_t_s = platform->drive_time_s(monitor->outputs().time_us);
+            sum.windows.push_back(w);
+        }
     }
     sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const MonitorOutputs& last = monitor->outputs();
@@ -154,6 +162,8 @@ ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const Repla
     sum.windows_searched = last.windows_searched;
     sum.overruns = loop.overruns();
     sum.worst_window_steps = monitor->lookahead().worst_steps();
+    sum.speed_resets = monitor->lookahead().speed_resets();
+    sum.refinements = monitor->lookahead().refinements();
     sum.sustained_speed_kmh = monitor->sustained_speed_kmh();
     return sum;
 }

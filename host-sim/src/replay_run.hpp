@@ -71,7 +71,8 @@ struct ReplaySummary {
     double seconds_over_limit = 0.0;  // speed above the limit ahead (known)
     double seconds_warning = 0.0;
     double seconds_limit_not_ready = 0.0;
-    double seconds_predicted_over_limit = 0.0;  // the twin's RCL above 113 dB
+    double seconds_limit_not_ready_moving = 0.0;  // of those, with the truck moving
+    double seconds_predicted_over_limit = 0.0;    // the twin's RCL above 113 dB
     double worst_predicted_rcl_db = 0.0;
     double worst_measured_rcl_db = 0.0;  // NaN without a sound accelerometer; -inf for one reading 0
     // The same as an RMS: 0 for an accelerometer of zeros, NaN with no valid window.
@@ -84,6 +85,8 @@ struct ReplaySummary {
     std::uint64_t total_steps = 0;
     std::uint32_t max_steps_per_tick = 0;
     std::uint64_t windows_searched = 0;
+    std::uint64_t speed_resets = 0;  // windows searched again: the speed left their band
+    std::uint64_t refinements = 0;   // band answers made the spec's in the budget left over
     std::uint64_t overruns = 0;
     std::uint64_t worst_window_steps = 0;
     double sustained_speed_kmh = 0.0;

@@ -24,6 +24,7 @@ TEST(LookaheadQuery, ALimitCountsToTheEndOfWhereItApplies) {
     // Windows of 60 m every 55 m (5 m overlap); humps across window 0's end.
     MonitorCalibration cal;
     cal.window_hop_m = 55.0;
+    cal.search_speed_band = false;  // every window's limit, whatever the truck's speed
     for (double hump_at_m : {50.0, 52.0, 54.0, 56.0}) {
         const TestRoute r(300.0, hump(0.06, 10.0, hump_at_m));
         const VehicleParams truck = damped_example_truck();

@@ -100,6 +100,7 @@ TEST(MapCells, LowestAheadIsTheMonitorsQuery) {
     MonitorCalibration cal;
     cal.sweep = kFull;
     cal.rms_block_samples = 1;
+    cal.search_speed_band = false;  // the map holds every speed's limit: so does this query
     const VehicleParams truck = damped_example_truck();
     auto ahead = std::make_unique<LookaheadLimits<double, kHostRmsCapacity, 16>>();
     ASSERT_TRUE(ahead->initialize(truck, ModelFeatures{}, t.route(), cal));

@@ -23,6 +23,13 @@ class ComfortLimitSearch {
 public:
     LimitStatus start(const VehicleParams& params, const ModelFeatures& features, const RoadSource<S>& road,
                       const LimitSearchConfig& config) {
+        return start(params, features, road, config, SpeedBand{});
+    }
+
+    // Only the band's grid speeds, and below them only as far as needed
+    // (SpeedLimitSweep::start with a band).
+    LimitStatus start(const VehicleParams& params, const ModelFeatures& features, const RoadSource<S>& road,
+                      const LimitSearchConfig& config, const SpeedBand& band) {
         params_ = params;
         features_ = features;
         road_ = road;
@@ -32,7 +39,7 @@ public:
         steps_ = 0;
         over_front_x_m_ = Position<S>(0);
         run_status_ = ComfortRunStatus::ok;
-        if (sweep_.start(config.sweep) == LimitStatus::running) start_run();
+        if (sweep_.start(config.sweep, band) == LimitStatus::running) start_run();
         return sweep_.status();
     }
 
@@ -55,6 +62,8 @@ public:
     double limit_kmh() const { return sweep_.limit_kmh(); }
     double rcl_at_limit_db() const { return sweep_.rcl_at_limit_db(); }
     double first_over_kmh() const { return sweep_.first_over_kmh(); }
+    double checked_from_kmh() const { return sweep_.checked_from_kmh(); }
+    bool reached_top() const { return sweep_.reached_top(); }
     // Where the front axle was when the last run over the limit first went over
     // (once found or below range: the run at first_over_kmh). Tells a monitor
     // where on a long road the limit comes from.

@@ -257,6 +257,7 @@ public:
                 ahead_.restart();
                 searching_since_map_ = true;
             }
+            ahead_.track_speed(speed_kmh, x_m_);
             searched = ahead_.work(budget - n, x_m_ - wheelbase_m);
             const double most_m = ahead_.max_lookahead_m(wheelbase_m);
             if (lookahead_m > most_m) lookahead_m = most_m;
@@ -284,6 +285,7 @@ public:
         out_.predicted_rcl_db = db_of(twin_rms_);
         out_.limit_state = limit.state;
         out_.limit_known = limit.known;
+        out_.limit_below = limit.below;
         out_.limit_ahead_kmh = limit.limit_kmh;
         out_.limit_from_m = limit.from_m;
         out_.lookahead_m = lookahead_m;
@@ -309,14 +311,22 @@ public:
     const RideSimulation<T>& twin() const { return twin_; }
 
     // The highest speed at which the look-ahead keeps up at worst: one hop of
-    // road per worst-case window search at the tick's spare budget.
+    // road per worst-case window search at the tick's spare budget. With the
+    // speed band, per speed (1 km/h apart, from the sweep's top down) for the
+    // windows comfortable around it. Set-up and reports, not the tick: O(speeds
+    // x sweep speeds).
     double sustained_speed_kmh() const {
         if (!ready_) return 0.0;
         const double spare =
             static_cast<double>(cal_->budget_steps_per_tick) - cal_->tick_period_s / cal_->model_dt_s;
         const double hop_m = ahead_.hop_m();
-        const double window_s = static_cast<double>(ahead_.worst_steps()) / spare * cal_->tick_period_s;
-        return 3.6 * hop_m / window_s;
+        const auto keeps_up_to = [&](std::uint64_t worst) {
+            return 3.6 * hop_m / (static_cast<double>(worst) / spare * cal_->tick_period_s);
+        };
+        if (!cal_->search_speed_band) return keeps_up_to(ahead_.worst_steps());
+        for (double v = cal_->sweep.v_hi_kmh; v >= 1.0; v -= 1.0)
+            if (keeps_up_to(ahead_.worst_steps_at(v)) >= v) return v;
+        return 0.0;
     }
 
     std::size_t odometer_jumps() const { return odometer_jumps_; }

@@ -47,17 +47,25 @@ struct LimitAhead {
     bool known = false;      // at least one window in the range is searched
     double limit_kmh = 0.0;  // the lowest that applies there (the sweep's top if none)
     double from_m = 0.0;     // where it starts to apply
+    bool below = false;      // the limit lies below limit_kmh: a band's lowest speed was over
 };
 
 // One window's result: its limit and where that limit applies.
 struct WindowLimit {
     LimitStatus status = LimitStatus::invalid;
     bool level = false;    // found level, not searched
+    bool below = false;    // over_band: the limit lies below limit_kmh (the band's lowest, over)
     double start_m = 0.0;  // where its search started (the clean start)
     double limit_kmh = 0.0;
     double apply_from_m = 0.0;
     double apply_to_m = 0.0;
     std::uint64_t steps = 0;
+    // The truck speeds the answer holds for (a band search's, see
+    // LookaheadLimits::track_speed): all of them for the whole sweep.
+    double valid_from_kmh = 0.0;
+    double valid_to_kmh = kMaxSweepTopKmh;
+    bool stale = false;  // in the ring, to be searched again (the speed left its band)
+    bool exact = false;  // the spec's search, every sweep speed (or level): holds at any speed
 };
 
 template <typename T, std::size_t RmsCapacity, std::size_t WindowCapacity>
@@ -79,6 +87,16 @@ public:
         config_.run.tau_s = cal.rms_tau_s;
         config_.run.block_samples = cal.rms_block_samples;
         config_.run.limit_db = cal.limit_db;
+        band_on_ = cal.search_speed_band;
+        band_kmh_ = cal.search_band_kmh;
+        band_accel_mps2_ = cal.search_accel_mps2;
+        refine_units_ = static_cast<std::uint64_t>(cal.refine_steps_per_tick) * kScanSamplesPerStep;
+        front_x_m_ = route.begin_m;
+        warning_span_kmh_ = cal.warning_margin_kmh + cal.warning_hysteresis_kmh;
+        speed_kmh_ = 0.0;
+        speed_resets_ = 0;
+        refinements_ = 0;
+        completed_count_ = 0;
         wheelbase_m_ = params.wheelbase_m();
         feature_counts_ = threshold_256ths(route, cal.feature_threshold_m);
         level_counts_ = threshold_256ths(route, kLevelM);
@@ -108,24 +126,80 @@ public:
     // for at most max_steps model steps: the scans of the route (level windows,
     // clean starts, onsets) count kScanSamplesPerStep samples a step, the
     // searches their model steps. Returns the steps taken (never more than max_steps).
+    // The nearest stale window is searched first, then new ones in route
+    // order; with the speed band, the budget left over refines the ring's band
+    // answers, nearest first, into the spec's (every sweep speed).
     std::uint64_t work(std::uint64_t max_steps, double rear_x_m) {
         follow(rear_x_m);
+        completed_count_ = 0;
         std::uint64_t units = max_steps * kScanSamplesPerStep;
         const std::uint64_t given = units;
-        while (units >= kScanSamplesPerStep && next_ < windows_ && next_ - oldest_ < WindowCapacity) {
-            if (job_.phase == Phase::idle) job_ = begin_job(next_);
+        std::uint64_t refine_left = refine_units_;
+        while (units >= kScanSamplesPerStep && completed_count_ < kCompletedCapacity) {
+            bool refine = false;
+            const std::size_t k = window_to_search(refine);
+            if (k == windows_) break;
+            // A nearer window went stale while a farther one was being searched
+            // (or the truck passed the one being searched): the nearer first.
+            if (job_.phase == Phase::idle || job_.k != k || job_.refine != refine)
+                job_ = begin_job(k, refine);
             WindowLimit done;
             const std::uint64_t scanned_before = job_.scanned;
-            const bool finished = advance(job_, units, config_, search_, done);
+            // Refinement takes at most its own share of the tick.
+            std::uint64_t allowed = refine && refine_left < units ? refine_left : units;
+            if (allowed < kScanSamplesPerStep) break;
+            const std::uint64_t before = allowed;
+            const bool finished = advance(job_, allowed, config_, search_, done);
+            units -= before - allowed;
+            if (refine) refine_left -= before - allowed;
             scanned_ += job_.scanned - scanned_before;
             if (!finished) break;
-            ring_[next_ % WindowCapacity] = done;
+            done.exact = done.exact || refine || !band_on_;
+            ring_[k % WindowCapacity] = done;
             job_.phase = Phase::idle;
-            ++next_;
+            if (k == next_) ++next_;
             ++searched_;
+            if (refine) ++refinements_;
+            completed_[completed_count_++] = k;
         }
         const std::uint64_t used = given - units;
         return (used + kScanSamplesPerStep - 1) / kScanSamplesPerStep;
+    }
+
+    // The truck's speed, before work() and query() each tick (a band search
+    // asks about the speeds around it). A window in the ring whose answer does
+    // not hold at this speed goes stale: not known until searched again, which
+    // work() does first. O(WindowCapacity).
+    void track_speed(double speed_kmh, double front_x_m) {
+        speed_kmh_ = is_finite(speed_kmh) && speed_kmh > 0.0 ? speed_kmh : 0.0;
+        if (is_finite(front_x_m)) front_x_m_ = front_x_m;
+        if (!band_on_) return;
+        for (std::size_t k = oldest_; k < next_; ++k) {
+            Slot& slot = ring_[k % WindowCapacity];
+            if (slot.stale || holds(slot, speed_kmh_)) continue;
+            slot.stale = true;
+            ++speed_resets_;
+        }
+        // The window being searched, on a band the truck has left: start it again.
+        if (job_.phase != Phase::idle && !job_.refine && !covers(job_.band, speed_kmh_)) {
+            job_.phase = Phase::idle;
+            ++speed_resets_;
+        }
+    }
+
+    // The band of sweep speeds a window searched at speed v asks about, the
+    // window's end ahead_m ahead of the front axle: from v - band to the speed
+    // reached there at the band's acceleration (sqrt(v^2 + 2 a d)), at least
+    // v + band, plus the warning's margin and hysteresis; SpeedLimitSweep takes
+    // the grid speeds at and beyond both ends. The whole sweep when the band is off.
+    SpeedBand band_at(double speed_kmh, double ahead_m) const {
+        if (!band_on_) return SpeedBand{};
+        const double v_mps = speed_kmh / 3.6;
+        const double reach_kmh =
+            ahead_m > 0.0 ? 3.6 * ScalarTraits<double>::sqrt(v_mps * v_mps + 2.0 * band_accel_mps2_ * ahead_m)
+                          : speed_kmh;
+        const double top = reach_kmh > speed_kmh + band_kmh_ ? reach_kmh : speed_kmh + band_kmh_;
+        return {speed_kmh - band_kmh_, top + warning_span_kmh_};
     }
 
     // Empties the ring: the next work() starts again where the truck is (after
@@ -174,7 +248,7 @@ public:
             return a;
         }
         for (std::size_t k = oldest_; k < windows_ && window_from_m(k) <= to_m; ++k) {
-            if (k >= next_) {
+            if (k >= next_ || ring_[k % WindowCapacity].stale) {
                 if (window_to_m(k) < from_m) continue;
                 a.state = LimitState::not_ready;
                 return a;
@@ -193,6 +267,11 @@ public:
         // road stays rough), until a level window or a gap.
         for (std::size_t k = oldest_; reach_m > to_m - kJoinM && k < next_; ++k) {
             const Slot& slot = ring_[k % WindowCapacity];
+            if (slot.stale) {  // part of the rough road, not known at this speed
+                if (window_from_m(k) > reach_m + kJoinM) break;
+                a.state = LimitState::not_ready;
+                return a;
+            }
             if (slot.apply_to_m <= to_m || slot.level) continue;
             if (slot.apply_from_m > reach_m + kJoinM) break;
             take(a, slot);
@@ -211,6 +290,14 @@ public:
     // The most model steps one window's search can take: every sweep speed
     // comfortable and the bisection at the slowest (the runs' default lengths).
     std::uint64_t worst_steps() const { return worst_steps_; }
+    // The most a window comfortable at the speeds around speed_kmh can take,
+    // searched at that speed: the band's grid speeds, every one a whole run.
+    // (One the truck must slow for is bisected, below the band if need be:
+    // a warning costs more.) The whole sweep's worst when the band is off.
+    std::uint64_t worst_steps_at(double speed_kmh) const {
+        if (!band_on_) return worst_steps_;
+        return worst_band_steps(wheelbase_m_, band_at(speed_kmh, 0.0), false);
+    }
     std::size_t window_count() const { return windows_; }
     double hop_m() const { return static_cast<double>(hop_samples_) * route_->spacing_m; }
     double length_m() const { return static_cast<double>(length_samples_) * route_->spacing_m; }
@@ -232,10 +319,21 @@ public:
     std::uint64_t window_steps(std::size_t k) const { return ring_[k % WindowCapacity].steps; }
     LimitStatus window_status(std::size_t k) const { return ring_[k % WindowCapacity].status; }
     std::size_t next_window() const { return next_; }
+    // The windows the last work() finished, in order (for logs: a re-searched
+    // or refined window is not the last new one); at most kCompletedCapacity.
+    std::size_t windows_completed() const { return completed_count_; }
+    std::size_t completed_window(std::size_t i) const { return completed_[i]; }
     // Route samples scanned by work() so far (level checks, clean starts, onsets).
     std::uint64_t samples_scanned() const { return scanned_; }
     // How often the ring was re-seeded after an odometer jump.
     std::size_t reseeds() const { return reseeds_; }
+    // How often a window was searched again because the truck's speed left
+    // the band it was searched for.
+    std::size_t speed_resets() const { return speed_resets_; }
+    // Band answers made exact by the spec's search in the budget left over.
+    std::size_t refinements() const { return refinements_; }
+    // Whether window k's answer (in the ring) is the spec's, every sweep speed.
+    bool window_exact(std::size_t k) const { return ring_[k % WindowCapacity].exact; }
     // Route samples a scan may check for the cost of one model step: a sample
     // is a few integer operations, a model step over a thousand instructions.
     static constexpr std::uint64_t kScanSamplesPerStep = 16;
@@ -266,6 +364,7 @@ public:
         WindowLimit w;
         if (k >= windows_) return w;
         Job job = begin_job(k);
+        job.band = SpeedBand{};  // the spec's search: every sweep speed
         for (int slice = 0; slice < 100000; ++slice) {
             std::uint64_t units = std::uint64_t{1000000} * kScanSamplesPerStep;
             if (advance(job, units, config, search, w)) break;
@@ -276,7 +375,7 @@ public:
     // The road the search of window k runs: from its clean start.
     RoadSource<T> window_road(std::size_t k) const {
         const std::size_t first =
-            k == next_ && job_.phase == Phase::searching ? job_.first : k * hop_samples_;
+            k == job_.k && job_.phase == Phase::searching ? job_.first : k * hop_samples_;
         return RoadSource<T>::route(route_, P(sample_m(first)), P(window_to_m(k)));
     }
 
@@ -295,7 +394,7 @@ private:
         slot.start_m = sample_m(first);
         slot.apply_from_m = slot.start_m;
         slot.apply_to_m = window_to_m(k);
-        if (s == LimitStatus::found || s == LimitStatus::below_range) {
+        if (s == LimitStatus::found || s == LimitStatus::below_range || s == LimitStatus::over_band) {
             const double over_m = static_cast<double>(search.over_front_x_m());
             slot.apply_from_m = sample_m(onset);
             slot.apply_to_m = over_m;
@@ -304,6 +403,17 @@ private:
         } else if (s == LimitStatus::invalid) {
             slot.limit_kmh = 0.0;  // a search that could not run never says "comfortable"
         }
+        // The answer holds down to the lowest speed tried (below it a resonance
+        // may hide) and, when the band ended comfortable below the sweep's top,
+        // up to where the warning would start to read that top as a limit.
+        slot.below = s == LimitStatus::over_band;
+        if (s == LimitStatus::found || s == LimitStatus::above_range || s == LimitStatus::over_band) {
+            const double from = search.checked_from_kmh();
+            slot.valid_from_kmh = from > config_.sweep.v_lo_kmh ? from : 0.0;
+            if (!search.reached_top()) slot.valid_to_kmh = slot.limit_kmh - warning_span_kmh_;
+        }
+        // Every grid speed's answer (a band that reached both ends, or no band).
+        slot.exact = slot.valid_from_kmh == 0.0 && slot.valid_to_kmh == kMaxSweepTopKmh;
         return slot;
     }
 
@@ -323,12 +433,14 @@ private:
         std::size_t cursor = 0;    // the sample being scanned
         std::size_t scan_end = 0;  // the scan's last sample
         RouteChord line{};         // the line being departed from
+        SpeedBand band{};          // the sweep speeds its search asks about
+        bool refine = false;       // the spec's search of a window the band searched
         LimitStatus status = LimitStatus::invalid;
         std::uint64_t scanned = 0;  // samples scanned so far
         bool clean = false;         // its start has 8 m of straight run-up before it
     };
 
-    Job begin_job(std::size_t k) const {
+    Job begin_job(std::size_t k, bool refine = false) const {
         Job j;
         j.phase = Phase::level_scan;
         j.k = k;
@@ -337,6 +449,8 @@ private:
         j.line = chord_between(*route_, j.first, j.last);
         j.cursor = j.first + 1;
         j.scan_end = j.last;
+        j.refine = refine;
+        j.band = refine ? SpeedBand{} : band_at(speed_kmh_, window_to_m(k) - front_x_m_);
         return j;
     }
 
@@ -402,7 +516,7 @@ private:
                     }
                     const RoadSource<T> road =
                         RoadSource<T>::route(route_, P(sample_m(j.first)), P(window_to_m(j.k)));
-                    search.start(*params_, features_, road, config);
+                    search.start(*params_, features_, road, config, j.band);
                     j.phase = Phase::searching;
                     ++phase_changes;
                     break;
@@ -414,7 +528,8 @@ private:
                     j.status = search.run(steps);
                     units -= (search.steps() - before) * kScanSamplesPerStep;
                     if (j.status == LimitStatus::running) return false;
-                    if (j.status != LimitStatus::found && j.status != LimitStatus::below_range) {
+                    if (j.status != LimitStatus::found && j.status != LimitStatus::below_range &&
+                        j.status != LimitStatus::over_band) {
                         out = result_of(j.k, j.first, j.first, j.clean, j.status, search);
                         return true;
                     }
@@ -442,10 +557,35 @@ private:
         return false;
     }
 
+    // The window work() searches next: the nearest stale one in the ring, else
+    // the next new one if the ring has room; windows_ when none. O(WindowCapacity).
+    // Then, with refine set, the nearest band answer to make exact.
+    std::size_t window_to_search(bool& refine) const {
+        refine = false;
+        for (std::size_t k = oldest_; k < next_; ++k)
+            if (ring_[k % WindowCapacity].stale) return k;
+        if (next_ < windows_ && next_ - oldest_ < WindowCapacity) return next_;
+        for (std::size_t k = oldest_; k < next_; ++k)
+            if (!ring_[k % WindowCapacity].exact) {
+                refine = true;
+                return k;
+            }
+        return windows_;
+    }
+
+    static bool holds(const Slot& slot, double speed_kmh) {
+        return !(speed_kmh < slot.valid_from_kmh) && !(speed_kmh > slot.valid_to_kmh);
+    }
+    // Whether a band's answer can hold at this speed.
+    bool covers(const SpeedBand& b, double speed_kmh) const {
+        return !(speed_kmh < b.from_kmh) && !(speed_kmh > b.to_kmh - warning_span_kmh_);
+    }
+
     static void take(LimitAhead& a, const Slot& slot) {
-        if (slot.limit_kmh < a.limit_kmh) {
+        if (slot.limit_kmh < a.limit_kmh || (slot.limit_kmh == a.limit_kmh && slot.below)) {
             a.limit_kmh = slot.limit_kmh;
             a.from_m = slot.apply_from_m;
+            a.below = slot.below;
         }
     }
 
@@ -453,6 +593,7 @@ private:
         slot = WindowLimit{};
         slot.status = LimitStatus::above_range;
         slot.level = true;
+        slot.exact = true;  // level at every speed
         slot.steps = 0;
         slot.limit_kmh = config_.sweep.v_hi_kmh;
         slot.start_m = window_from_m(k);
@@ -474,15 +615,30 @@ private:
     }
 
     std::uint64_t worst_window_steps(double wheelbase_m) const {
+        return worst_band_steps(wheelbase_m, SpeedBand{}, true);
+    }
+
+    // Every grid speed of the band comfortable (and with bisect, a bisection
+    // at its lowest on top): O(sweep speeds).
+    std::uint64_t worst_band_steps(double wheelbase_m, const SpeedBand& band, bool bisect) const {
         const SweepConfig& s = config_.sweep;
         const double length_m = static_cast<double>(length_samples_) * route_->spacing_m + wheelbase_m;
         const auto run = [&](double kmh) {
             return run_steps(length_m / (kmh / 3.6) + kRunTailS, config_.run.dt_s) + 1.0;
         };
         double total = 0.0;
+        double lowest = s.v_hi_kmh;
         const double sweeps = (s.v_hi_kmh - s.v_lo_kmh) / s.sweep_step_kmh;
-        for (double i = 0.0; i <= sweeps + 1e-9; i += 1.0) total += run(s.v_lo_kmh + i * s.sweep_step_kmh);
-        for (double gap = s.sweep_step_kmh; gap > s.resolution_kmh; gap *= 0.5) total += run(s.v_lo_kmh);
+        for (double i = 0.0; i <= sweeps + 1e-9; i += 1.0) {
+            const double v = s.v_lo_kmh + i * s.sweep_step_kmh;
+            // The grid speeds the band's search tries: those inside it and one beyond each end.
+            if (v < band.from_kmh - s.sweep_step_kmh + 1e-9 || v > band.to_kmh + s.sweep_step_kmh - 1e-9)
+                continue;
+            if (v < lowest) lowest = v;
+            total += run(v);
+        }
+        if (bisect)
+            for (double gap = s.sweep_step_kmh; gap > s.resolution_kmh; gap *= 0.5) total += run(lowest);
         // The scans: the level check and the onset over the window, the clean
         // start's candidates over their run-ups.
         const double scanned =
@@ -503,16 +659,29 @@ private:
     std::size_t core_offset_samples_ = 0;
     std::size_t windows_ = 0;
     std::size_t oldest_ = 0;  // the first window still in the ring
-    std::size_t next_ = 0;    // the window being searched (or next to be)
+    std::size_t next_ = 0;    // the first window not yet searched
     std::size_t searched_ = 0;
     std::uint64_t worst_steps_ = 0;
     double wheelbase_m_ = 0.0;
     std::int64_t feature_counts_ = 0;  // the feature threshold, 1/256 counts
     std::int64_t level_counts_ = 0;    // kLevelM, 1/256 counts
     std::size_t start_search_samples_ = 0;
-    Job job_{};  // the window being worked on (next_)
+    Job job_{};  // the window being worked on (next_, or a stale one before it)
     std::size_t reseeds_ = 0;
     std::uint64_t scanned_ = 0;
+    bool band_on_ = false;            // a band search (MonitorCalibration::search_speed_band)
+    double band_kmh_ = 0.0;           // its reach below and above the truck's speed
+    double warning_span_kmh_ = 0.0;   // the warning's margin plus hysteresis
+    double speed_kmh_ = 0.0;          // the truck's, at the last track_speed()
+    double front_x_m_ = 0.0;          // and its front axle's position
+    double band_accel_mps2_ = 0.0;    // the acceleration a band plans for
+    std::uint64_t refine_units_ = 0;  // refinement's share of a tick, scan units
+    std::size_t speed_resets_ = 0;
+    // A work() finishes at most this many windows (level ones are quick): the rest next tick.
+    static constexpr std::size_t kCompletedCapacity = 8;
+    std::size_t refinements_ = 0;
+    std::size_t completed_[kCompletedCapacity] = {};
+    std::size_t completed_count_ = 0;
     static constexpr double kLevelM = 0.5e-3;  // a level window's largest departure
     static constexpr double kJoinM = 0.5;      // rough ranges this close are one rough road
 };

@@ -56,6 +56,19 @@ struct MonitorCalibration {
     // to 125 km/h, then bisection to 0.5 km/h (the spec's sweep is 1 km/h steps
     // to 150 and bisection to 0.1: about three times the work).
     SweepConfig sweep{5.0, 125.0, 10.0, 0.5};
+    // Ask only about the speeds the truck can reach while a window is ahead:
+    // the band of sweep speeds from the truck's speed less search_band_kmh to
+    // the speed it reaches at the window's end accelerating at
+    // search_accel_mps2, plus the warning's margin, hysteresis and
+    // search_band_kmh (lookahead_limits.hpp). A window's answer holds while
+    // the truck's speed stays in its band; beyond, the window is searched
+    // again. The budget left over refines band answers into the spec's, at
+    // most refine_steps_per_tick a tick (0: never; an ECU saves its mean load).
+    // Off: the whole sweep for every window (the spec's limit, as a map holds it).
+    bool search_speed_band = true;
+    double search_band_kmh = 5.0;
+    double search_accel_mps2 = 1.5;  // a brisk truck: faster, windows are searched again
+    std::uint32_t refine_steps_per_tick = 1000000;
     // Model steps a tick may do in all: the digital twin's first, the look-ahead
     // search gets the rest.
     std::uint32_t budget_steps_per_tick = 200;
@@ -130,6 +143,8 @@ constexpr CalibrationCheck check_calibration(const MonitorCalibration& c) {
         case SweepField::none:
             break;
     }
+    if (!not_negative(c.search_band_kmh) || c.search_band_kmh > 1000.0) return {"search_band_kmh"};
+    if (!not_negative(c.search_accel_mps2) || c.search_accel_mps2 > 100.0) return {"search_accel_mps2"};
     // And one a window's search can afford: at most 1000 sweep speeds.
     if ((c.sweep.v_hi_kmh - c.sweep.v_lo_kmh) / c.sweep.sweep_step_kmh > 1000.0)
         return {"sweep.sweep_step_kmh"};

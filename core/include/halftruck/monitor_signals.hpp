@@ -139,6 +139,10 @@ struct MonitorOutputs {
     LimitState limit_state = LimitState::not_ready;
     double limit_ahead_kmh = 0.0;  // meaningful unless nothing at all is ready
     bool limit_known = false;      // at least one window in the look-ahead is ready
+    // The limit lies below limit_ahead_kmh: the search asked only about the
+    // speeds around the truck's, and the lowest of them was already over
+    // (searched further as the truck slows down).
+    bool limit_below = false;
     double limit_from_m = 0.0;
     double lookahead_m = 0.0;
     // Measured RCL from the accelerometer (valid only with a sound sensor).

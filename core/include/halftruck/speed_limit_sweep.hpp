@@ -83,6 +83,7 @@ enum class LimitStatus {
     found,        // limit_kmh is the largest comfortable speed, to the resolution
     above_range,  // no speed up to v_hi exceeds the limit
     below_range,  // v_lo already exceeds it
+    over_band,    // a band search's lowest speed already exceeds it: the limit lies below, unsearched
     invalid,      // bad configuration, or a run could not start
 };
 
@@ -96,25 +97,54 @@ constexpr const char* limit_status_name(LimitStatus s) {
             return "above_range";
         case LimitStatus::below_range:
             return "below_range";
+        case LimitStatus::over_band:
+            return "over_band";
         case LimitStatus::invalid:
             return "invalid";
     }
     return "unknown";
 }
 
+// The grid speeds a search tries: from the first to the last sweep speed by
+// index (v_lo + i step). The whole sweep unless the caller asks for a band.
+struct SpeedBand {
+    double from_kmh = 0.0;            // the band's lowest speed: the grid speed at or below it
+    double to_kmh = kMaxSweepTopKmh;  // its highest: the grid speed at or above it
+};
+
 class SpeedLimitSweep {
 public:
-    LimitStatus start(const SweepConfig& config) {
+    // The spec's search: every sweep speed from v_lo up to the first over the
+    // limit, then bisection below it.
+    LimitStatus start(const SweepConfig& config) { return start(config, SpeedBand{}); }
+
+    // A search of the band's grid speeds (the grid speed at or below from_kmh
+    // to the one at or above to_kmh): up from the band's lowest to the first
+    // over the limit, then bisection below it, as the spec's search does. When
+    // the band's lowest is already over: over_band (below_range if that is
+    // v_lo), the limit lies below it and is not searched. All comfortable up to
+    // the band's top: above_range, limit_kmh() that top. So the answer is the
+    // spec's whenever no grid speed below checked_from_kmh() is over the limit:
+    // a caller that knows the truck's speed stays above that asks only about
+    // the speeds it can reach, and asks again when it leaves them.
+    LimitStatus start(const SweepConfig& config, const SpeedBand& band) {
         config_ = config;
-        index_ = 0;
         bisecting_ = false;
         lo_kmh_ = config.v_lo_kmh;
         hi_kmh_ = config.v_hi_kmh;
         lo_rcl_db_ = 0.0;
         halvings_ = 0;
-        const bool valid = check_sweep(config) == SweepField::none;
+        const bool valid = check_sweep(config) == SweepField::none && is_finite(band.from_kmh) &&
+                           is_finite(band.to_kmh) && !(band.to_kmh < band.from_kmh);
         count_ = valid ? sweep_speed_count(config) : 0;
-        next_kmh_ = config.v_lo_kmh;
+        first_ = last_ = index_ = 0;
+        if (valid) {
+            first_ = grid_index_below(band.from_kmh);
+            last_ = grid_index_above(band.to_kmh);
+            if (last_ < first_) last_ = first_;
+        }
+        index_ = first_;
+        next_kmh_ = speed_at(index_);
         status_ = valid ? LimitStatus::running : LimitStatus::invalid;
         return status_;
     }
@@ -127,19 +157,19 @@ public:
         if (status_ != LimitStatus::running) return status_;
         const double speed = next_kmh_;
         if (!bisecting_) {
-            if (over && index_ == 0) {
+            if (over && index_ == first_) {
                 lo_kmh_ = hi_kmh_ = speed;
                 lo_rcl_db_ = peak_rcl_db;
-                return status_ = LimitStatus::below_range;
+                return status_ = index_ == 0 ? LimitStatus::below_range : LimitStatus::over_band;
             }
             if (!over) {
                 lo_kmh_ = speed;
                 lo_rcl_db_ = peak_rcl_db;
-                if (++index_ >= count_) {
+                if (index_ >= last_) {
                     hi_kmh_ = speed + config_.sweep_step_kmh;
                     return status_ = LimitStatus::above_range;
                 }
-                next_kmh_ = config_.v_lo_kmh + static_cast<double>(index_) * config_.sweep_step_kmh;
+                next_kmh_ = speed_at(++index_);
                 return status_;
             }
             hi_kmh_ = speed;
@@ -160,20 +190,47 @@ public:
     void fail() { status_ = LimitStatus::invalid; }
 
     LimitStatus status() const { return status_; }
-    // The largest speed known comfortable (v_lo when below range, the last
-    // sweep speed when above).
+    // The largest speed known comfortable (v_lo when below range, the band's
+    // lowest when over it, the last sweep speed tried when above).
     double limit_kmh() const { return lo_kmh_; }
     double rcl_at_limit_db() const { return lo_rcl_db_; }
-    // The lowest speed known over the limit (past v_hi when none is).
+    // The lowest speed known over the limit (past the last tried when none is).
     double first_over_kmh() const { return hi_kmh_; }
     bool bisecting() const { return bisecting_; }
     int halvings() const { return halvings_; }  // bisection speeds asked for so far
+    // The lowest grid speed tried: the answer is the spec's for a road with no
+    // grid speed below it over the limit. v_lo for the spec's search.
+    double checked_from_kmh() const { return speed_at(first_); }
+    // Whether the search tried every grid speed up to the sweep's top (or found
+    // an over speed below it): false for a band that ended comfortable below it.
+    bool reached_top() const { return status_ != LimitStatus::above_range || last_ + 1 >= count_; }
 
 private:
+    double speed_at(std::uint64_t i) const {
+        return config_.v_lo_kmh + static_cast<double>(i) * config_.sweep_step_kmh;
+    }
+    // The last grid index at or below v (0 below v_lo), the first at or above
+    // it (the top's above v_hi); bounded by the grid's size.
+    std::uint64_t grid_index_below(double v) const {
+        const double u = (v - config_.v_lo_kmh) / config_.sweep_step_kmh + 1e-9;
+        if (!(u > 0.0)) return 0;
+        if (u >= static_cast<double>(count_ - 1)) return count_ - 1;
+        return static_cast<std::uint64_t>(u);
+    }
+    std::uint64_t grid_index_above(double v) const {
+        const double u = (v - config_.v_lo_kmh) / config_.sweep_step_kmh - 1e-9;
+        if (!(u > 0.0)) return 0;
+        if (u >= static_cast<double>(count_ - 1)) return count_ - 1;
+        const std::uint64_t i = static_cast<std::uint64_t>(u);
+        return static_cast<double>(i) < u ? i + 1 : i;
+    }
+
     SweepConfig config_{};
     LimitStatus status_ = LimitStatus::invalid;
     std::uint64_t index_ = 0;
     std::uint64_t count_ = 0;
+    std::uint64_t first_ = 0;  // the band's lowest grid index
+    std::uint64_t last_ = 0;   // and its highest
     double next_kmh_ = 0.0;
     double lo_kmh_ = 0.0;
     double hi_kmh_ = 0.0;

@@ -21,8 +21,10 @@
 #include "output_file.hpp"
 #include "param_file.hpp"
 #include "road_file.hpp"
+#include "route_c_array.hpp"
 #include "route_table.hpp"
 #include "run_options.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 
@@ -51,6 +53,8 @@ std::vector<OptionSpec> map_options() {
         {"image", true, false, "FILE.bin", "write the flash image"},
         {"c-array", true, false, "FILE.c", "write the flash image as a C array"},
         {"c-name", true, false, "NAME", "the C array's name (default comfort_limit_map)"},
+        {"route-c-array", true, false, "FILE.c", "write the route table the map was built for as C arrays"},
+        {"route-c-name", true, false, "NAME", "the route's C names' stem (default route_table)"},
     };
     for (auto& o : road_file_option_specs()) table.push_back(o);
     table.push_back({"route-spacing-m", true, false, "S",
@@ -297,7 +301,8 @@ int check_image(const ParsedOptions& options, const std::string& image_path) {
 int map_manifest(const ParsedOptions& options, const std::string& manifest_path) {
     const auto out = options.value("out");
     if (!out) throw InputError("map: --manifest needs --out DIR for the results");
-    for (const char* single : {"route-file", "json", "csv", "windows", "plot", "image", "c-array", "params"})
+    for (const char* single :
+         {"route-file", "json", "csv", "windows", "plot", "image", "c-array", "route-c-array", "params"})
         if (options.has(single))
             throw InputError(std::string("map: --") + single +
                              " is for one route; with --manifest each route's results go to --out");
@@ -348,6 +353,10 @@ int map_command(const std::vector<std::string>& args) {
     if (!is_c_identifier(c_name))
         throw InputError("map: --c-name " + text::quote(c_name) +
                          ": not a C identifier (letters, digits, _)");
+    const std::string route_c_name = options.value("route-c-name").value_or("route_table");
+    if (!is_c_identifier(route_c_name))
+        throw InputError("map: --route-c-name " + text::quote(route_c_name) +
+                         ": not a C identifier (letters, digits, _)");
     const MapRoute r = read_route(*route_file, options);
     const MapBuildConfig config = build_config(options, "");
     if (const auto plot = options.value("plot")) check_plot_target(*plot);
@@ -356,6 +365,8 @@ int map_command(const std::vector<std::string>& args) {
     if (const auto path = options.value("csv")) csv.emplace(*path);
     if (const auto path = options.value("windows")) windows.emplace(*path);
     if (const auto path = options.value("c-array")) c_array.emplace(*path);
+    std::optional<OutputFile> route_c;
+    if (const auto path = options.value("route-c-array")) route_c.emplace(*path);
     if (const auto path = options.value("image")) write_binary_file(*path, {});
 
     const RouteMap map = build_route_map(r.table.route(), config);
@@ -366,6 +377,10 @@ int map_command(const std::vector<std::string>& args) {
         c_array->print("%s", map_c_array(image, c_name, *route_file).c_str());
         c_array->close();
     }
+    if (route_c) {
+        route_c->print("%s", route_c_array(r.table.route(), route_c_name, *route_file).c_str());
+        route_c->close();
+    }
     if (const auto path = options.value("image")) write_binary_file(*path, image);
     if (const auto plot = options.value("plot")) write_map_plot(map, r.table.route(), *route_file, *plot);
     if (options.has("json")) {
@@ -373,8 +388,9 @@ int map_command(const std::vector<std::string>& args) {
         return 0;
     }
     print_text(map, r, image.size(), config.threads);
-    for (const char* o : {"csv", "windows", "plot", "image", "c-array"})
-        if (const auto path = options.value(o)) std::printf("wrote %s\n", path->c_str());
+    for (const char* o : {"csv", "windows", "plot", "image", "c-array", "route-c-array"})
+        if (const auto path = options.value(o))
+            std::printf("wrote %s\n", text::printable_line(*path).c_str());
     return 0;
 }
 

@@ -275,6 +275,52 @@ TEST(MapCli, CArrayHoldsTheImage) {
     EXPECT_THAT(bad.err, HasSubstr("not a C identifier"));
 }
 
+// The integrator's flow (docs/map.md): the route table and its map as C
+// arrays, linked into a program that opens the map against that route with the
+// core's reader, as the firmware does. Any byte of either off: not ok.
+TEST(MapCli, RouteCArrayIsTheRouteTheMapOpensAgainst) {
+    if (std::system("command -v c++ >/dev/null 2>&1") != 0 ||
+        std::system("command -v cc >/dev/null 2>&1") != 0)
+        GTEST_SKIP() << "no C and C++ compilers";
+    const std::string dir = scratch_dir();
+    const CliResult r =
+        run_halftruck(map_of("--c-array " + dir + "/map_data.c --c-name route_map --route-c-array " + dir +
+                             "/route_data.c --route-c-name route"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("wrote " + dir + "/route_data.c"));
+    write_text(
+        dir + "/open.cpp",
+        "#include <cstdio>\n#include \"halftruck/comfort_limit_map.hpp\"\n"
+        "extern \"C\" {\nextern const uint8_t route_map[];\nextern const size_t route_map_size;\n"
+        "extern const int16_t route_counts[];\nextern const size_t route_count;\n"
+        "extern const double route_spacing_m, route_quantum_m, route_base_elevation_m, route_begin_m;\n}\n"
+        "int main() {\n  halftruck::CompactRoute r;\n  r.counts = route_counts;\n  r.count = route_count;\n"
+        "  r.spacing_m = route_spacing_m;\n  r.quantum_m = route_quantum_m;\n"
+        "  r.base_elevation_m = route_base_elevation_m;\n  r.begin_m = route_begin_m;\n"
+        "  halftruck::ComfortLimitMap map;\n"
+        "  const auto s = map.open(route_map, route_map_size, r);\n"
+        "  std::printf(\"%d %zu\\n\", static_cast<int>(s), route_count);\n"
+        "  return s == halftruck::MapStatus::ok ? 0 : 1;\n}\n");
+    const std::string build =
+        "cc -std=c99 -Wall -Wextra -Werror -pedantic -c -o " + dir + "/route_data.o " + dir +
+        "/route_data.c && cc -std=c99 -c -o " + dir + "/map_data.o " + dir +
+        "/map_data.c && c++ -std=c++17 -Wall -Wextra -Werror -I" HALFTRUCK_SOURCE_DIR "/core/include -o " +
+        dir + "/open " + dir + "/open.cpp " + dir + "/route_data.o " + dir + "/map_data.o";
+    ASSERT_EQ(std::system(build.c_str()), 0) << build;
+    EXPECT_EQ(std::system((dir + "/open").c_str()), 0) << "the map does not open against its own route table";
+    // One count changed: the route checksum no longer matches.
+    std::string route_c = read_text(dir + "/route_data.c");
+    const auto at = route_c.find("_counts[] = {\n    ");
+    ASSERT_NE(at, std::string::npos);
+    route_c.insert(at + 19, "1 + ");
+    write_text(dir + "/route_data.c", route_c);
+    ASSERT_EQ(std::system(build.c_str()), 0) << build;
+    EXPECT_NE(std::system((dir + "/open").c_str()), 0) << "a map opened against another route";
+    const CliResult bad = run_halftruck(map_of("--route-c-array " + dir + "/x.c --route-c-name a-b"));
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_THAT(bad.err, HasSubstr("--route-c-name 'a-b': not a C identifier"));
+}
+
 TEST(MapCli, PlotWithAHostileFileName) {
     if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
     const std::string dir = scratch_dir();

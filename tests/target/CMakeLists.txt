@@ -70,3 +70,17 @@ halftruck_target_image(fixed_rate_loop_test fixed_rate_loop_test.cpp ${platform_
 add_test(NAME target_fixed_rate_loop
   COMMAND ${qemu_run} -icount shift=0,sleep=off -kernel $<TARGET_FILE:fixed_rate_loop_test>)
 set_tests_properties(target_fixed_rate_loop PROPERTIES TIMEOUT 120)
+
+# The ECU benchmark over the bundled route and its map, linked from C arrays
+# that ./scripts/bench ecu generates with `halftruck map` into
+# HALFTRUCK_BENCH_DATA (bench_route.c, bench_map.c). Not a test: it measures.
+set(HALFTRUCK_BENCH_DATA "" CACHE PATH "Directory with bench_route.c and bench_map.c (./scripts/bench ecu)")
+if(HALFTRUCK_BENCH_DATA AND EXISTS ${HALFTRUCK_BENCH_DATA}/bench_route.c
+   AND EXISTS ${HALFTRUCK_BENCH_DATA}/bench_map.c)
+  enable_language(C)  # the data are C99, as an integrator's would be
+  halftruck_target_image(monitor_bench monitor_bench.cpp ${platform_dir}/systick.cpp
+                         ${platform_dir}/cortex_m_platform.cpp
+                         ${HALFTRUCK_BENCH_DATA}/bench_route.c ${HALFTRUCK_BENCH_DATA}/bench_map.c)
+  # As the firmware is built: its flash figure is the product's.
+  target_compile_options(monitor_bench PRIVATE -O2 -finline-limit=30)
+endif()

@@ -269,6 +269,7 @@ public:
         payloads_ = payloads;
         cells_ = static_cast<std::size_t>(cells);
         cell_mm_ = cell_mm;
+        per_cell_m_ = 1.0 / cell_m();
         begin_m_ = begin_m;
         length_m_ = length_m;
         return MapStatus::ok;
@@ -288,10 +289,15 @@ public:
     // begin + cell * cell_m.
     std::size_t cell_of(double x_m) const {
         if (cells_ == 0) return 0;
-        const double u = (x_m - begin_m_) / cell_m();
+        // A multiply, not a division (the monitor asks twice a tick, and an ECU
+        // divides doubles in software), then one nudge where it rounded below a
+        // cell's edge, so the cell is the division's.
+        const double u = (x_m - begin_m_) * per_cell_m_;
         if (!(u > 0.0)) return 0;
         if (u >= static_cast<double>(cells_ - 1)) return cells_ - 1;
-        return static_cast<std::size_t>(u);
+        std::size_t k = static_cast<std::size_t>(u);
+        if (k + 1 < cells_ && x_m - begin_m_ >= static_cast<double>(k + 1) * cell_m()) ++k;
+        return k;
     }
 
     // The same from a position in whole millimetres past the route's begin
@@ -375,6 +381,7 @@ private:
     std::size_t payloads_ = 0;
     std::size_t cells_ = 0;
     std::uint32_t cell_mm_ = 0;
+    double per_cell_m_ = 0.0;  // 1 / the cell's length, 1/m
     double begin_m_ = 0.0;
     double length_m_ = 0.0;
 };

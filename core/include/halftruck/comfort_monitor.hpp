@@ -124,6 +124,8 @@ public:
             !measured_rms_.initialize(entries(cal.rms_tau_s / (cal.tick_period_s * block)),
                                       cal.rms_block_samples))
             return fail(MonitorStatus::window_not_fitting);
+        twin_db_.clear();
+        measured_db_.clear();
         if (!ahead_.initialize(params_, features, route, cal))
             return fail(MonitorStatus::search_not_starting);
         for (std::size_t k = 0; k < ahead_.window_count(); ++k)
@@ -138,6 +140,7 @@ public:
         monitor_us_ = 0;
         monitor_s_ = 0.0;
         twin_s_ = 0.0;
+        steps_per_s_ = 1.0 / cal.model_dt_s;  // a multiply a tick: an ECU divides doubles in software
         x_m_ = route.begin_m;
         pending_m_ = 0.0;
         last_odometer_m_ = 0.0;
@@ -163,6 +166,7 @@ public:
     // on, and the monitor keeps its own search. O(image + route), once.
     MapStatus attach_map(const std::uint8_t* bytes, std::size_t n) {
         map_status_ = ready_ ? map_.open(bytes, n, *route_) : MapStatus::not_open;
+        map_cache_ = MapCache{};
         if (map_status_ != MapStatus::ok) map_ = ComfortLimitMap{};
         map_refused_ = ready_ && map_status_ != MapStatus::ok;
         return map_status_;
@@ -193,7 +197,7 @@ public:
         // 2. Inputs.
         faults_.update(in, monitor_s_, late);
         const double speed_kmh = faults_.speed_kmh();
-        const double speed_mps = speed_kmh / 3.6;
+        const double speed_mps = speed_kmh * (1.0 / 3.6);
 
         // 3. Position along the route: the speed integrated, corrected towards
         // the odometer at a bounded rate; a reading far off is a jump.
@@ -203,7 +207,7 @@ public:
         // 4. The twin, following the position: at the measured speed, corrected
         // (beyond a 1 mm dead band) when the odometer or a capped tick moved it away.
         const std::uint32_t budget = c.budget_steps_per_tick;
-        double due = (monitor_s_ - twin_s_) / c.model_dt_s + 1e-6;
+        double due = (monitor_s_ - twin_s_) * steps_per_s_ + 1e-6;
         if (due > 1000.0) {  // more than a second behind (a long pause): let the time go
             twin_s_ = monitor_s_ - 1000.0 * c.model_dt_s;
             due = 1000.0;
@@ -232,6 +236,7 @@ public:
             if (measured_samples_ < measured_window_samples()) ++measured_samples_;
         } else if (measured_samples_ > 0) {
             measured_rms_.reset();
+            measured_db_.clear();
             measured_samples_ = 0;
         }
         const bool measured_valid = measured_samples_ >= measured_window_samples();
@@ -272,7 +277,7 @@ public:
         d.route_over = limit.state == LimitState::none_ahead;
         d.limit_kmh = limit.limit_kmh;
         d.rcl_valid = measured_valid;
-        d.rcl_db = measured_valid ? db_of(measured_rms_) : 0.0;
+        d.rcl_db = measured_valid ? measured_db_.of(measured_rms_) : 0.0;
         d.speed_fault = !faults_.speed_sound();
         warning_.update(monitor_s_, d);
 
@@ -282,7 +287,7 @@ public:
         out_.speed_kmh = speed_kmh;
         out_.front_x_m = x_m_;
         out_.predicted_acc_mps2 = as_double(twin_.current().comfort_acc_mps2);
-        out_.predicted_rcl_db = db_of(twin_rms_);
+        out_.predicted_rcl_db = twin_db_.of(twin_rms_);
         out_.limit_state = limit.state;
         out_.limit_known = limit.known;
         out_.limit_below = limit.below;
@@ -335,8 +340,19 @@ private:
     // The lowest of the map's cells over [from, to] for the payloads around the
     // mass (the lower of the two); false when the mass is outside the map's
     // payloads. O(cells in the look-ahead): 34 at 150 km/h, 4 s, 5 m cells.
-    bool map_limit(float mass_kg, double from_m, double to_m, LimitAhead& a) const {
-        const MapLimit lowest = map_.lowest_for_mass(mass_kg, map_.cell_of(from_m), map_.cell_of(to_m));
+    // The cells' lowest is kept until the range of cells or the mass changes
+    // (a new cell every 5 m: every 200 ticks at 90 km/h).
+    bool map_limit(float mass_kg, double from_m, double to_m, LimitAhead& a) {
+        const std::size_t first = map_.cell_of(from_m), last = map_.cell_of(to_m);
+        if (!map_cache_.valid || first != map_cache_.first || last != map_cache_.last ||
+            !(mass_kg == map_cache_.mass_kg)) {
+            map_cache_.lowest = map_.lowest_for_mass(mass_kg, first, last);
+            map_cache_.first = first;
+            map_cache_.last = last;
+            map_cache_.mass_kg = mass_kg;
+            map_cache_.valid = true;
+        }
+        const MapLimit& lowest = map_cache_.lowest;
         if (lowest.load != LoadStatus::ok) return false;
         a = LimitAhead{};
         if (from_m > route_->end_m()) {
@@ -405,6 +421,7 @@ private:
         twin_.initialize(params_, features_, whole, speed_mps < 0.0 ? 0.0 : speed_mps, cal_->model_dt_s,
                          start);
         twin_rms_.reset();
+        twin_db_.clear();
         twin_s_ = monitor_s_;
     }
 
@@ -421,6 +438,20 @@ private:
         const double ms = as_double(rms.mean_square());
         return ms > 0.0 ? rcl_db_of_mean_square(ms) : -__builtin_huge_val();
     }
+    // A window's RCL, worked out again only when the window moved (once a block
+    // of rms_block_samples): a double log10 costs an ECU 3 000 instructions.
+    struct DbCache {
+        std::size_t seen = ~std::size_t{0};
+        double db = 0.0;
+        double of(const RunningRms<T, RmsCapacity>& rms) {
+            if (rms.samples_seen() != seen) {
+                seen = rms.samples_seen();
+                db = db_of(rms);
+            }
+            return db;
+        }
+        void clear() { seen = ~std::size_t{0}; }
+    };
 
     VehicleParams params_{};
     const MonitorCalibration* cal_ = &kDefaultMonitorCalibration;
@@ -428,6 +459,14 @@ private:
     RideSimulation<T> twin_{};
     RunningRms<T, RmsCapacity> twin_rms_{};
     RunningRms<T, RmsCapacity> measured_rms_{};
+    DbCache twin_db_{}, measured_db_{};
+    struct MapCache {
+        bool valid = false;
+        std::size_t first = 0, last = 0;
+        float mass_kg = 0.0f;
+        MapLimit lowest{};
+    };
+    MapCache map_cache_{};
     LookaheadLimits<T, RmsCapacity, WindowCapacity> ahead_{};
     InputFaults faults_{};
     ComfortWarning warning_{};
@@ -437,6 +476,7 @@ private:
     std::uint64_t monitor_us_ = 0;  // monotonic time since the first tick
     double monitor_s_ = 0.0;        // the same in seconds
     double twin_s_ = 0.0;           // the time the twin has reached
+    double steps_per_s_ = 1000.0;   // 1 / model_dt_s
     double x_m_ = 0.0;              // front axle along the route
     double pending_m_ = 0.0;        // the odometer's correction still to make
     double last_odometer_m_ = 0.0;

@@ -60,7 +60,12 @@ public:
         const double ratio = duration / config.dt_s;
         if (!is_finite(ratio) || ratio > kMaxRunSteps) return ComfortRunStatus::too_long;
         total_steps_ = static_cast<std::uint64_t>(run_steps(duration, config.dt_s));
-        limit_sum_ = lit<Sq>(mean_square_at_db(config.limit_db) * static_cast<double>(rms_.window_entries()));
+        // The limit's mean square once per limit (a pow: 7 800 instructions on an ECU).
+        if (!(config.limit_db == limit_db_)) {
+            limit_db_ = config.limit_db;
+            limit_mean_square_ = mean_square_at_db(config.limit_db);
+        }
+        limit_sum_ = lit<Sq>(limit_mean_square_ * static_cast<double>(rms_.window_entries()));
         stop_at_limit_ = config.stop_at_limit;
         peak_sum_ = lit<Sq>(0.0);
         overall_sum_ = RunSum<Sq>{};
@@ -122,6 +127,8 @@ private:
     RunningRms<S, RmsCapacity> rms_{};
     SimSetup sim_setup_{};
     Sq limit_sum_ = lit<Sq>(0.0);
+    double limit_db_ = __builtin_nan("");  // the limit limit_mean_square_ is for (none yet)
+    double limit_mean_square_ = 0.0;
     Sq peak_sum_ = lit<Sq>(0.0);
     RunSum<Sq> overall_sum_{};  // compensated in float (run_sum.hpp)
     std::uint64_t total_steps_ = 0;

@@ -37,6 +37,9 @@ std::vector<OptionSpec> replay_options() {
                      "window's whole sweep (full, the limits a map holds)"});
     table.push_back({"budget-steps", true, false, "N",
                      "model steps a tick, the twin's and the search's (default 200; an ECU's is 20)"});
+    table.push_back({"refine-steps", true, false, "N",
+                     "of those, the most a tick spends refining band answers into the whole sweep's "
+                     "(default: all; an ECU's is 0)"});
     table.push_back(
         {"late-tick", true, true, "T:MS", "inject a late tick: the tick due at T s comes MS ms late"});
     table.push_back({"out", true, false, "log.csv", "write one row per tick"});
@@ -197,6 +200,12 @@ int replay_command(const std::vector<std::string>& args) {
                              ": expected a whole number of steps from " + text::format_number(least) +
                              " (the tick's twin steps and one) to 1000000");
         config.calibration.budget_steps_per_tick = static_cast<std::uint32_t>(*budget);
+    }
+    if (const auto refine = options.number("refine-steps")) {
+        if (!(*refine >= 0.0) || *refine > 1e6 || *refine != std::floor(*refine))
+            throw InputError("replay: --refine-steps " + text::format_number(*refine) +
+                             ": expected a whole number of steps from 0 to 1000000");
+        config.calibration.refine_steps_per_tick = static_cast<std::uint32_t>(*refine);
     }
     for (const std::string& late : options.values("late-tick"))
         config.late_ticks.push_back(parse_late_tick(late));

@@ -28,7 +28,8 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 # The golden vectors the emulated ECU compares against: generated from the same
 # core on the host, committed, and checked here to be what the core computes now.
 add_executable(halftruck_target_golden ${CMAKE_CURRENT_SOURCE_DIR}/target/target_golden.cpp)
-target_link_libraries(halftruck_target_golden PRIVATE halftruck_core halftruck_platform)
+# With the host's map builder: the firmware's route gets its comfort-limit map.
+target_link_libraries(halftruck_target_golden PRIVATE halftruck_host)
 add_test(NAME target_golden_vectors_up_to_date
   COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:halftruck_target_golden>
           -DCOMMITTED=${CMAKE_CURRENT_SOURCE_DIR}/target/golden_vectors.hpp

@@ -69,6 +69,7 @@ struct MonitorDigest {
     std::uint64_t windows_searched = 0;
     std::uint32_t max_steps_per_tick = 0;
     std::uint64_t overruns = 0;
+    std::uint64_t map_ticks = 0;  // ticks whose limit ahead came from a comfort-limit map
 };
 
 // Fills the digest from every tick's outputs.
@@ -88,6 +89,7 @@ public:
         }
         if (out.steps_this_tick > d_.max_steps_per_tick) d_.max_steps_per_tick = out.steps_this_tick;
         d_.total_steps = out.total_steps;
+        if (out.limit_from_map) ++d_.map_ticks;
         d_.windows_searched = out.windows_searched;
         previous_ = out;
         ++ticks_;
@@ -124,10 +126,13 @@ public:
     MonitorApp(ControllerPlatform& platform, const std::int16_t* counts)
         : route_(monitor_route(counts)), loop_(platform, monitor_) {}
 
-    bool initialize() {
-        return loop_
-            .initialize(damped_example_truck(), ModelFeatures::nonlinear(), route_, kFirmwareCalibration)
-            .ok();
+    // With a comfort-limit map (flash, built on the host for this route), the
+    // monitor reads its limits there; refused, initialize() fails.
+    bool initialize(const std::uint8_t* map = nullptr, std::size_t map_bytes = 0) {
+        const bool ok =
+            loop_.initialize(damped_example_truck(), ModelFeatures::nonlinear(), route_, kFirmwareCalibration)
+                .ok();
+        return ok && (map == nullptr || monitor_.attach_map(map, map_bytes) == MapStatus::ok);
     }
     bool step() { return loop_.step(); }
     const ControllerLoop<Monitor>& loop() const { return loop_; }

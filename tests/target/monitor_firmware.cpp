@@ -2,7 +2,8 @@
 // the Cortex-M platform: SysTick clock, warning lamp, semihosting log) over a
 // route compiled into flash, driven by a drive compiled in too. It compares its
 // run with the host's golden run of the same application and reports the cost
-// of a tick. Fixed point (the M3) must match bit for bit; float (the M4F) must
+// of a tick, searching on board and again with the route's comfort-limit map
+// in flash. Fixed point (the M3) must match bit for bit; float (the M4F) must
 // give the same events and limits, and predicted accelerations within 10 ppm of
 // their peak (newlib's sinf/cosf against glibc's: docs/ecu.md). The result is
 // the emulator's exit status.
@@ -70,44 +71,47 @@ private:
 
 #if defined(HALFTRUCK_TARGET_SCALAR_FIXED)
 const MonitorDigest& kGolden = kGoldenMonitorFixed;
+const MonitorDigest& kGoldenMap = kGoldenMonitorMapFixed;
 constexpr double kAccBarPpm = 0.0;  // bit for bit
 #else
 const MonitorDigest& kGolden = kGoldenMonitorFloat;
+const MonitorDigest& kGoldenMap = kGoldenMonitorMapFloat;
 constexpr double kAccBarPpm = 10.0;
 #endif
 
-// In static storage, as firmware keeps them.
-MonitorDigest g_digest;
-CompiledDrive g_drive;
-Recorder g_recorder(g_digest, g_drive);
-platform::CortexMPlatform g_platform(g_drive, g_recorder);
-MonitorApp<TargetScalar> g_app(g_platform, kMonitorRouteCounts);
+// In static storage, as firmware keeps them: the drive searching on board,
+// then again with the route's comfort-limit map in flash (kMonitorMap).
+MonitorDigest g_digest, g_digest_map;
+CompiledDrive g_drive, g_drive_map;
+Recorder g_recorder(g_digest, g_drive), g_recorder_map(g_digest_map, g_drive_map);
+platform::CortexMPlatform g_platform(g_drive, g_recorder), g_platform_map(g_drive_map, g_recorder_map);
+MonitorApp<TargetScalar> g_app(g_platform, kMonitorRouteCounts),
+    g_app_map(g_platform_map, kMonitorRouteCounts);
 
 double magnitude(double v) {
     return v < 0 ? -v : v;
 }
 
-int compare() {
+int compare(const MonitorDigest& run, const MonitorDigest& golden) {
     int failures = 0;
     const auto check = [&](bool ok, const char* what) {
         semihost_write(Line().text(ok ? "ok   " : "FAIL ").text(what).text("\n").c_str());
         failures += ok ? 0 : 1;
     };
-    bool events_equal = g_digest.events == kGolden.events;
-    for (int i = 0; events_equal && i < g_digest.events; ++i)
-        events_equal = g_digest.event_tick[i] == kGolden.event_tick[i] &&
-                       g_digest.event_kind[i] == kGolden.event_kind[i] &&
-                       (kAccBarPpm > 0.0 || g_digest.event_x_m[i] == kGolden.event_x_m[i]);
+    bool events_equal = run.events == golden.events;
+    for (int i = 0; events_equal && i < run.events; ++i)
+        events_equal = run.event_tick[i] == golden.event_tick[i] &&
+                       run.event_kind[i] == golden.event_kind[i] &&
+                       (kAccBarPpm > 0.0 || run.event_x_m[i] == golden.event_x_m[i]);
     check(events_equal, "warning and fault events: the host's, at the same ticks");
-    bool limits_equal = g_digest.samples == kGolden.samples;
+    bool limits_equal = run.samples == golden.samples;
     double peak = 0.0, worst = 0.0;
-    for (int i = 0; limits_equal && i < g_digest.samples; ++i) {
-        limits_equal = g_digest.limit_kmh[i] == kGolden.limit_kmh[i] &&
-                       g_digest.limit_state[i] == kGolden.limit_state[i];
-        peak = magnitude(kGolden.predicted_acc[i]) > peak ? magnitude(kGolden.predicted_acc[i]) : peak;
+    for (int i = 0; limits_equal && i < run.samples; ++i) {
+        limits_equal = run.limit_kmh[i] == golden.limit_kmh[i] && run.limit_state[i] == golden.limit_state[i];
+        peak = magnitude(golden.predicted_acc[i]) > peak ? magnitude(golden.predicted_acc[i]) : peak;
     }
-    for (int i = 0; i < g_digest.samples; ++i) {
-        const double e = magnitude(g_digest.predicted_acc[i] - kGolden.predicted_acc[i]);
+    for (int i = 0; i < run.samples; ++i) {
+        const double e = magnitude(run.predicted_acc[i] - golden.predicted_acc[i]);
         worst = e > worst ? e : worst;
     }
     check(limits_equal, "comfort limit ahead every 0.5 s: the host's");
@@ -119,14 +123,13 @@ int compare() {
                        .c_str());
     check(kAccBarPpm == 0.0 ? worst == 0.0 : worst_ppm <= kAccBarPpm,
           kAccBarPpm == 0.0 ? "predicted acceleration: bit for bit" : "predicted acceleration within 10 ppm");
-    check(
-        g_digest.total_steps == kGolden.total_steps && g_digest.windows_searched == kGolden.windows_searched,
-        "work: the same model steps and windows as the host");
+    check(run.total_steps == golden.total_steps && run.windows_searched == golden.windows_searched,
+          "work: the same model steps and windows as the host");
     bool warned_before = false;
-    for (int i = 0; i < g_digest.events; ++i)
-        warned_before = warned_before || (g_digest.event_kind[i] == 1 && g_digest.event_x_m[i] < kHumpStartM);
+    for (int i = 0; i < run.events; ++i)
+        warned_before = warned_before || (run.event_kind[i] == 1 && run.event_x_m[i] < kHumpStartM);
     check(warned_before, "the warning came on before the front axle reached the hump");
-    check(g_digest.max_steps_per_tick <= kFirmwareCalibration.budget_steps_per_tick,
+    check(run.max_steps_per_tick <= kFirmwareCalibration.budget_steps_per_tick,
           "no tick worked past its budget");
     return failures;
 }
@@ -148,7 +151,7 @@ int main() {
     }
     while (g_app.step()) {
     }
-    int failures = compare();
+    int failures = compare(g_digest, kGolden);
     const bool on_time = g_app.loop().overruns() == 0;
     semihost_write(Line()
                        .text(on_time ? "ok   " : "FAIL ")
@@ -173,6 +176,34 @@ int main() {
                        .integer(static_cast<std::int64_t>(sizeof(ComfortMonitor<TargetScalar>)))
                        .text(" bytes; route in flash ")
                        .integer(static_cast<std::int64_t>(sizeof(kMonitorRouteCounts)))
+                       .text(" bytes\n")
+                       .c_str());
+    // Again with the map: the limits read from flash, the search idle.
+    semihost_write("with the route's comfort-limit map in flash:\n");
+    if (!g_app_map.initialize(kMonitorMap, kMonitorMapBytes)) {
+        semihost_write("FAIL the monitor did not initialise or refused the map\nFAILED\n");
+        return 1;
+    }
+    while (g_app_map.step()) {
+    }
+    failures += compare(g_digest_map, kGoldenMap);
+    const bool all_map = g_digest_map.map_ticks == kDriveTicks && g_app_map.monitor().has_map();
+    semihost_write(Line()
+                       .text(all_map ? "ok   " : "FAIL ")
+                       .text("every tick's limit from the map (")
+                       .integer(static_cast<std::int64_t>(g_digest_map.map_ticks))
+                       .text(" of ")
+                       .integer(static_cast<std::int64_t>(kDriveTicks))
+                       .text(")\n")
+                       .c_str());
+    failures += all_map ? 0 : 1;
+    semihost_write(Line()
+                       .text("     instructions per monitor tick with the map: mean ")
+                       .decimal(g_recorder_map.mean_instructions(), 0)
+                       .text(", worst ")
+                       .decimal(g_recorder_map.worst_instructions(), 0)
+                       .text("; map in flash ")
+                       .integer(static_cast<std::int64_t>(kMonitorMapBytes))
                        .text(" bytes\n")
                        .c_str());
     failures += report_stack(512) ? 0 : 1;

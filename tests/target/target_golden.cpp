@@ -7,6 +7,8 @@
 #include <memory>
 #include <vector>
 
+#include "map_builder.hpp"
+#include "map_image.hpp"
 #include "monitor_app.hpp"
 #include "selftest_cases.hpp"
 
@@ -53,13 +55,26 @@ std::vector<std::int16_t> route_counts() {
     return c;
 }
 
+// The firmware route's comfort-limit map, as `halftruck map` builds it (the
+// spec's full search, one payload: the damped truck).
+std::vector<std::uint8_t> route_map(const std::int16_t* counts) {
+    const CompactRoute route = monitor_route(counts);
+    host::MapBuildConfig config;
+    config.payloads = {damped_example_truck()};
+    config.features = ModelFeatures::nonlinear();
+    config.calibration = kFirmwareCalibration;
+    return host::encode_map_image(host::build_route_map(route, config), route);
+}
+
 template <typename S>
-void print_monitor(const char* suffix, const char* digits, const std::int16_t* counts) {
+void print_monitor(const char* suffix, const char* digits, const std::int16_t* counts,
+                   const std::vector<std::uint8_t>* map = nullptr) {
     auto digest = std::make_unique<MonitorDigest>();
     DigestRecorder recorder(*digest);
     SimulatedPlatform platform(recorder);
     auto app = std::make_unique<MonitorApp<S>>(platform, counts);
-    if (!app->initialize()) std::fprintf(stderr, "the monitor did not initialise\n");
+    if (!app->initialize(map ? map->data() : nullptr, map ? map->size() : 0))
+        std::fprintf(stderr, "the monitor did not initialise\n");
     while (app->step()) {
     }
     digest->overruns = app->loop().overruns();
@@ -86,9 +101,10 @@ void print_monitor(const char* suffix, const char* digits, const std::int16_t* c
         "limit_kmh", [&](int i) { return d.limit_kmh[i]; }, d.samples, digits);
     list(
         "limit_state", [&](int i) { return static_cast<unsigned>(d.limit_state[i]); }, d.samples, "%u");
-    std::printf("    %lluu, %lluu, %uu, %lluu};\n\n", static_cast<unsigned long long>(d.total_steps),
+    std::printf("    %lluu, %lluu, %uu, %lluu, %lluu};\n\n", static_cast<unsigned long long>(d.total_steps),
                 static_cast<unsigned long long>(d.windows_searched),
-                static_cast<unsigned>(d.max_steps_per_tick), static_cast<unsigned long long>(d.overruns));
+                static_cast<unsigned>(d.max_steps_per_tick), static_cast<unsigned long long>(d.overruns),
+                static_cast<unsigned long long>(d.map_ticks));
 }
 
 }  // namespace
@@ -111,6 +127,15 @@ int main() {
     std::printf("};\n\n");
     print_monitor<float>("Float", "%.9g", counts.data());
     print_monitor<TargetFixed>("Fixed", "%.17g", counts.data());
+    const std::vector<std::uint8_t> map = route_map(counts.data());
+    std::printf("// The route's comfort-limit map (halftruck map, docs/map.md): in flash beside it.\n");
+    std::printf("inline constexpr std::size_t kMonitorMapBytes = %zu;\n", map.size());
+    std::printf("inline constexpr std::uint8_t kMonitorMap[kMonitorMapBytes] = {");
+    for (std::size_t i = 0; i < map.size(); ++i)
+        std::printf("%s%u", i ? (i % 20 ? ", " : ",\n    ") : "", static_cast<unsigned>(map[i]));
+    std::printf("};\n\n");
+    print_monitor<float>("MapFloat", "%.9g", counts.data(), &map);
+    print_monitor<TargetFixed>("MapFixed", "%.17g", counts.data(), &map);
     std::printf("}  // namespace halftruck::selftest\n// clang-format on\n");
     return 0;
 }

@@ -101,7 +101,8 @@ TEST(CalibrationRefusal, TheSweepCheckIsWhereAFixedPointSearchFails) {
     // A 3 mm bump: comfortable at every speed. A sweep the check refuses fails in
     // fixed point at its first run beyond 230.4 km/h; one it accepts ends.
     const TestRoute r(40.0, test_support::hump(0.003, 2.0, 20.0));
-    const auto road = RoadSource<FixedScalar<>>::route(&r.route, r.route.begin_m, r.route.end_m());
+    const auto road = RoadSource<FixedScalar<>>::route(&r.route, RoadPosition(r.route.begin_m),
+                                                       RoadPosition(r.route.end_m()));
     const auto search_with = [&](const SweepConfig& sweep) {
         LimitSearchConfig config;
         config.sweep = sweep;

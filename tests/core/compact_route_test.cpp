@@ -104,9 +104,9 @@ TEST(CompactRoute, ChecksHeaderAndWindow) {
 TEST(CompactRoute, FloatBuildReadsTheSameHeights) {
     const TestRoute r(50.0, [](double x) { return 0.05 * std::sin(x); });
     const auto d = RoadSource<double>::route(&r.route, 5.0, 45.0);
-    const auto f = RoadSource<float>::route(&r.route, 5.0, 45.0);
+    const auto f = RoadSource<float>::route(&r.route, RoadPosition(5.0), RoadPosition(45.0));
     for (double x = 0.0; x < 50.0; x += 0.31)
-        EXPECT_NEAR(f.at(x).elevation_m, d.at(x).elevation_m, 1e-7) << x;
+        EXPECT_NEAR(f.at(RoadPosition(x)).elevation_m, d.at(x).elevation_m, 1e-7) << x;
 }
 
 }  // namespace

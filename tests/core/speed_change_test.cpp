@@ -10,17 +10,37 @@
 namespace halftruck {
 namespace {
 
-// One RK4 step written out from the spec, at constant speed v from front position x.
+// Where the front axle is after `steps` steps of h at v from 0, on the positions'
+// grid with its fraction of a unit (road_position.hpp), as the core keeps it.
+struct GridPlace {
+    RoadPosition x{};
+    std::uint32_t fraction = 0;
+};
+GridPlace after_steps(int steps, double v, double h) {
+    GridPlace p;
+    const FineDistance d = fine_distance(h * v);
+    for (int i = 0; i < steps; ++i) p.x = advanced_by(p.x, p.fraction, d);
+    return p;
+}
+
+// One RK4 step written out from the spec, at constant speed v from front position x:
+// the stages at x + h v / 2 and x + h v, on the grid as the core puts them.
 VehicleState<double> reference_step(const HalfTruckModel<double>& model, const RoadSource<double>& road,
-                                    const VehicleState<double>& y, double x, double v, double h) {
-    const double b = model.wheelbase_m();
-    auto rate = [&](const VehicleState<double>& s, double front_x) {
-        return model.evaluate(s, road.at(front_x), road.at(front_x - b), v).rate;
+                                    const VehicleState<double>& y, GridPlace x, double v, double h) {
+    const RoadPosition b(model.wheelbase_m());
+    auto rate = [&](const VehicleState<double>& s, RoadPosition front_x) {
+        return model
+            .evaluate(s, road.at(static_cast<double>(front_x)), road.at(static_cast<double>(front_x - b)), v)
+            .rate;
     };
-    const StateRate<double> k1 = rate(y, x);
-    const StateRate<double> k2 = rate(advanced(y, k1, 0.5 * h), x + 0.5 * h * v);
-    const StateRate<double> k3 = rate(advanced(y, k2, 0.5 * h), x + 0.5 * h * v);
-    const StateRate<double> k4 = rate(advanced(y, k3, h), x + h * v);
+    const FineDistance step = fine_distance(h * v);
+    std::uint32_t mid_fraction = x.fraction, end_fraction = x.fraction;
+    const RoadPosition mid = advanced_by(x.x, mid_fraction, half_of(step));
+    const RoadPosition end = advanced_by(x.x, end_fraction, step);
+    const StateRate<double> k1 = rate(y, x.x);
+    const StateRate<double> k2 = rate(advanced(y, k1, 0.5 * h), mid);
+    const StateRate<double> k3 = rate(advanced(y, k2, 0.5 * h), mid);
+    const StateRate<double> k4 = rate(advanced(y, k3, h), end);
     auto w = [](double a, double bb, double c, double d) { return a + 2.0 * (bb + c) + d; };
     const StateRate<double> k{
         w(k1.z, k2.z, k3.z, k4.z),         w(k1.theta, k2.theta, k3.theta, k4.theta),
@@ -59,7 +79,7 @@ protected:
 // Control: at constant speed the core's step is exactly the spec's RK4 step.
 TEST_F(SpeedChange, ConstantSpeedStepIsTheSpecStep) {
     const VehicleState<double> expected =
-        reference_step(sim_.model(), road_, sim_.state(), sim_.front_x_m(), 5.0, h_);
+        reference_step(sim_.model(), road_, sim_.state(), after_steps(300, 5.0, h_), 5.0, h_);
     sim_.step();
     expect_same(sim_.state(), expected);
 }
@@ -68,7 +88,7 @@ TEST_F(SpeedChange, ConstantSpeedStepIsTheSpecStep) {
 // damping's share of the road rate, c_t v r'(x), makes a stale speed visible.
 TEST_F(SpeedChange, StepAfterASpeedChangeUsesTheNewSpeedInEveryStage) {
     const VehicleState<double> expected =
-        reference_step(sim_.model(), road_, sim_.state(), sim_.front_x_m(), 10.0, h_);
+        reference_step(sim_.model(), road_, sim_.state(), after_steps(300, 5.0, h_), 10.0, h_);
     sim_.set_speed_mps(10.0);
     sim_.step();
     expect_same(sim_.state(), expected);

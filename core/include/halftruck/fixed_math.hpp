@@ -4,7 +4,8 @@
 // in units of the result's resolution 2^-F ("ulp"):
 //   sqrt:      at most 0.5 ulp (correctly rounded)
 //   sin, cos:  at most 0.5 ulp + 2^-27 + |angle| 2^-30 (a Q30 polynomial after range
-//              reduction by a Q30 2/pi, whose rounding grows with the angle)
+//              reduction by a Q30 2/pi, whose rounding grows with the angle; below
+//              1/8 rad a shorter series in 32-bit products, within 0.5 ulp + 2^-28)
 //   log10:     at most 0.5 ulp + 2^-26 (log2 by repeated squaring in Q30); where
 //              the result is beyond the format (inputs below 0.01 in Q30, below
 //              1e-8 in Q28) it saturates at -kMax through the overflow policy
@@ -74,8 +75,47 @@ Fixed<F, O> from_q30(std::int64_t v) {
     return Fixed<F, O>::from_raw(static_cast<std::int32_t>(shift_round(v, kQ - F)));
 }
 
+// Products of Q30 magnitudes below 2 (32 bits), rounded: one 32x32->64 multiply.
+constexpr std::uint32_t mul_u30(std::uint32_t a, std::uint32_t b) {
+    return static_cast<std::uint32_t>((std::uint64_t{a} * b + (std::uint64_t{1} << 29)) >> 30);
+}
+
+// Small angles, |x| < 1/8 rad (a truck's pitch, so nearly every evaluation of
+// the model): sin = x (1 - x2/6 (1 - x2/20)), cos = 1 - x2/2 (1 - x2/12 (1 - x2/30)),
+// whose next terms (x^7/5040, x^8/40320) are below 2^-33 there. Magnitudes in
+// Q30 below 2^30 (x < 2^27, x2 < 2^24, each bracket in (0, 1]): 32-bit products
+// with one rounding each, so within 2^-28 before the final rounding to F bits,
+// inside the bound the general path states. False (nothing written) otherwise.
+template <int F, typename O>
+bool small_sin_cos(Fixed<F, O> angle, Fixed<F, O>& sin_out, Fixed<F, O>& cos_out) {
+    constexpr std::uint32_t limit = F >= 3 ? std::uint32_t{1} << (F - 3) : 0;  // 1/8 rad
+    const std::int32_t raw = angle.raw();
+    const std::uint32_t m =
+        raw < 0 ? static_cast<std::uint32_t>(-std::int64_t{raw}) : static_cast<std::uint32_t>(raw);
+    if (!(m < limit)) return false;
+    constexpr std::uint32_t one = std::uint32_t{1} << 30;
+    const std::uint32_t x = m << (30 - F);  // < 2^27
+    const std::uint32_t x2 = mul_u30(x, x);
+    std::uint32_t p = one - mul_u30(x2, (one + 10) / 20);
+    p = one - mul_u30(mul_u30(x2, p), (one + 3) / 6);
+    const std::uint32_t sin_m = mul_u30(x, p);
+    std::uint32_t q = one - mul_u30(x2, (one + 15) / 30);
+    q = one - mul_u30(mul_u30(x2, q), (one + 6) / 12);
+    const std::uint32_t cos_m = one - ((mul_u30(x2, q) + 1) >> 1);
+    constexpr int shift = 30 - F;
+    const auto to_f = [](std::uint32_t v) {
+        return static_cast<std::int32_t>(
+            shift > 0 ? (v + (std::uint32_t{1} << (shift > 0 ? shift - 1 : 0))) >> shift : v);
+    };
+    const std::int32_t s = to_f(sin_m);
+    sin_out = Fixed<F, O>::from_raw(raw < 0 ? -s : s);
+    cos_out = Fixed<F, O>::from_raw(to_f(cos_m));
+    return true;
+}
+
 template <int F, typename O>
 void sin_cos(Fixed<F, O> angle, Fixed<F, O>& sin_out, Fixed<F, O>& cos_out) {
+    if (small_sin_cos(angle, sin_out, cos_out)) return;
     // Quarter turns: angle * 2/pi in Q(F+30); |raw| < 2^31 and 2/pi < 2^30, so < 2^61.
     const std::int64_t turns = std::int64_t{angle.raw()} * kTwoOverPi;
     const std::int64_t quadrant = shift_round(turns, F + kQ);                    // nearest whole quarter turn
@@ -153,8 +193,7 @@ template <int F, typename O>
 struct ScalarTraits<Fixed<F, O>> {
     using T = Fixed<F, O>;
     static constexpr const char* name = "fixed";
-    // Double for now: an FPU-less target will want a 64-bit integer position.
-    using position = double;
+    using position = RoadPosition;  // no double arithmetic on an FPU-less target
     static constexpr double max_value = T::kMax;
     static T from_double(double v) { return T::from_double(v); }
     static constexpr double to_double(T v) { return v.to_double(); }

@@ -53,8 +53,7 @@ struct Quantities<FixedScalar<O>> {
 template <typename O>
 struct ScalarTraits<FixedScalar<O>> {
     static constexpr const char* name = "fixed";
-    // Double for now: an FPU-less target will want a 64-bit integer position.
-    using position = double;
+    using position = RoadPosition;  // no double arithmetic on an FPU-less target
 };
 
 template <int F, typename O>
@@ -143,6 +142,51 @@ void sin_cos(R angle, R& s, R& c) {
     s = ScalarTraits<R>::sin(angle);
     c = ScalarTraits<R>::cos(angle);
 }
+// Float: no libm call (the ECU's newlib sinf and cosf cost a call and a range
+// reduction each). The nearest quarter turn n, the rest r = x - n pi/2 in three
+// parts (Cody and Waite: n times each part is exact for |n| < 2^15, so r is
+// within an ulp or two for |x| < 5*10^4 rad; beyond, where a float's own ulp is a
+// hundredth of a radian, within a few ulps of |x|), and Cephes' minimax
+// polynomials of sinf and cosf on |r| <= pi/4 (within 1 ulp there).
+inline void sin_cos(float angle, float& s, float& c) {
+    if (!(angle - angle == 0.0f)) {  // NaN or infinite
+        s = c = angle - angle;
+        return;
+    }
+    if (angle < 0.785398163f && angle > -0.785398163f) {  // |x| < pi/4 (the truck's pitch): no reduction
+        const float z = angle * angle;
+        s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * angle + angle;
+        c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z -
+            0.5f * z + 1.0f;
+        return;
+    }
+    const float limit = 1.0e9f;  // keeps n inside an int32
+    const float x = angle > limit ? limit : angle < -limit ? -limit : angle;
+    const float turns = x * 0.636619772f;  // 2 / pi
+    const auto n = static_cast<std::int32_t>(turns < 0.0f ? turns - 0.5f : turns + 0.5f);
+    const float fn = static_cast<float>(n);
+    const float r = ((x - fn * 1.5703125f) - fn * 4.83751296997e-4f) - fn * 7.54978995489e-8f;
+    const float z = r * r;
+    const float sr = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r + r;
+    const float cr =
+        ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z - 0.5f * z +
+        1.0f;
+    switch (static_cast<std::uint32_t>(n) & 3u) {  // the quadrant, two's complement
+        case 0:
+            s = sr, c = cr;
+            break;
+        case 1:
+            s = cr, c = -sr;
+            break;
+        case 2:
+            s = -sr, c = -cr;
+            break;
+        default:
+            s = -cr, c = sr;
+            break;
+    }
+}
+
 template <int F, typename O>
 void sin_cos(Fixed<F, O> angle, Fixed<F, O>& s, Fixed<F, O>& c) {
     fixed_detail::sin_cos(angle, s, c);  // one range reduction for both

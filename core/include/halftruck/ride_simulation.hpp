@@ -84,13 +84,14 @@ public:
         half_h_ = lit<H>(0.5 * dt_s);
         sixth_h_ = lit<H>(dt_s / 6.0);
         speed_mps_ = lit<V>(speed_mps);
-        speed_position_ = P(speed_mps);
-        dt_position_ = P(dt_s);
-        wheelbase_position_ = P(params.wheelbase_m());
-        front_x_m_ = P(start_m);
+        dt_units_ = duration_units(dt_s);
+        set_step_m(fine_distance(dt_s * speed_mps));
+        wheelbase_ = RoadPosition(params.wheelbase_m());
+        front_ = RoadPosition(start_m);
+        front_fraction_ = 0;
         state_ = VehicleState<S>{};
         steps_ = 0;
-        current_ = evaluate(state_, front_x_m_);
+        current_ = evaluate(state_, wheels_at(front_));
         ready_ = true;
         return setup;
     }
@@ -100,45 +101,76 @@ public:
     void set_speed_mps(V speed_mps) {
         if (speed_mps == speed_mps_) return;
         speed_mps_ = speed_mps;
-        speed_position_ = P(as_double(speed_mps));
-        if (ready_) current_ = evaluate(state_, front_x_m_);
+        set_step_m(distance_in_step(speed_mps));
+        if (ready_) current_ = evaluate(state_, wheels_at(front_));
     }
 
     void step() {
         if (!ready_) return;
         const StateRate<S>& k1 = current_.rate;
-        // Positions advance in the position type, from the speed as given, so
-        // every scalar puts the truck at the same place on the road.
-        const P step_m = dt_position_ * speed_position_;
-        const P mid_x = front_x_m_ + P(0.5) * step_m;
-        const P end_x = front_x_m_ + step_m;
-        const StateRate<S> k2 = evaluate(advanced(state_, k1, half_h_), mid_x).rate;
-        const StateRate<S> k3 = evaluate(advanced(state_, k2, half_h_), mid_x).rate;
-        const StateRate<S> k4 = evaluate(advanced(state_, k3, h_), end_x).rate;
+        // Positions advance on the grid (road_position.hpp) by a distance worked
+        // out when the speed was set, so every scalar puts the truck at the same
+        // place on the road, and a step costs two additions of integers.
+        std::uint32_t mid_fraction = front_fraction_, end_fraction = front_fraction_;
+        const RoadPosition mid_x = advanced_by(front_, mid_fraction, half_step_m_);
+        const RoadPosition end_x = advanced_by(front_, end_fraction, step_m_);
+        // The road under the wheels once per place: k2 and k3 share the midpoint,
+        // k4 and the next step's k1 the end.
+        const Wheels mid = wheels_at(mid_x);
+        const Wheels end = wheels_at(end_x);
+        const StateRate<S> k2 = evaluate(advanced(state_, k1, half_h_), mid).rate;
+        const StateRate<S> k3 = evaluate(advanced(state_, k2, half_h_), mid).rate;
+        const StateRate<S> k4 = evaluate(advanced(state_, k3, h_), end).rate;
         state_ = rk4_combined(state_, sixth_h_, k1, k2, k3, k4);
-        front_x_m_ = end_x;
+        front_ = end_x;
+        front_fraction_ = end_fraction;
         ++steps_;
-        current_ = evaluate(state_, front_x_m_);
+        current_ = evaluate(state_, end);
     }
 
     bool ready() const { return ready_; }
     const VehicleState<S>& state() const { return state_; }
     // Forces, rates and the comfort-point acceleration at the current state.
     const ModelEvaluation<S>& current() const { return current_; }
-    P front_x_m() const { return front_x_m_; }
-    P rear_x_m() const { return front_x_m_ - wheelbase_position_; }
+    P front_x_m() const { return position(front_); }
+    P rear_x_m() const { return position(front_ - wheelbase_); }
     V speed_mps() const { return speed_mps_; }
     std::uint64_t steps() const { return steps_; }
     double time_s() const { return static_cast<double>(steps_) * dt_s_; }
     double dt_s() const { return dt_s_; }
     const HalfTruckModel<S>& model() const { return model_; }
     const RoadSource<S>& road() const { return road_; }
-    RoadPoint<S> road_front() const { return road_.at(front_x_m_); }
+    RoadPoint<S> road_front() const { return road_.at(front_x_m()); }
     RoadPoint<S> road_rear() const { return road_.at(rear_x_m()); }
 
 private:
-    ModelEvaluation<S> evaluate(const VehicleState<S>& y, P front_x) const {
-        return model_.evaluate(y, road_.at(front_x), road_.at(front_x - wheelbase_position_), speed_mps_);
+    // The step's distance at a new speed: the double build as it always did, the
+    // others in integer arithmetic (road_position.hpp).
+    FineDistance distance_in_step(double speed_mps) const { return fine_distance(dt_s_ * speed_mps); }
+    template <typename Speed>
+    FineDistance distance_in_step(Speed speed_mps) const {
+        return step_distance(speed_mps, dt_units_);
+    }
+
+    void set_step_m(const FineDistance& step_m) {
+        step_m_ = step_m;
+        half_step_m_ = half_of(step_m);
+    }
+
+    struct Wheels {
+        RoadPoint<S> front;
+        RoadPoint<S> rear;
+    };
+    static P position(RoadPosition x) {
+        P p;
+        as_position(x, p);
+        return p;
+    }
+    Wheels wheels_at(RoadPosition front) const {
+        return {road_.at(position(front)), road_.at(position(front - wheelbase_))};
+    }
+    ModelEvaluation<S> evaluate(const VehicleState<S>& y, const Wheels& road) const {
+        return model_.evaluate(y, road.front, road.rear, speed_mps_);
     }
 
     HalfTruckModel<S> model_{};
@@ -149,10 +181,12 @@ private:
     H half_h_ = lit<H>(0.0);
     H sixth_h_ = lit<H>(0.0);
     V speed_mps_ = lit<V>(0.0);
-    P front_x_m_ = P(0);
-    P speed_position_ = P(0);  // the speed, in the position type
-    P dt_position_ = P(0);     // the step, in the position type
-    P wheelbase_position_ = P(0);
+    RoadPosition front_{};              // the front axle, on the grid
+    std::uint32_t front_fraction_ = 0;  // and its fraction of a unit
+    FineDistance step_m_{};             // the distance of one step at the current speed
+    FineDistance half_step_m_{};        // and half of it (the Runge-Kutta midpoint)
+    std::uint64_t dt_units_ = 0;  // the step in 2^-56 s (integer positions: their distance from a speed)
+    RoadPosition wheelbase_{};
     double dt_s_ = 0.0;
     std::uint64_t steps_ = 0;
     bool ready_ = false;

@@ -6,7 +6,9 @@
 
 #include "halftruck/compact_route.hpp"
 #include "halftruck/quantities.hpp"
+#include "halftruck/road_position.hpp"
 #include "halftruck/route_grade.hpp"
+#include "halftruck/route_lookup.hpp"
 #include "halftruck/scalar_traits.hpp"
 #include "halftruck/span.hpp"
 
@@ -63,10 +65,13 @@ constexpr const char* describe(RoadStatus s) {
 }
 
 // Everything measured along the road (x, an obstacle's start, length and ramp,
-// a profile's distances) is in the scalar's position type P, and every decision
+// a route's window) is in the scalar's position type P, and every decision
 // about where on the road a wheel is gets taken there: so a float build puts a
 // wheel on the same side of each corner as a double build. Heights are lengths
-// of the scalar family S, slopes its coefficients.
+// of the scalar family S, slopes its coefficients. Set-up takes metres as
+// doubles (obstacles, profile distances); a route's window is given in P; an
+// obstacle's geometry and a route's window are put on the positions' 2^-32 m
+// grid (on_grid, road_position.hpp) in every build, the double one included.
 template <typename S>
 class RoadSource {
 public:
@@ -77,16 +82,14 @@ public:
 
     static constexpr RoadSource flat() { return RoadSource(RoadKind::flat); }
 
-    static constexpr RoadSource half_sine(L height_m, P length_m, P start_m) {
+    static constexpr RoadSource half_sine(L height_m, double length_m, double start_m) {
         RoadSource r(RoadKind::half_sine);
         r.height_m_ = height_m;
-        r.length_m_ = length_m;
-        r.start_m_ = start_m;
+        r.length_m_ = on_grid(P(length_m));
+        r.start_m_ = on_grid(P(start_m));
         // The wavenumber and h k once, here: no double arithmetic per evaluation
         // (an M4F's FPU is single precision, an M3 has none).
-        const double k = static_cast<double>(length_m) > 0.0
-                             ? 3.14159265358979323846 / static_cast<double>(length_m)
-                             : 0.0;
+        const double k = length_m > 0.0 ? 3.14159265358979323846 / length_m : 0.0;
         r.wavenumber_ = in_range<C>(k) ? lit<C>(k) : lit<C>(0.0);
         r.slope_scale_ = in_range<C>(k * ScalarTraits<L>::to_double(height_m))
                              ? lit<C>(k * ScalarTraits<L>::to_double(height_m))
@@ -94,25 +97,22 @@ public:
         return r;
     }
 
-    static constexpr RoadSource trapezoid(L height_m, P length_m, P ramp_m, P start_m) {
+    static constexpr RoadSource trapezoid(L height_m, double length_m, double ramp_m, double start_m) {
         RoadSource r(RoadKind::trapezoid);
         r.height_m_ = height_m;
-        r.length_m_ = length_m;
-        r.ramp_m_ = ramp_m;
-        r.start_m_ = start_m;
-        const double slope = static_cast<double>(ramp_m) > 0.0
-                                 ? ScalarTraits<L>::to_double(height_m) / static_cast<double>(ramp_m)
-                                 : 0.0;
+        r.length_m_ = on_grid(P(length_m));
+        r.ramp_m_ = on_grid(P(ramp_m));
+        r.start_m_ = on_grid(P(start_m));
+        const double slope = ramp_m > 0.0 ? ScalarTraits<L>::to_double(height_m) / ramp_m : 0.0;
         r.slope_scale_ = in_range<C>(slope) ? lit<C>(slope) : lit<C>(0.0);
-        r.ramp_length_ =
-            in_range<L>(static_cast<double>(ramp_m)) ? lit<L>(static_cast<double>(ramp_m)) : lit<L>(0.0);
+        r.ramp_length_ = in_range<L>(ramp_m) ? lit<L>(ramp_m) : lit<L>(0.0);
         return r;
     }
 
     // Samples stay owned by the caller and must outlive the road.
     // Evenly spaced samples (to 1e-9 of the spacing) are found by index, others
     // by binary search: both bounded, the first O(1).
-    static RoadSource profile(Span<const P> distance_m, Span<const L> elevation_m) {
+    static RoadSource profile(Span<const double> distance_m, Span<const L> elevation_m) {
         RoadSource r(RoadKind::profile);
         r.distance_m_ = distance_m;
         r.elevation_m_ = elevation_m;
@@ -141,17 +141,24 @@ public:
     static RoadSource route(const CompactRoute* route, P from_m, P to_m) {
         RoadSource r(RoadKind::route);
         r.route_ = route;
-        r.start_m_ = from_m;
-        r.length_m_ = to_m - from_m;
+        r.start_m_ = on_grid(from_m);
+        r.length_m_ = on_grid(to_m) - r.start_m_;
         if (route != nullptr && check_route(*route) == RouteStatus::ok) {
-            const double from = static_cast<double>(from_m), to = static_cast<double>(to_m);
+            const double from = static_cast<double>(r.start_m_);
+            const double to = static_cast<double>(r.start_m_ + r.length_m_);
             const std::size_t first = nearest_sample(*route, from), end = nearest_sample(*route, to);
-            r.route_reference_m_ = route_height_at(*route, from_m).elevation_m;
+            r.route_reference_m_ = route_height_at(*route, r.start_m_).elevation_m;
             r.start_grade_ = run_up_chord(*route, first).grade(*route);
             if (end > first) {
-                const double end_height = route_height_at(*route, to_m).elevation_m;
+                const double end_height = route_height_at(*route, to).elevation_m;
                 r.end_height_m_ = end_height - r.route_reference_m_ - r.start_grade_ * (to - from);
                 r.end_grade_ = run_out_chord(*route, first, end).grade(*route) - r.start_grade_;
+            }
+            if (integer_positions(r.start_m_)) {
+                r.route_grid_ = RouteGrid::of(*route);
+                if (r.route_grid_.ok())
+                    r.route_heights_ =
+                        RouteHeights<L, C>::of(*route, r.route_grid_, RoadPosition(r.start_m_));
             }
         }
         return r;
@@ -202,7 +209,7 @@ public:
                     return RoadStatus::length_not_positive;
                 if (!is_finite(static_cast<double>(start_m_))) return RoadStatus::start_not_finite;
                 if (kind_ == RoadKind::trapezoid && (!is_finite(static_cast<double>(ramp_m_)) ||
-                                                     ramp_m_ < P(0) || P(2) * ramp_m_ > length_m_))
+                                                     ramp_m_ < P(0) || ramp_m_ + ramp_m_ > length_m_))
                     return RoadStatus::ramp_out_of_range;
                 return RoadStatus::ok;
             }
@@ -210,7 +217,7 @@ public:
                 const std::size_t n = distance_m_.size();
                 if (n < 2 || elevation_m_.size() != n) return RoadStatus::profile_too_short;
                 for (std::size_t i = 0; i < n; ++i) {
-                    if (!is_finite(static_cast<double>(distance_m_[i])) || !finite(elevation_m_[i]))
+                    if (!is_finite(distance_m_[i]) || !finite(elevation_m_[i]))
                         return RoadStatus::profile_not_finite;
                     if (i > 0 && !(distance_m_[i - 1] < distance_m_[i]))
                         return RoadStatus::profile_not_increasing;
@@ -223,30 +230,22 @@ public:
         return RoadStatus::ok;
     }
 
+    // Small enough to inline into the model's evaluation: a flat road costs a
+    // comparison, a route one call; the other roads are looked up out of line.
     RoadPoint<S> at(P x_m) const {
-        switch (kind_) {
-            case RoadKind::flat:
-                break;
-            case RoadKind::half_sine:
-                return half_sine_at(x_m);
-            case RoadKind::trapezoid:
-                return trapezoid_at(x_m);
-            case RoadKind::profile:
-                return profile_at(x_m);
-            case RoadKind::route:
-                return route_at(x_m);
-        }
-        return {lit<L>(0.0), lit<C>(0.0)};
+        if (kind_ == RoadKind::flat) return {lit<L>(0.0), lit<C>(0.0)};
+        if (kind_ == RoadKind::route) return route_at(x_m);
+        return feature_at(x_m);
     }
 
     // Where the road's features begin and end: for an obstacle its extent, for a
     // profile its first and last sample, for a route its window, for a flat road zero.
     P begin_m() const {
-        if (kind_ == RoadKind::profile) return distance_m_[0];
+        if (kind_ == RoadKind::profile) return P(distance_m_[0]);
         return kind_ == RoadKind::flat ? P(0) : start_m_;
     }
     P end_m() const {
-        if (kind_ == RoadKind::profile) return distance_m_[distance_m_.size() - 1];
+        if (kind_ == RoadKind::profile) return P(distance_m_[distance_m_.size() - 1]);
         return kind_ == RoadKind::flat ? P(0) : start_m_ + length_m_;
     }
 
@@ -269,25 +268,41 @@ private:
 
     // An obstacle's local coordinate (metres from its start, at most its length)
     // in the model's length type: the one conversion out of the position type.
-    L local(P u) const { return lit<L>(static_cast<double>(u)); }
+    L local(P u) const { return span_in<L>(u); }
 
     // Spans up to 8 m (half the fixed-point length range) are worked out in the
-    // model's types; longer ones (rare: a long hump, sparse samples) in the
-    // position type, which holds any length.
-    static constexpr bool fits_length(P span_m) { return span_m <= P(8); }
+    // model's types; longer ones (rare: a long hump, sparse samples) in double.
+    static bool fits_length(P span_m) { return span_m <= kLongestLocal; }
+    static constexpr P kLongestLocal = P(8.0);
+    static double ratio_of(P a, P b) { return static_cast<double>(a) / static_cast<double>(b); }
 
     R ramp_fraction(P u) const {
         if (fits_length(ramp_m_)) return div<R>(local(u), ramp_length_);
-        return lit<R>(static_cast<double>(u / ramp_m_));
+        return lit<R>(ratio_of(u, ramp_m_));
+    }
+
+    [[gnu::noinline]] RoadPoint<S> feature_at(P x_m) const {
+        switch (kind_) {
+            case RoadKind::flat:
+                break;
+            case RoadKind::half_sine:
+                return half_sine_at(x_m);
+            case RoadKind::trapezoid:
+                return trapezoid_at(x_m);
+            case RoadKind::profile:
+                return profile_at(x_m);
+            case RoadKind::route:
+                return route_at(x_m);
+        }
+        return {lit<L>(0.0), lit<C>(0.0)};
     }
 
     RoadPoint<S> half_sine_at(P x_m) const {
         const P u = x_m - start_m_;
         if (u < P(0) || u > length_m_) return {lit<L>(0.0), lit<C>(0.0)};
         R sin_phase, cos_phase;
-        const R phase = fits_length(length_m_)
-                            ? mul<R>(wavenumber_, local(u))
-                            : lit<R>(3.14159265358979323846 * static_cast<double>(u / length_m_));
+        const R phase = fits_length(length_m_) ? mul<R>(wavenumber_, local(u))
+                                               : lit<R>(3.14159265358979323846 * ratio_of(u, length_m_));
         sin_cos(phase, sin_phase, cos_phase);
         return {mul<L>(height_m_, sin_phase), mul<C>(slope_scale_, cos_phase)};
     }
@@ -302,7 +317,11 @@ private:
         return {height_m_, lit<C>(0.0)};
     }
 
-    RoadPoint<S> profile_at(P x_m) const {
+    RoadPoint<S> profile_at(P x) const { return profile_at_m(static_cast<double>(x)); }
+
+    // In double, where the samples are (a profile is the host's road, or a
+    // target's test road; an ECU's road is a route).
+    RoadPoint<S> profile_at_m(double x_m) const {
         const std::size_t n = distance_m_.size();
         const L base = elevation_m_[0];  // elevations are relative to the first sample
         if (!(x_m > distance_m_[0])) return {lit<L>(0.0), lit<C>(0.0)};
@@ -317,7 +336,7 @@ private:
         std::size_t hi = n - 1;
         if (inverse_spacing_ > 0.0) {
             // Even spacing: the index directly, then nudged by one where rounding put it astray.
-            const double u = static_cast<double>(x_m - distance_m_[0]) * inverse_spacing_;
+            const double u = (x_m - distance_m_[0]) * inverse_spacing_;
             std::size_t k = u <= 0.0 ? 0 : static_cast<std::size_t>(u);
             if (k > n - 2) k = n - 2;
             if (k > 0 && x_m < distance_m_[k]) --k;
@@ -334,21 +353,22 @@ private:
                 hi = mid;
         }
         // Differences of positions in the position type, the rest in the model's.
-        const P span = distance_m_[hi] - distance_m_[lo];
+        const double span = distance_m_[hi] - distance_m_[lo];
         const L rise = elevation_m_[hi] - elevation_m_[lo];
-        if (!fits_length(span)) {
-            const double dx = static_cast<double>(span);
-            const R fraction = lit<R>(static_cast<double>(x_m - distance_m_[lo]) / dx);
+        if (!(span <= 8.0)) {  // as fits_length()
+            const double dx = span;
+            const R fraction = lit<R>((x_m - distance_m_[lo]) / dx);
             return {elevation_m_[lo] - base + mul<L>(rise, fraction),
                     lit<C>(ScalarTraits<L>::to_double(rise) / dx)};
         }
-        const L dx = lit<L>(static_cast<double>(span));
-        const L along = lit<L>(static_cast<double>(x_m - distance_m_[lo]));
+        const L dx = lit<L>(span);
+        const L along = lit<L>(x_m - distance_m_[lo]);
         return {elevation_m_[lo] - base + mul<L>(rise, div<R>(along, dx)), div<C>(rise, dx)};
     }
 
     RoadStatus route_check() const {
         if (route_ == nullptr || check_route(*route_) != RouteStatus::ok) return RoadStatus::route_invalid;
+        if (integer_positions(start_m_) && !route_grid_.ok()) return RoadStatus::route_invalid;
         const P from = start_m_;
         const P to = start_m_ + length_m_;
         const double slack = 1e-9 * route_->spacing_m;  // a window computed from sample indices
@@ -359,10 +379,9 @@ private:
         return RoadStatus::ok;
     }
 
-    // Kept out of at(): inlined, its double arithmetic made at() too large to
-    // inline into the model's evaluation, and a flat road's step on the M4F 25 %
-    // dearer (1 969 instructions instead of 1 561).
-    [[gnu::noinline]] RoadPoint<S> route_at(P x_m) const {
+    // Inside the window the route relative to the line of its run-up through
+    // its start; before it zero; beyond it the run-out (route()).
+    RoadPoint<S> route_at(P x_m) const {
         if (!(x_m > start_m_)) return {lit<L>(0.0), lit<C>(0.0)};
         const P end = start_m_ + length_m_;
         if (!(x_m < end)) {
@@ -370,14 +389,33 @@ private:
             if (!(past < kRunOutM)) return {lit<L>(end_height_m_ + end_grade_ * kRunOutM), lit<C>(0.0)};
             return {lit<L>(end_height_m_ + end_grade_ * past), lit<C>(end_grade_)};
         }
-        const RouteHeight h = route_height_at(*route_, x_m);
         // A level run-up (most windows, every level route): no line to take
         // out, and no soft-double multiply on the ECUs (it costs the firmware
         // 5 % a tick: M4F 161 k instructions instead of 153 k).
-        if (start_grade_ == 0.0) return {lit<L>(h.elevation_m - route_reference_m_), lit<C>(h.slope)};
+        if (start_grade_ == 0.0) return route_level(x_m);
+        // Integer positions still take a graded window's line and the run-out
+        // in double here.
+        const RouteHeight h = route_height_at(*route_, x_m);
         const double along = static_cast<double>(x_m - start_m_);
         return {lit<L>(h.elevation_m - route_reference_m_ - start_grade_ * along),
                 lit<C>(h.slope - start_grade_)};
+    }
+
+    // Whether the build's positions are integers (and need the route's grid).
+    static constexpr bool integer_positions(double) { return false; }
+    static constexpr bool integer_positions(RoadPosition) { return true; }
+
+    // The double build: in double, as the route's own lookup does.
+    RoadPoint<S> route_level(double x_m) const {
+        const RouteHeight h = route_height_at(*route_, x_m);
+        return {lit<L>(h.elevation_m - route_reference_m_), lit<C>(h.slope)};
+    }
+    // Integer positions: in the model's formats (route_lookup.hpp). The window's
+    // reference is kept in counts (RouteHeights), so a per-window line (a grade)
+    // subtracted from the route would be one more term of the difference there.
+    RoadPoint<S> route_level(RoadPosition x) const {
+        const RouteCell cell = route_grid_.cell(x);
+        return {route_heights_.elevation(*route_, cell), route_heights_.slope(*route_, cell)};
     }
 
     RoadKind kind_;
@@ -388,7 +426,7 @@ private:
     P length_m_ = P(0);
     P ramp_m_ = P(0);
     P start_m_ = P(0);
-    Span<const P> distance_m_{};
+    Span<const double> distance_m_{};
     Span<const L> elevation_m_{};
     double inverse_spacing_ = 0.0;         // 1 / spacing of evenly spaced samples, else 0
     const CompactRoute* route_ = nullptr;  // route: the table; its window is start_m_, length_m_
@@ -396,6 +434,8 @@ private:
     double start_grade_ = 0.0;             // route: the grade of its run-up, taken out
     double end_height_m_ = 0.0;            // route: the height at its end, as seen
     double end_grade_ = 0.0;               // route, profile: the run-out grade beyond its end, as seen
+    RouteGrid route_grid_{};               // route, integer positions: the sample grid
+    RouteHeights<L, C> route_heights_{};   // and heights from the window's start in the model's formats
 };
 
 }  // namespace halftruck

@@ -3,6 +3,8 @@
 // newlib on the ECU); the fixed-point type brings its own specialisation.
 #pragma once
 
+#include "halftruck/road_position.hpp"
+
 namespace halftruck {
 
 template <typename T>
@@ -11,7 +13,8 @@ struct ScalarTraits;
 // Every scalar's traits also name its position type: the distance along the
 // road, kept apart from the model's scalar. A float's 24 bits cannot say on which
 // side of a road's corner (or a profile's sample) a truck 500 m down the road
-// is, so every build keeps positions, and compares them, in the same type.
+// is: the double build keeps positions in double, float and fixed point in a
+// 64-bit integer (road_position.hpp), which the ECUs add without soft-float calls.
 template <>
 struct ScalarTraits<double> {
     static constexpr const char* name = "double";
@@ -28,7 +31,7 @@ struct ScalarTraits<double> {
 template <>
 struct ScalarTraits<float> {
     static constexpr const char* name = "float";
-    using position = double;
+    using position = RoadPosition;
     static constexpr double max_value = 3.4028234663852886e38;
     static constexpr float from_double(double v) { return static_cast<float>(v); }
     static constexpr double to_double(float v) { return static_cast<double>(v); }

@@ -147,18 +147,25 @@ public:
             const double from = static_cast<double>(r.start_m_);
             const double to = static_cast<double>(r.start_m_ + r.length_m_);
             const std::size_t first = nearest_sample(*route, from), end = nearest_sample(*route, to);
+            const RouteChord run_up = run_up_chord(*route, first);
             r.route_reference_m_ = route_height_at(*route, r.start_m_).elevation_m;
-            r.start_grade_ = run_up_chord(*route, first).grade(*route);
+            r.start_grade_ = run_up.grade(*route);
             if (end > first) {
-                const double end_height = route_height_at(*route, to).elevation_m;
+                // At the route's last sample when the window ends there (or, by
+                // the window check's slack, a little beyond), as the integer
+                // grid's last cell has it.
+                const double last_m = route->end_m();
+                const double end_height = route_height_at(*route, to < last_m ? to : last_m).elevation_m;
                 r.end_height_m_ = end_height - r.route_reference_m_ - r.start_grade_ * (to - from);
                 r.end_grade_ = run_out_chord(*route, first, end).grade(*route) - r.start_grade_;
             }
-            if (integer_positions(r.start_m_)) {
+            if constexpr (integer_positions(P{})) {
                 r.route_grid_ = RouteGrid::of(*route);
                 if (r.route_grid_.ok())
-                    r.route_heights_ =
-                        RouteHeights<L, C>::of(*route, r.route_grid_, RoadPosition(r.start_m_));
+                    r.route_heights_ = RouteHeights<L, C>::of(
+                        *route, r.route_grid_,
+                        RouteWindow{r.start_m_, r.start_m_ + r.length_m_, run_up.rise, run_up.span,
+                                    r.start_grade_, end > first, r.end_grade_});
             }
         }
         return r;
@@ -166,27 +173,33 @@ public:
 
     // The largest height of a route window as route_at() gives it (the run-out
     // included), in metres: for a set-up check of the fixed-point range.
+    // Integer positions: as their lookup computes it (route_lookup.hpp).
     // O(samples of the window).
     double route_extent_m() const {
         if (kind_ != RoadKind::route || route_ == nullptr) return 0.0;
-        const double from = static_cast<double>(start_m_), to = from + static_cast<double>(length_m_);
-        const std::size_t first = nearest_sample(*route_, from), end = nearest_sample(*route_, to);
-        double most = 0.0;
-        for (std::size_t i = first; i <= end; ++i) {
-            const double x = route_->begin_m + route_->spacing_m * static_cast<double>(i);
-            const double h =
-                route_->quantum_m * route_->counts[i] - route_reference_m_ - start_grade_ * (x - from);
-            if (h > most) most = h;
-            if (-h > most) most = -h;
+        if constexpr (integer_positions(P{})) {
+            if (!route_grid_.ok()) return __builtin_huge_val();
+            return route_heights_.extent_m(*route_, route_grid_, start_m_, start_m_ + length_m_);
+        } else {
+            const double from = static_cast<double>(start_m_), to = from + static_cast<double>(length_m_);
+            const std::size_t first = nearest_sample(*route_, from), end = nearest_sample(*route_, to);
+            double most = 0.0;
+            for (std::size_t i = first; i <= end; ++i) {
+                const double x = route_->begin_m + route_->spacing_m * static_cast<double>(i);
+                const double h =
+                    route_->quantum_m * route_->counts[i] - route_reference_m_ - start_grade_ * (x - from);
+                if (h > most) most = h;
+                if (-h > most) most = -h;
+            }
+            const double out = end_height_m_ + end_grade_ * kRunOutM;
+            if (out > most) most = out;
+            if (-out > most) most = -out;
+            return most;
         }
-        const double out = end_height_m_ + end_grade_ * kRunOutM;
-        if (out > most) most = out;
-        if (-out > most) most = -out;
-        return most;
     }
 
     // How far beyond its end a route window continues its run-out grade.
-    static constexpr double kRunOutM = 150.0;
+    static constexpr double kRunOutM = kRouteRunOutM;
 
     // A profile that continues, beyond its last sample, with this grade for
     // kRunOutM, then level (the spec's profile is level beyond its last
@@ -380,25 +393,14 @@ private:
     }
 
     // Inside the window the route relative to the line of its run-up through
-    // its start; before it zero; beyond it the run-out (route()).
+    // its start; before it zero; beyond it the run-out (route()). Small for
+    // integer positions (no double, no division), so at() inlines into the
+    // step with it.
     RoadPoint<S> route_at(P x_m) const {
         if (!(x_m > start_m_)) return {lit<L>(0.0), lit<C>(0.0)};
         const P end = start_m_ + length_m_;
-        if (!(x_m < end)) {
-            const double past = static_cast<double>(x_m - end);
-            if (!(past < kRunOutM)) return {lit<L>(end_height_m_ + end_grade_ * kRunOutM), lit<C>(0.0)};
-            return {lit<L>(end_height_m_ + end_grade_ * past), lit<C>(end_grade_)};
-        }
-        // A level run-up (most windows, every level route): no line to take
-        // out, and no soft-double multiply on the ECUs (it costs the firmware
-        // 5 % a tick: M4F 161 k instructions instead of 153 k).
-        if (start_grade_ == 0.0) return route_level(x_m);
-        // Integer positions still take a graded window's line and the run-out
-        // in double here.
-        const RouteHeight h = route_height_at(*route_, x_m);
-        const double along = static_cast<double>(x_m - start_m_);
-        return {lit<L>(h.elevation_m - route_reference_m_ - start_grade_ * along),
-                lit<C>(h.slope - start_grade_)};
+        if (!(x_m < end)) return route_run_out(x_m - end);
+        return route_inside(x_m);
     }
 
     // Whether the build's positions are integers (and need the route's grid).
@@ -406,17 +408,29 @@ private:
     static constexpr bool integer_positions(RoadPosition) { return true; }
 
     // The double build: in double, as the route's own lookup does.
-    RoadPoint<S> route_level(double x_m) const {
-        const RouteHeight h = route_height_at(*route_, x_m);
-        return {lit<L>(h.elevation_m - route_reference_m_), lit<C>(h.slope)};
+    RoadPoint<S> route_run_out(double past) const {
+        if (!(past < kRunOutM)) return {lit<L>(end_height_m_ + end_grade_ * kRunOutM), lit<C>(0.0)};
+        return {lit<L>(end_height_m_ + end_grade_ * past), lit<C>(end_grade_)};
     }
-    // Integer positions: in the model's formats (route_lookup.hpp). The window's
-    // reference is kept in counts (RouteHeights), so a per-window line (a grade)
-    // subtracted from the route would be one more term of the difference there.
-    RoadPoint<S> route_level(RoadPosition x) const {
+    RoadPoint<S> route_inside(double x_m) const {
+        const RouteHeight h = route_height_at(*route_, x_m);
+        // A level run-up (most windows, every level route): no line to take out.
+        if (start_grade_ == 0.0) return {lit<L>(h.elevation_m - route_reference_m_), lit<C>(h.slope)};
+        const double along = x_m - start_m_;
+        return {lit<L>(h.elevation_m - route_reference_m_ - start_grade_ * along),
+                lit<C>(h.slope - start_grade_)};
+    }
+    // Integer positions: in the model's formats (route_lookup.hpp), the line
+    // and the run-out included.
+    RoadPoint<S> route_run_out(RoadPosition past) const {
+        if (!(past < kRunOut)) return {route_heights_.far_height(), lit<C>(0.0)};
+        return {route_heights_.run_out_height(split_past(past)), route_heights_.run_out_slope()};
+    }
+    RoadPoint<S> route_inside(RoadPosition x) const {
         const RouteCell cell = route_grid_.cell(x);
         return {route_heights_.elevation(*route_, cell), route_heights_.slope(*route_, cell)};
     }
+    static constexpr P kRunOut = P(kRouteRunOutM);
 
     RoadKind kind_;
     L height_m_ = lit<L>(0.0);

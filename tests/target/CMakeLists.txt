@@ -61,6 +61,19 @@ set_tests_properties(target_monitor_firmware PROPERTIES TIMEOUT 600)
 # Instructions per step (./scripts/bench runs it with -icount shift=0).
 halftruck_target_image(core_bench core_bench.cpp)
 
+# The model's step over a route, as an object file: it must need no soft-float
+# double routine and no libm function (issue 11: cheap steps).
+add_library(step_path OBJECT step_path.cpp)
+target_include_directories(step_path PRIVATE ${platform_dir} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(step_path PRIVATE halftruck_core)
+target_compile_definitions(step_path PRIVATE HALFTRUCK_TARGET_SCALAR_${scalar_upper}=1
+                                             HALFTRUCK_TARGET_CPU_NAME="${cpu_name}")
+target_compile_options(step_path PRIVATE $<$<STREQUAL:${HALFTRUCK_CPU},cortex-m3>:-O2>)
+add_custom_target(step_path_object ALL DEPENDS step_path)
+add_test(NAME step_path_needs_no_double_or_libm
+  COMMAND ${CMAKE_COMMAND} -DNM=arm-none-eabi-nm "-DOBJECT=$<TARGET_OBJECTS:step_path>"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_step_path.cmake)
+
 # The 1 kHz tick, and the fixed-rate loop on it, in virtual time.
 halftruck_target_image(systick_test systick_test.cpp ${platform_dir}/systick.cpp)
 add_test(NAME target_systick COMMAND ${qemu_run} -icount shift=0,sleep=off -kernel $<TARGET_FILE:systick_test>)

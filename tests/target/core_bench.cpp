@@ -5,7 +5,9 @@
 // calibrates ticks to instructions. Prints figures only.
 #include <cstdint>
 
+#include "golden_vectors.hpp"
 #include "halftruck/comfort_run.hpp"
+#include "monitor_app.hpp"
 #include "semihosting.hpp"
 #include "stack_paint.hpp"
 #include "target_config.hpp"
@@ -71,13 +73,19 @@ double instructions_per_step(Step&& step, double per_tick) {
 }  // namespace
 
 double model_step_cost(const halftruck::ModelFeatures& features,
-                       const halftruck::RoadSource<TargetScalar>& road, double per_tick) {
-    g_sim.initialize(halftruck::damped_example_truck(), features, road, 30.0 / 3.6, 0.001, 0.0);
+                       const halftruck::RoadSource<TargetScalar>& road, double per_tick,
+                       double start_m = 0.0) {
+    g_sim.initialize(halftruck::damped_example_truck(), features, road, 30.0 / 3.6, 0.001, start_m);
     return instructions_per_step(model_step, per_tick);
 }
 
 void report(const char* what, double instructions) {
     semihost_write(Line().text(what).decimal(instructions, 0).text("\n").c_str());
+}
+
+// A figure for scripts/lib/ecu_json.py: "figure <dotted.key> <value>".
+void figure(const char* key, double value) {
+    semihost_write(Line().text("figure ").text(key).text(" ").decimal(value, 0).text("\n").c_str());
 }
 
 int main() {
@@ -102,8 +110,15 @@ int main() {
            model_step_cost(ModelFeatures::nonlinear(), hump, per_tick));
     report("model step, nonlinear, 100 m recorded profile:     ",
            model_step_cost(ModelFeatures::nonlinear(), profile, per_tick));
-    report("model step, nonlinear, flat road:                  ",
-           model_step_cost(ModelFeatures::nonlinear(), flat, per_tick));
+    const double flat_step = model_step_cost(ModelFeatures::nonlinear(), flat, per_tick);
+    report("model step, nonlinear, flat road:                  ", flat_step);
+    // The firmware's route, in flash (golden_vectors.hpp), whole, as the monitor
+    // holds it: the truck from 35 m, over the hump (40 to 50 m) and beyond.
+    const CompactRoute route = selftest::monitor_route(selftest::kMonitorRouteCounts);
+    const auto whole = RoadSource<TargetScalar>::route(&route, Position<TargetScalar>(route.begin_m),
+                                                       Position<TargetScalar>(route.end_m()));
+    const double route_step = model_step_cost(ModelFeatures::nonlinear(), whole, per_tick, 35.0);
+    report("model step, nonlinear, 100 m route in flash:       ", route_step);
     ModelFeatures small_angle = ModelFeatures::nonlinear();
     small_angle.large_angle = false;
     report("model step, nonlinear but small angle, flat road:  ",
@@ -113,6 +128,8 @@ int main() {
     g_run.start(damped_example_truck(), ModelFeatures::nonlinear(), hump, 30.0, ComfortRunConfig{});
     report("scored step (model + running RMS), hump:           ",
            instructions_per_step(scored_step, per_tick));
+    figure("step_instructions.flat", flat_step);
+    figure("step_instructions.route", route_step);
     semihost_write(
         Line().text("(calibration: ").decimal(per_tick, 2).text(" instructions per SysTick tick)\n").c_str());
     semihost_write(Line()

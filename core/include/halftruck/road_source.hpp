@@ -137,8 +137,10 @@ public:
     // gentle curve. Before `from` the road continues that line (level here);
     // beyond `to` it continues the grade it runs out on, for kRunOutM, then
     // level: no kink at either cut that the truck would never meet. The whole
-    // route: begin to end.
-    static RoadSource route(const CompactRoute* route, P from_m, P to_m) {
+    // route: begin to end. Set-up, so compiled for size ([[gnu::cold]]: soft
+    // double on the ECUs; 1.6 KiB less flash on the M3 with route_extent_m()
+    // and route_lookup.hpp's set-up).
+    [[gnu::cold]] static RoadSource route(const CompactRoute* route, P from_m, P to_m) {
         RoadSource r(RoadKind::route);
         r.route_ = route;
         r.start_m_ = on_grid(from_m);
@@ -148,24 +150,26 @@ public:
             const double to = static_cast<double>(r.start_m_ + r.length_m_);
             const std::size_t first = nearest_sample(*route, from), end = nearest_sample(*route, to);
             const RouteChord run_up = run_up_chord(*route, first);
-            r.route_reference_m_ = route_height_at(*route, r.start_m_).elevation_m;
             r.start_grade_ = run_up.grade(*route);
-            if (end > first) {
-                // At the route's last sample when the window ends there (or, by
-                // the window check's slack, a little beyond), as the integer
-                // grid's last cell has it.
-                const double last_m = route->end_m();
-                const double end_height = route_height_at(*route, to < last_m ? to : last_m).elevation_m;
-                r.end_height_m_ = end_height - r.route_reference_m_ - r.start_grade_ * (to - from);
-                r.end_grade_ = run_out_chord(*route, first, end).grade(*route) - r.start_grade_;
-            }
+            if (end > first) r.end_grade_ = run_out_chord(*route, first, end).grade(*route) - r.start_grade_;
             if constexpr (integer_positions(P{})) {
+                // The heights in the model's formats (route_lookup.hpp).
                 r.route_grid_ = RouteGrid::of(*route);
                 if (r.route_grid_.ok())
                     r.route_heights_ = RouteHeights<L, C>::of(
                         *route, r.route_grid_,
                         RouteWindow{r.start_m_, r.start_m_ + r.length_m_, run_up.rise, run_up.span,
                                     r.start_grade_, end > first, r.end_grade_});
+            } else {
+                r.route_reference_m_ = route_height_at(*route, r.start_m_).elevation_m;
+                if (end > first) {
+                    // At the route's last sample when the window ends there (or, by
+                    // the window check's slack, a little beyond), as the integer
+                    // grid's last cell has it.
+                    const double last_m = route->end_m();
+                    const double end_height = route_height_at(*route, to < last_m ? to : last_m).elevation_m;
+                    r.end_height_m_ = end_height - r.route_reference_m_ - r.start_grade_ * (to - from);
+                }
             }
         }
         return r;
@@ -175,7 +179,7 @@ public:
     // included), in metres: for a set-up check of the fixed-point range.
     // Integer positions: as their lookup computes it (route_lookup.hpp).
     // O(samples of the window).
-    double route_extent_m() const {
+    [[gnu::cold]] double route_extent_m() const {
         if (kind_ != RoadKind::route || route_ == nullptr) return 0.0;
         if constexpr (integer_positions(P{})) {
             if (!route_grid_.ok()) return __builtin_huge_val();
@@ -444,9 +448,9 @@ private:
     Span<const L> elevation_m_{};
     double inverse_spacing_ = 0.0;         // 1 / spacing of evenly spaced samples, else 0
     const CompactRoute* route_ = nullptr;  // route: the table; its window is start_m_, length_m_
-    double route_reference_m_ = 0.0;       // route: the height at the window's start
+    double route_reference_m_ = 0.0;       // route, double positions: the height at the window's start
     double start_grade_ = 0.0;             // route: the grade of its run-up, taken out
-    double end_height_m_ = 0.0;            // route: the height at its end, as seen
+    double end_height_m_ = 0.0;            // route, double positions: the height at its end, as seen
     double end_grade_ = 0.0;               // route, profile: the run-out grade beyond its end, as seen
     RouteGrid route_grid_{};               // route, integer positions: the sample grid
     RouteHeights<L, C> route_heights_{};   // and heights from the window's start in the model's formats

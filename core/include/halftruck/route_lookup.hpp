@@ -29,7 +29,7 @@ public:
     // Set-up (in double): the route must have passed check_route(). ok() is false
     // only for a route longer than the positions' range (2^31 m) or of 2^31
     // samples or more.
-    static RouteGrid of(const CompactRoute& r) {
+    [[gnu::cold]] static RouteGrid of(const CompactRoute& r) {
         RouteGrid g{};
         double spacing_units = r.spacing_m * RoadPosition::kUnitsPerM;
         const double length_units = static_cast<double>(r.count) * spacing_units;  // a sample of slack
@@ -190,7 +190,7 @@ inline PastSplit split_past(RoadPosition past) {
 template <typename L, typename C>
 class RouteHeights {
 public:
-    static RouteHeights of(const CompactRoute& r, const RouteGrid& g, const RouteWindow& w) {
+    [[gnu::cold]] static RouteHeights of(const CompactRoute& r, const RouteGrid& g, const RouteWindow& w) {
         RouteHeights h{};
         h.quantum_ = static_cast<L>(r.quantum_m);
         h.slope_per_count_ = static_cast<C>(r.quantum_m / r.spacing_m);
@@ -254,7 +254,8 @@ public:
 
     // The largest |height| the window gives, inside it (at its samples and its
     // end) and in its run-out, in metres: a set-up check.
-    double extent_m(const CompactRoute& r, const RouteGrid& g, RoadPosition from, RoadPosition to) const {
+    [[gnu::cold]] double extent_m(const CompactRoute& r, const RouteGrid& g, RoadPosition from,
+                                  RoadPosition to) const {
         const RouteCell a = g.cell(from), b = g.cell(to);
         double most = 0.0;
         const auto take = [&most](double m) {
@@ -319,7 +320,7 @@ public:
     using L = Fixed<FL, O>;
     using C = Fixed<FC, O>;
 
-    static RouteHeights of(const CompactRoute& r, const RouteGrid& g, const RouteWindow& w) {
+    [[gnu::cold]] static RouteHeights of(const CompactRoute& r, const RouteGrid& g, const RouteWindow& w) {
         RouteHeights h{};
         const double q = r.quantum_m * static_cast<double>(std::uint64_t{1} << (FL + 12));
         const double k = r.quantum_m / r.spacing_m * static_cast<double>(std::uint64_t{1} << (FC + 32));
@@ -402,7 +403,8 @@ public:
     // The largest |height| the window gives, inside it (at its samples and its
     // end) and in its run-out, in metres, before any saturation; infinite for a
     // window set-up refused (a run-up or run-out too steep). A set-up check.
-    double extent_m(const CompactRoute& r, const RouteGrid& g, RoadPosition from, RoadPosition to) const {
+    [[gnu::cold]] double extent_m(const CompactRoute& r, const RouteGrid& g, RoadPosition from,
+                                  RoadPosition to) const {
         if (!ok_) return __builtin_huge_val();
         const RouteCell a = g.cell(from), b = g.cell(to);
         const double per_q20 = r.quantum_m / 1048576.0;

@@ -48,6 +48,9 @@ halftruck::RideSimulation<TargetScalar> g_sim;
 double g_distance_m[2001];
 halftruck::Quantities<TargetScalar>::length g_elevation_m[2001];
 halftruck::ComfortRun<TargetScalar, 1000> g_run;
+// The firmware's route on a 2 % grade (10 counts a sample): a window on a grade
+// takes its run-up's line out in every lookup.
+std::int16_t g_graded_counts[halftruck::selftest::kRouteSamples];
 
 // The steps measured, each compiled on its own (noinline), so that its code,
 // and so its count, does not depend on what main() around it looks like.
@@ -119,6 +122,14 @@ int main() {
                                                        Position<TargetScalar>(route.end_m()));
     const double route_step = model_step_cost(ModelFeatures::nonlinear(), whole, per_tick, 35.0);
     report("model step, nonlinear, 100 m route in flash:       ", route_step);
+    for (std::size_t i = 0; i < selftest::kRouteSamples; ++i)
+        g_graded_counts[i] =
+            static_cast<std::int16_t>(selftest::kMonitorRouteCounts[i] + 10 * static_cast<int>(i) - 10000);
+    const CompactRoute graded = selftest::monitor_route(g_graded_counts);
+    const auto graded_whole = RoadSource<TargetScalar>::route(&graded, Position<TargetScalar>(graded.begin_m),
+                                                              Position<TargetScalar>(graded.end_m()));
+    const double graded_step = model_step_cost(ModelFeatures::nonlinear(), graded_whole, per_tick, 35.0);
+    report("model step, nonlinear, the route on a 2 % grade:   ", graded_step);
     ModelFeatures small_angle = ModelFeatures::nonlinear();
     small_angle.large_angle = false;
     report("model step, nonlinear but small angle, flat road:  ",
@@ -130,6 +141,7 @@ int main() {
            instructions_per_step(scored_step, per_tick));
     figure("step_instructions.flat", flat_step);
     figure("step_instructions.route", route_step);
+    figure("step_instructions.route_graded", graded_step);
     semihost_write(
         Line().text("(calibration: ").decimal(per_tick, 2).text(" instructions per SysTick tick)\n").c_str());
     semihost_write(Line()

@@ -22,7 +22,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from footprint import FLASH, sections  # noqa: E402
 
 # Data that is the route's, not the code's (per km in docs/ecu.md).
-ROUTE_DATA = re.compile(r"RouteCounts|MapImage|RouteMap")
+ROUTE_DATA = re.compile(r"RouteCounts|MapImage|RouteMap|MonitorMap|^bench_route_counts$|^bench_map$")
 FIGURE = re.compile(r"^figure\s+([A-Za-z0-9_.]+)\s+(-?[0-9]+(?:\.[0-9]+)?)\s*$")
 
 
@@ -31,7 +31,7 @@ def route_data_bytes(elf):
     total = 0
     for line in out.splitlines():
         parts = line.split(maxsplit=3)
-        if len(parts) == 4 and parts[2] in "rRdDvV" and ROUTE_DATA.search(parts[3]):
+        if len(parts) == 4 and parts[2] in "rRdDvVtT" and ROUTE_DATA.search(parts[3]):
             total += int(parts[1], 16)
     return total
 

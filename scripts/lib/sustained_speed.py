@@ -56,6 +56,7 @@ def main():
     p.add_argument("--refine-steps", type=int)
     p.add_argument("--truck", default="damped")
     p.add_argument("--json")
+    p.add_argument("--figure", action="store_true", help="also print 'figure search_sustained_kmh N'")
     args = p.parse_args()
     info = subprocess.run([args.halftruck, "road", "info", args.route, "--json"], check=True,
                           capture_output=True, text=True).stdout
@@ -81,6 +82,8 @@ def main():
     figure = {"search_sustained_kmh": best, "scalar": args.scalar, "budget_steps_per_tick": args.budget_steps,
               "tried": {str(k): v for k, v in sorted(results.items())}}
     print(f"sustained speed of the on-board search ({args.scalar}, {args.budget_steps} steps a tick): {best} km/h")
+    if args.figure:
+        print(f"figure search_sustained_kmh {best}")
     if args.json:
         with open(args.json, "w") as f:
             json.dump(figure, f, indent=2)

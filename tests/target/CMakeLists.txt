@@ -51,9 +51,17 @@ set_tests_properties(target_core_selftest PROPERTIES TIMEOUT 300)
 # host's golden run; instructions per tick (virtual time under -icount shift=0).
 halftruck_target_image(monitor_firmware monitor_firmware.cpp ${platform_dir}/systick.cpp
                        ${platform_dir}/cortex_m_platform.cpp)
-# -O2 and little inlining on both CPUs: the firmware must fit its 64 KiB of flash
-# (68 KiB on the M3 at -O2 alone; 58 KiB so, for 2 % more instructions a tick).
-target_compile_options(monitor_firmware PRIVATE -O2 -finline-limit=30)
+# The firmware's code must fit 64 KiB of flash. The M4F at -Os: 56 KiB, for 0.3 %
+# (with a map) to 3 % (searching) more instructions a tick than -O2 with little
+# inlining (68 KiB once the speed band and the map came in). The M3 stays at -O2
+# with little inlining (67 KiB, over): at -Os its fixed-point step is not inlined
+# and a tick costs 1.6 times as much (docs/ecu.md, "The budget").
+if(HALFTRUCK_CPU STREQUAL "cortex-m3")
+  set(firmware_options -O2 -finline-limit=30)
+else()
+  set(firmware_options -Os)
+endif()
+target_compile_options(monitor_firmware PRIVATE ${firmware_options})
 add_test(NAME target_monitor_firmware
   COMMAND ${qemu_run} -icount shift=0,sleep=off -kernel $<TARGET_FILE:monitor_firmware>)
 set_tests_properties(target_monitor_firmware PROPERTIES TIMEOUT 600)
@@ -95,5 +103,5 @@ if(HALFTRUCK_BENCH_DATA AND EXISTS ${HALFTRUCK_BENCH_DATA}/bench_route.c
                          ${platform_dir}/cortex_m_platform.cpp
                          ${HALFTRUCK_BENCH_DATA}/bench_route.c ${HALFTRUCK_BENCH_DATA}/bench_map.c)
   # As the firmware is built: its flash figure is the product's.
-  target_compile_options(monitor_bench PRIVATE -O2 -finline-limit=30)
+  target_compile_options(monitor_bench PRIVATE ${firmware_options})
 endif()

@@ -1,5 +1,6 @@
 #include "replay_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -131,18 +132,23 @@ ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const Repla
     std::size_t searched = 0;
     while (loop.step()) {
         if (ahead.windows_searched() == searched) continue;
+        // One tick may finish several windows (a search and the level windows
+        // after it): each is written, the oldest first. They are the last ones
+        // before next_window(): a re-seed happens before a tick's searches.
+        const std::size_t done = std::min(ahead.windows_searched() - searched, ahead.next_window());
         searched = ahead.windows_searched();
-        const std::size_t k = ahead.next_window() - 1;
-        ReplayWindow w;
-        w.from_m = ahead.window_start_m(k);
-        w.to_m = ahead.window_to_m(k);
-        w.apply_from_m = ahead.window_apply_from_m(k);
-        w.apply_to_m = ahead.window_apply_to_m(k);
-        w.limit_kmh = ahead.window_limit_kmh(k);
-        w.status = limit_status_name(ahead.window_status(k));
-        w.steps = ahead.window_steps(k);
-        w.done_t_s = platform->drive_time_s(monitor->outputs().time_us);
-        sum.windows.push_back(w);
+        for (std::size_t k = ahead.next_window() - done; k < ahead.next_window(); ++k) {
+            ReplayWindow w;
+            w.from_m = ahead.window_start_m(k);
+            w.to_m = ahead.window_to_m(k);
+            w.apply_from_m = ahead.window_apply_from_m(k);
+            w.apply_to_m = ahead.window_apply_to_m(k);
+            w.limit_kmh = ahead.window_limit_kmh(k);
+            w.status = limit_status_name(ahead.window_status(k));
+            w.steps = ahead.window_steps(k);
+            w.done_t_s = platform->drive_time_s(monitor->outputs().time_us);
+            sum.windows.push_back(w);
+        }
     }
     sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const MonitorOutputs& last = monitor->outputs();

@@ -1,5 +1,6 @@
 #include "input_text.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -77,6 +78,33 @@ std::string format_number(double v) {
                                  : std::to_chars(buf, buf + sizeof buf, v);
     if (ec != std::errc()) return "?";
     return std::string(buf, end);
+}
+
+std::string format_label(double v) {
+    if (!std::isfinite(v)) return format_number(v);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.12g", v);
+    double rounded = 0.0;
+    if (std::from_chars(buf, buf + std::strlen(buf), rounded).ec != std::errc()) return format_number(v);
+    return format_number(rounded);
+}
+
+std::string format_rounded(double v, int decimals, bool down) {
+    if (!std::isfinite(v)) return format_number(v);
+    const double scale = std::pow(10.0, decimals);
+    const double scaled = v * scale;
+    const double nearest = std::round(scaled);
+    const double units = std::fabs(scaled - nearest) <= 1e-9 * std::max(1.0, std::fabs(scaled)) ? nearest
+                         : down ? std::floor(scaled)
+                                : std::ceil(scaled);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, units / scale);
+    std::string out = buf;
+    if (out.find('.') != std::string::npos) {
+        while (out.back() == '0') out.pop_back();
+        if (out.back() == '.') out.pop_back();
+    }
+    return out == "-0" ? "0" : out;
 }
 
 LineReader::LineReader(std::string_view text) : rest_(text) {

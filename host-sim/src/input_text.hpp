@@ -23,8 +23,20 @@ const char* parse_number(std::string_view s, double& out);
 // shortened, so that a message quoting binary or huge input stays one short line.
 std::string quote(std::string_view s);
 
-// The shortest decimal text that reads back as exactly `v`.
+// The shortest decimal text that reads back as exactly `v`: for a value a user
+// gave, named back in a message.
 std::string format_number(double v);
+
+// `v` for people, in labels and descriptions: at most 12 significant digits, so
+// that arithmetic's last bits do not show (0.3 / 3 is 0.1, not
+// 0.09999999999999999; 52614 x 0.05 m is 2630.7, not 2630.7000000000003).
+std::string format_label(double v);
+
+// `v` rounded down (or up) to `decimals` digits after the point, without
+// trailing zeros: for a figure whose side matters (a speed limit printed
+// must not be above the limit found). A `v` within 1e-9 relative of such a
+// number is that number.
+std::string format_rounded(double v, int decimals, bool down);
 
 // Splits text into lines ('\n', with a trailing '\r' dropped); skips a UTF-8 BOM.
 class LineReader {

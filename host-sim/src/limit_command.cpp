@@ -1,4 +1,6 @@
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "comfort_limit.hpp"
 #include "command_line.hpp"
@@ -6,6 +8,7 @@
 #include "halftruck/ride_comfort.hpp"
 #include "input_error.hpp"
 #include "input_files_json.hpp"
+#include "input_text.hpp"
 #include "json_object.hpp"
 #include "run_options.hpp"
 
@@ -25,6 +28,12 @@ std::vector<OptionSpec> limit_options() {
             {"help", false, false, "", "show this help"},
         },
         false);
+}
+
+// The decimals a resolution needs: 0.1 -> 1, 0.5 -> 1, 0.05 -> 2, 1 -> 0.
+int decimals_of(double resolution_kmh) {
+    const double d = std::ceil(-std::log10(resolution_kmh) - 1e-9);
+    return d < 0.0 ? 0 : d > 6.0 ? 6 : static_cast<int>(d);
 }
 
 }  // namespace
@@ -78,10 +87,18 @@ int limit_command(const std::vector<std::string>& args) {
         return 0;
     }
     switch (r.status) {
-        case LimitStatus::found:
-            std::printf("comfort speed limit %.1f km/h (peak RCL %.2f dB there; %.1f km/h is over %g dB)\n",
-                        r.limit_kmh, r.rcl_at_limit_db, r.first_over_kmh, kComfortLimitDb);
+        case LimitStatus::found: {
+            // Each figure on its true side: the limit at the resolution's digits and
+            // its level rounded down, the speeds the bisection ended on as they were
+            // run (to 6 decimals, away from the limit).
+            const int digits = decimals_of(sweep.resolution_kmh);
+            std::printf("comfort speed limit %s km/h (peak RCL %.2f dB at %s km/h; %s km/h is over %g dB)\n",
+                        text::format_rounded(r.limit_kmh, digits, true).c_str(),
+                        std::floor(r.rcl_at_limit_db * 100.0) / 100.0,
+                        text::format_rounded(r.limit_kmh, 6, true).c_str(),
+                        text::format_rounded(r.first_over_kmh, 6, false).c_str(), kComfortLimitDb);
             break;
+        }
         case LimitStatus::above_range:
             std::printf(
                 "comfort speed limit above %g km/h: no speed up to there exceeds %g dB (peak RCL %.2f dB at "

@@ -14,6 +14,7 @@
 #include "gnuplot_plot.hpp"
 #include "halftruck/ride_comfort.hpp"
 #include "input_error.hpp"
+#include "input_text.hpp"
 #include "linear_modes.hpp"
 #include "output_file.hpp"
 #include "road_spec.hpp"
@@ -65,7 +66,8 @@ std::string limit_text(const std::string& spec, const VehicleParams& params, con
     char buf[64];
     switch (r.status) {
         case LimitStatus::found:
-            std::snprintf(buf, sizeof buf, "%.1f km/h", r.limit_kmh);
+            // Rounded down: the limit printed is itself comfortable.
+            std::snprintf(buf, sizeof buf, "%s km/h", text::format_rounded(r.limit_kmh, 1, true).c_str());
             break;
         case LimitStatus::below_range:
             std::snprintf(buf, sizeof buf, "below 5 km/h");

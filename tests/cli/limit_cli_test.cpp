@@ -112,11 +112,48 @@ TEST_F(LimitCli, TextReportStatesTheLimit) {
     ASSERT_EQ(hump().exit_code, 0) << hump().err;
     const CliResult r = run_halftruck(std::string("limit ") + kHump);
     ASSERT_EQ(r.exit_code, 0) << r.err;
+    // 25.3125 km/h: printed as 25.3, rounded down.
     char expected[64];
     std::snprintf(expected, sizeof expected, "comfort speed limit %.1f km/h",
-                  json_number(hump().out, "limit_kmh"));
+                  std::floor(json_number(hump().out, "limit_kmh") * 10.0) / 10.0);
     EXPECT_THAT(r.out, HasSubstr(expected));
     EXPECT_THAT(r.out, HasSubstr("runs"));
+}
+
+// What the text says, run again with simulate: the limit it prints is
+// comfortable, the speed it prints as over is over, the level it prints is not
+// above 113 dB. On the 5 cm plateau the search ends on 11.5625 (112.99 dB) and
+// 11.625 km/h; printed to 0.1 km/h to the nearest, both read 11.6 km/h, and
+// simulate at 11.6 gives 113.03 dB (issue 18).
+TEST(LimitCliText, EveryPrintedSpeedIsOnItsSide) {
+    for (const std::string& road :
+         {std::string("--road trapezoid:height=0.05,length=6,ramp=1.5 --truck damped"), std::string(kHump)}) {
+        SCOPED_TRACE(road);
+        const CliResult text = run_halftruck("limit " + road);
+        const CliResult json = run_halftruck("limit " + road + " --json");
+        ASSERT_EQ(text.exit_code, 0) << text.err;
+        ASSERT_EQ(json.exit_code, 0) << json.err;
+        // comfort speed limit L km/h (peak RCL R dB at V km/h; O km/h is over 113 dB)
+        double limit = 0, rcl = 0, run_at = 0, over = 0;
+        const std::string& out = text.out;
+        ASSERT_EQ(std::sscanf(out.c_str(), "comfort speed limit %lf km/h (peak RCL %lf dB", &limit, &rcl), 2)
+            << out;
+        const auto semicolon = out.find("; ");
+        ASSERT_NE(semicolon, std::string::npos) << out;
+        ASSERT_EQ(std::sscanf(out.c_str() + semicolon, "; %lf km/h is over 113 dB)", &over), 1) << out;
+        EXPECT_LE(simulated_peak_rcl(road, limit), kLimitDb) << "the printed limit, " << limit << " km/h";
+        EXPECT_GT(simulated_peak_rcl(road, over), kLimitDb)
+            << "the printed first speed over, " << over << " km/h";
+        EXPECT_LE(rcl, kLimitDb);
+        EXPECT_LE(limit, json_number(json.out, "limit_kmh"));
+        EXPECT_GT(limit, json_number(json.out, "limit_kmh") - 0.1);
+        // The speeds the search ended on, as run (multiples of 1/16 km/h: exact).
+        const auto at = out.find(" dB at ");
+        ASSERT_NE(at, std::string::npos) << "the speed the level was measured at: " << out;
+        ASSERT_EQ(std::sscanf(out.c_str() + at, " dB at %lf km/h", &run_at), 1) << out;
+        EXPECT_EQ(run_at, json_number(json.out, "limit_kmh"));
+        EXPECT_EQ(over, json_number(json.out, "first_over_kmh"));
+    }
 }
 
 TEST_F(LimitCli, CoarserResolutionAndOwnRangeStillBracketTheCrossing) {

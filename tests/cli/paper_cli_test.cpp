@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -80,9 +81,10 @@ TEST(PaperCli, WritesTheTableAndTheSixFiguresItLinks) {
         const CliResult r =
             run_halftruck("limit --road half-sine:height=0.06,length=10 --truck damped --json");
         ASSERT_EQ(r.exit_code, 0) << r.err;
-        // paper.md prints the limit to 0.1 km/h.
+        // paper.md prints the limit to 0.1 km/h, rounded down (comfortable).
         EXPECT_THAT(
-            md, HasSubstr("and " + fixed("%.1f", json_number(r.out, "limit_kmh")) + " km/h (damped truck)"));
+            md, HasSubstr("and " + fixed("%.1f", std::floor(json_number(r.out, "limit_kmh") * 10.0) / 10.0) +
+                          " km/h (damped truck)"));
     }
     for (const char* name : kFigures) {
         SCOPED_TRACE(name);

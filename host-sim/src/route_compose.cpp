@@ -86,7 +86,15 @@ public:
             append(kind, text, l, [=](double u) { return h * std::sin(kPi * u / l); });
         } else if (kind == "trapezoid" || kind == "pothole") {
             expect(w, 4, kind + (kind == "pothole" ? " D L R" : " H L R"));
-            const double h = (kind == "pothole" ? -1.0 : 1.0) * height_at(w, 1);
+            const double given = height_at(w, 1);
+            // A pothole's depth is measured down: a negative one would silently
+            // build a raised plateau (a trapezoid takes either sign).
+            if (kind == "pothole" && !(given > 0.0))
+                throw InputError(at_ + ": pothole depth " + w[1] +
+                                 ": must be greater than zero (a depth is measured down; a raised plateau "
+                                 "is 'trapezoid " +
+                                 text::format_label(std::fabs(given)) + " " + w[2] + " " + w[3] + "')");
+            const double h = (kind == "pothole" ? -1.0 : 1.0) * given;
             const double l = length_at(w, 2), r = number_at(w, 3, "ramp");
             if (!(r >= 0.0) || !(2.0 * r <= l))
                 throw InputError(at_ + ": ramp " + w[3] + ": must satisfy 0 <= R <= L/2");

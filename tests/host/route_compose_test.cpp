@@ -52,6 +52,13 @@ TEST(RouteCompose, ErrorsNameTheSpecAndLine) {
     EXPECT_THAT(msg("flat x\n"), HasSubstr("r.spec:1: length 'x' is not a number"));
     EXPECT_THAT(msg("flat -1\n"), HasSubstr("r.spec:1: length -1"));
     EXPECT_THAT(msg("trapezoid 0.1 2 1.5\n"), HasSubstr("r.spec:1: ramp 1.5: must satisfy 0 <= R <= L/2"));
+    // A negative depth built a 5 cm plateau without a word (issue 18).
+    EXPECT_THAT(
+        msg("flat 10\npothole -0.05 1.2 0.3\n"),
+        HasSubstr("r.spec:2: pothole depth -0.05: must be greater than zero (a depth is measured down; "
+                  "a raised plateau is 'trapezoid 0.05 1.2 0.3')"));
+    EXPECT_THAT(msg("pothole 0 1.2 0.3\n"),
+                HasSubstr("r.spec:1: pothole depth 0: must be greater than zero"));
     EXPECT_THAT(msg("flat 1\nspacing 0.1\n"),
                 HasSubstr("r.spec:2: 'spacing' must come before the first segment"));
     EXPECT_THAT(msg("iso8608 Z 10 1\n"), HasSubstr("r.spec:1: "));

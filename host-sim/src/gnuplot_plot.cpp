@@ -31,17 +31,17 @@ std::string shown(const std::string& text) {
 // The temporary files of one plot, all named by us: the user's file names
 // never reach the script, only the titles shown, through shown().
 struct PlotFiles {
-    std::string dir, data, script, png, log;
+    std::string dir, data, script, image, log;
     PlotFiles() {
         char pattern[] = "/tmp/halftruck-plot-XXXXXX";
         if (::mkdtemp(pattern)) dir = pattern;
         data = dir + "/data.txt";
         script = dir + "/plot.gp";
-        png = dir + "/plot.png";
+        image = dir + "/plot.out";
         log = dir + "/gnuplot.log";
     }
     ~PlotFiles() {
-        for (const std::string* f : {&data, &script, &png, &log}) std::remove(f->c_str());
+        for (const std::string* f : {&data, &script, &image, &log}) std::remove(f->c_str());
         if (!dir.empty()) ::rmdir(dir.c_str());
     }
     PlotFiles(const PlotFiles&) = delete;
@@ -93,11 +93,42 @@ bool read_whole(const std::string& path, std::string& bytes) {
 
 }  // namespace
 
+PlotFormat plot_format_of(const std::string& path) {
+    const auto dot = path.find_last_of('.');
+    const auto slash = path.find_last_of('/');
+    std::string ending = dot == std::string::npos || (slash != std::string::npos && dot < slash)
+                             ? std::string()
+                             : path.substr(dot + 1);
+    for (char& c : ending) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    if (ending == "png") return PlotFormat::png;
+    if (ending == "svg") return PlotFormat::svg;
+    throw InputError("--plot " + text::quote(path) +
+                     ": the name must end in .png or .svg (the plot's format follows its name)");
+}
+
+std::string plot_terminal(PlotFormat format, int width_px, int height_px) {
+    const std::string size = " size " + std::to_string(width_px) + "," + std::to_string(height_px);
+    // noenhanced: underscores in titles are not subscripts.
+    return format == PlotFormat::svg
+               ? "set terminal svg noenhanced" + size + " font 'Sans,11' background 'white'\n"
+               : "set terminal pngcairo noenhanced" + size + " font 'Sans,11'\n";
+}
+
+bool is_plot_file(PlotFormat format, const std::string& bytes) {
+    if (format == PlotFormat::png) return bytes.rfind("\x89PNG\r\n\x1a\n", 0) == 0;
+    return bytes.find("<svg") != std::string::npos && bytes.find("</svg>") != std::string::npos;
+}
+
+const char* plot_format_name(PlotFormat format) {
+    return format == PlotFormat::svg ? "SVG" : "PNG";
+}
+
 bool gnuplot_available() {
     return std::system("command -v gnuplot >/dev/null 2>&1") == 0;
 }
 
 void check_plot_target(const std::string& png_path) {
+    plot_format_of(png_path);
     if (!gnuplot_available())
         throw InputError("cannot draw " + text::quote(png_path) +
                          ": gnuplot is not installed (apt-get install gnuplot-nox)");
@@ -106,8 +137,9 @@ void check_plot_target(const std::string& png_path) {
     std::fclose(probe);
 }
 
-void write_png_plot(const PlotSpec& spec, const std::string& png_path) {
+void write_plot(const PlotSpec& spec, const std::string& png_path) {
     check_plot_target(png_path);
+    const PlotFormat format = plot_format_of(png_path);
     const std::string what = "cannot draw " + text::quote(png_path);
     const PlotFiles files;
     if (files.dir.empty()) throw InputError(what + ": no temporary directory: " + std::strerror(errno));
@@ -121,10 +153,8 @@ void write_png_plot(const PlotSpec& spec, const std::string& png_path) {
         }
         if (!data.flush()) throw InputError(what + ": cannot write its data");
     }
-    // noenhanced: underscores in titles are not subscripts.
-    std::string script = "set terminal pngcairo noenhanced size " + std::to_string(spec.width_px) + "," +
-                         std::to_string(spec.height_px) + " font 'Sans,11'\n";
-    script += "set output '" + files.png + "'\n";
+    std::string script = plot_terminal(format, spec.width_px, spec.height_px);
+    script += "set output '" + files.image + "'\n";
     script += "set title " + shown(spec.title) + "\n";
     script += "set xlabel " + shown(spec.x_label) + "\nset ylabel " + shown(spec.y_label) + "\n";
     script += "set grid\nset key outside right top\n";
@@ -136,7 +166,7 @@ void write_png_plot(const PlotSpec& spec, const std::string& png_path) {
     for (double y : spec.horizontal_lines)
         script += ", " + std::to_string(y) + " with lines dt 2 lw 2 lc rgb 'red' title " +
                   shown(spec.horizontal_label);
-    script += "\nunset output\n";  // closes the PNG before gnuplot exits
+    script += "\nunset output\n";  // closes the file before gnuplot exits
     {
         std::ofstream out(files.script);
         out << script;
@@ -149,10 +179,11 @@ void write_png_plot(const PlotSpec& spec, const std::string& png_path) {
         throw InputError("gnuplot failed drawing " + text::quote(png_path) +
                          (complaint.empty() ? "" : ": " + complaint));
     }
-    // Only a PNG gnuplot really wrote is copied to where the user asked.
+    // Only a plot gnuplot really wrote is copied to where the user asked.
     std::string png;
-    if (!read_whole(files.png, png) || png.rfind("\x89PNG\r\n\x1a\n", 0) != 0)
-        throw InputError(what + ": gnuplot exited without writing a PNG");
+    if (!read_whole(files.image, png) || !is_plot_file(format, png))
+        throw InputError(what + ": gnuplot exited without writing a" +
+                         (format == PlotFormat::svg ? "n " : " ") + plot_format_name(format));
     std::FILE* out = std::fopen(png_path.c_str(), "wb");
     if (!out) throw InputError("cannot create " + text::quote(png_path) + ": " + std::strerror(errno));
     const bool written = std::fwrite(png.data(), 1, png.size(), out) == png.size();

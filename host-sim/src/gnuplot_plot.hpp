@@ -1,4 +1,4 @@
-// PNG plots drawn by gnuplot (Debian's gnuplot-nox), fed data through a
+// PNG and SVG plots drawn by gnuplot (Debian's gnuplot-nox), fed data through a
 // temporary file. Missing gnuplot is a clear error, never a silent no-plot.
 #pragma once
 
@@ -25,13 +25,26 @@ struct PlotSpec {
     int height_px = 560;
 };
 
-// Throws InputError when gnuplot is missing or fails, naming the output file
-// and quoting gnuplot's own first complaint.
-void write_png_plot(const PlotSpec& spec, const std::string& png_path);
+// What a plot's file name asks for: `.png` (gnuplot's pngcairo terminal) or
+// `.svg` (its svg terminal), in any letter case. InputError for any other name:
+// the format follows the name, and an .svg name never holds a PNG.
+enum class PlotFormat { png, svg };
+PlotFormat plot_format_of(const std::string& path);
 
-// Checks, before any work, that a plot could be written there: gnuplot is
-// installed and the file can be created. InputError otherwise.
-void check_plot_target(const std::string& png_path);
+// gnuplot's `set terminal` line for the format, `width` x `height` pixels.
+std::string plot_terminal(PlotFormat format, int width_px, int height_px);
+
+// Whether `bytes` are a file of the format (PNG's signature; an SVG's <svg element).
+bool is_plot_file(PlotFormat format, const std::string& bytes);
+const char* plot_format_name(PlotFormat format);  // "PNG", "SVG"
+
+// Throws InputError when gnuplot is missing or fails, naming the output file
+// and quoting gnuplot's own first complaint. The format follows the name.
+void write_plot(const PlotSpec& spec, const std::string& path);
+
+// Checks, before any work, that a plot could be written there: a .png or .svg
+// name, gnuplot installed, the file can be created. InputError otherwise.
+void check_plot_target(const std::string& path);
 
 bool gnuplot_available();
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "gnuplot_plot.hpp"
 #include "input_error.hpp"
 #include "map_image.hpp"
 
@@ -43,7 +44,8 @@ void write_map_plot(const RouteMap& map, const CompactRoute& route, const std::s
                     const std::string& png_path) {
     const TempDir dir;
     const std::string profile_path = dir.path + "/profile.dat", limits_path = dir.path + "/limits.dat";
-    const std::string png_tmp = dir.path + "/map.png", log_path = dir.path + "/gnuplot.log";
+    const PlotFormat format = plot_format_of(png_path);
+    const std::string png_tmp = dir.path + "/map.out", log_path = dir.path + "/gnuplot.log";
     {
         std::ofstream out(profile_path);
         out.precision(10);
@@ -65,7 +67,7 @@ void write_map_plot(const RouteMap& map, const CompactRoute& route, const std::s
             out << "\n\n";
         }
     }
-    std::string script = "set terminal pngcairo noenhanced size 1400,800 font 'Sans,11'\n";
+    std::string script = plot_terminal(format, 1400, 800);
     script += "set output '" + png_tmp + "'\n";
     script += "set multiplot layout 2,1 title 'comfort-limit map of " + plain(route_name) + "'\n";
     char xrange[96];  // the same x axis for the profile and the limit
@@ -88,8 +90,10 @@ void write_map_plot(const RouteMap& map, const CompactRoute& route, const std::s
     std::fputs(script.c_str(), pipe);
     const int status = ::pclose(pipe);
     std::error_code error;
-    if (status != 0 || !std::filesystem::is_regular_file(png_tmp, error) ||
-        std::filesystem::file_size(png_tmp, error) == 0) {
+    if (status != 0 || !std::filesystem::is_regular_file(png_tmp, error) || !is_plot_file(format, [&] {
+            const std::vector<std::uint8_t> bytes = read_binary_file(png_tmp);
+            return std::string(bytes.begin(), bytes.end());
+        }())) {
         std::string complaint;
         std::ifstream log(log_path);
         std::getline(log, complaint);

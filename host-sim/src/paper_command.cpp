@@ -282,12 +282,12 @@ int paper_command(const std::vector<std::string>& args) {
         max_pitch, 100.0 * (1.0 - std::sin(max_pitch) / max_pitch));
 
     if (plots) {
-        write_png_plot(
+        write_plot(
             plot("Body displacement, half-sine 0.2 m x 1 m at 30 km/h (paper truck; cf. paper Fig. 7)",
                  "t, s", "z, m",
                  {{"nonlinear", bump_nl.t_s, bump_nl.z_m}, {"linear", bump_lin.t_s, bump_lin.z_m}}, false),
             dir + "/paper/fig7_displacement.png");
-        write_png_plot(
+        write_plot(
             plot("Body acceleration, half-sine 0.2 m x 1 m at 30 km/h (paper truck; cf. paper Fig. 8)",
                  "t, s", "acceleration, m/s^2",
                  {{"nonlinear", bump_nl.t_s, bump_nl.acc_mps2}, {"linear", bump_lin.t_s, bump_lin.acc_mps2}},
@@ -295,21 +295,20 @@ int paper_command(const std::vector<std::string>& args) {
             dir + "/paper/fig8_acceleration.png");
         for (const auto& truck :
              {std::make_pair(std::string("paper"), paper), std::make_pair(std::string("damped"), damped)}) {
-            write_png_plot(
-                plot("Peak RCL against speed, nonlinear, " + truck.first + " truck (cf. paper Fig. 9)",
-                     "speed, km/h", "peak RCL, dB",
-                     {curve_series("trapezoid 0.1 m x 0.3 m", rcl_curve(kTrap, truck.second, nl)),
-                      curve_series("half-sine 0.1 m x 1 m", rcl_curve(kSine10, truck.second, nl)),
-                      curve_series("half-sine 0.05 m x 1 m", rcl_curve(kSine05, truck.second, nl))},
-                     true),
-                dir + "/paper/fig9_rcl_speed_" + truck.first + ".png");
-            write_png_plot(plot("Peak RCL against speed, half-sine 0.1 m x 1 m, " + truck.first +
-                                    " truck (cf. paper Fig. 10)",
-                                "speed, km/h", "peak RCL, dB",
-                                {curve_series("nonlinear", rcl_curve(kSine10, truck.second, nl)),
-                                 curve_series("linear", rcl_curve(kSine10, truck.second, lin))},
-                                true),
-                           dir + "/paper/fig10_linear_nonlinear_" + truck.first + ".png");
+            write_plot(plot("Peak RCL against speed, nonlinear, " + truck.first + " truck (cf. paper Fig. 9)",
+                            "speed, km/h", "peak RCL, dB",
+                            {curve_series("trapezoid 0.1 m x 0.3 m", rcl_curve(kTrap, truck.second, nl)),
+                             curve_series("half-sine 0.1 m x 1 m", rcl_curve(kSine10, truck.second, nl)),
+                             curve_series("half-sine 0.05 m x 1 m", rcl_curve(kSine05, truck.second, nl))},
+                            true),
+                       dir + "/paper/fig9_rcl_speed_" + truck.first + ".png");
+            write_plot(plot("Peak RCL against speed, half-sine 0.1 m x 1 m, " + truck.first +
+                                " truck (cf. paper Fig. 10)",
+                            "speed, km/h", "peak RCL, dB",
+                            {curve_series("nonlinear", rcl_curve(kSine10, truck.second, nl)),
+                             curve_series("linear", rcl_curve(kSine10, truck.second, lin))},
+                            true),
+                       dir + "/paper/fig10_linear_nonlinear_" + truck.first + ".png");
         }
         md.print("## Figures\n\n");
         md.print("![Fig. 7](paper/fig7_displacement.png)\n\n![Fig. 8](paper/fig8_acceleration.png)\n\n");

@@ -38,8 +38,8 @@ std::vector<OptionSpec> replay_options() {
     table.push_back(
         {"windows", true, false, "windows.csv", "write each look-ahead window searched and its limit"});
     table.push_back({"events", true, false, "events.csv", "write the warning and fault events"});
-    table.push_back(
-        {"plot", true, false, "plot.png", "plot speed, limit ahead and RCL along the route (gnuplot)"});
+    table.push_back({"plot", true, false, "plot.png|.svg",
+                     "plot speed, limit ahead and RCL along the route (gnuplot; PNG or SVG by the name)"});
     table.push_back({"json", false, false, "", "print one JSON object instead of the text summary"});
     table.push_back({"help", false, false, "", "show this help"});
     return table;
@@ -110,7 +110,7 @@ void draw(const PlotTrace& p, const std::string& path, const std::string& title)
     spec.horizontal_lines = {113.0};
     spec.horizontal_label = "113 dB";
     spec.width_px = 1400;
-    write_png_plot(spec, path);
+    write_plot(spec, path);
 }
 
 void print_text(const ReplaySummary& s, const RouteTable& route, const std::string& route_name,

@@ -28,7 +28,8 @@ std::vector<OptionSpec> sweep_options() {
             {"step-kmh", true, false, "S", "speed step, km/h (required)"},
             {"out", true, false, "FILE.csv",
              "write speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class"},
-            {"plot", true, false, "FILE.png", "draw RCL against speed with the 113 dB limit (needs gnuplot)"},
+            {"plot", true, false, "FILE.png|.svg",
+             "draw RCL against speed with the 113 dB limit (gnuplot; PNG or SVG by the name)"},
             {"json", false, false, "", "print one JSON object instead of the table"},
             {"help", false, false, "", "show this help"},
         },
@@ -103,7 +104,7 @@ int sweep_command(const std::vector<std::string>& args) {
         plot.series = {peak, overall};
         plot.horizontal_lines = {kComfortLimitDb};
         plot.horizontal_label = "comfort limit 113 dB";
-        write_png_plot(plot, *png);
+        write_plot(plot, *png);
     }
     if (options.has("json")) {
         std::vector<JsonObject> rows;

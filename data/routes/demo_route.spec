@@ -1,4 +1,4 @@
-# The bundled demo route (about 3 km): `halftruck road compose demo_route.spec --out demo_route.csv`.
+# The bundled demo route (2.63 km): `halftruck road compose demo_route.spec --out demo_route.csv`.
 # Speed bumps, potholes, ISO 8608 stretches and the measured Belgian-block track between level road.
 spacing 0.05
 flat 200

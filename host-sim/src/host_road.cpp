@@ -43,8 +43,8 @@ HostRoad HostRoad::from_profile(RoadProfile profile, const std::string& source_n
     road.description_ = !description.empty()
                             ? description
                             : "profile " + text::quote_name(source_name) + ": " + std::to_string(x.size()) +
-                                  " samples from " + text::format_number(x.front()) + " m to " +
-                                  text::format_number(x.back()) + " m";
+                                  " samples from " + text::format_label(x.front()) + " m to " +
+                                  text::format_label(x.back()) + " m";
     return road;
 }
 

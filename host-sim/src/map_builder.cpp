@@ -145,7 +145,7 @@ RouteMap build_route_map(const CompactRoute& route, const MapBuildConfig& config
         for (std::size_t k = 0; k < pm.windows.size(); ++k) {
             if (pm.windows[k].status == LimitStatus::invalid || pm.windows[k].status == LimitStatus::running)
                 throw InputError("map: payload " + std::to_string(p + 1) + ", window " + std::to_string(k) +
-                                 " from " + text::format_number(ahead[p]->window_from_m(k)) +
+                                 " from " + text::format_label(ahead[p]->window_from_m(k)) +
                                  " m: the comfort-limit search could not run");
             map.steps += pm.windows[k].steps;
         }

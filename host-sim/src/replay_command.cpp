@@ -150,7 +150,7 @@ void print_text(const ReplaySummary& s, const RouteTable& route, const std::stri
     for (const ReplayEvent& e : s.events)
         std::printf("       %8.2f  %8.1f  %9.1f  %9s  %-11s  %s\n", e.t_s, e.x_m, e.speed_kmh,
                     std::isfinite(e.limit_kmh)
-                        ? text::format_number(std::round(e.limit_kmh * 10.0) / 10.0).c_str()
+                        ? text::format_rounded(e.limit_kmh, 1, true).c_str()  // never above the limit
                         : "-",
                     e.kind.c_str(), e.reason.c_str());
 }

@@ -213,7 +213,7 @@ int road_compose(const std::vector<std::string>& args) {
             "usage: halftruck road compose SPEC --out ROUTE.csv\n\nLays segments end to end, one a line of "
             "SPEC:\n"
             "  spacing S | flat L | bump H L | trapezoid H L R | pothole D L R | iso8608 CLASS L SEED |\n"
-            "  file PATH [track-v=V] [band=V1:V2] [detrend] [envelope-m=L]   (see docs/monitor.md)\n\n%s",
+            "  file PATH [track-v=V] [band=V1:V2] [detrend] [envelope-m=L]   (see docs/replay.md)\n\n%s",
             options_help(table).c_str());
         return 0;
     }
@@ -225,7 +225,7 @@ int road_compose(const std::vector<std::string>& args) {
     std::string comment = "composed by halftruck road compose from " + text::quote_name(path) +
                           "; stretches (from_m to_m: segment):";
     for (const RouteStretch& s : route.stretches)
-        comment += "\n" + text::format_number(s.from_m) + " " + text::format_number(s.to_m) + ": " + s.text;
+        comment += "\n" + text::format_label(s.from_m) + " " + text::format_label(s.to_m) + ": " + s.text;
     write_road_csv(*out, route.profile, comment);
     std::printf("wrote %s: %zu samples at %g m, %g m long\n", text::printable_line(*out).c_str(),
                 route.profile.distance_m.size(), route.spacing_m, route.profile.distance_m.back());

@@ -52,8 +52,8 @@ RoadFile read_road_file(const std::string& path, const RoadFileOptions& options)
             if (v < surface.v_m.front() - 1e-9 || v > surface.v_m.back() + 1e-9)
                 throw InputError(text::quote(path) + ": " + option + " " + text::format_number(v) +
                                  " m lies outside the surface's lateral range " +
-                                 text::format_number(surface.v_m.front()) + " to " +
-                                 text::format_number(surface.v_m.back()) + " m");
+                                 text::format_label(surface.v_m.front()) + " to " +
+                                 text::format_label(surface.v_m.back()) + " m");
         };
         if (options.band_v_m) {
             inside(options.band_v_m->first, "--band");
@@ -64,13 +64,13 @@ RoadFile read_road_file(const std::string& path, const RoadFileOptions& options)
         if (options.band_v_m) {
             road.profile = crg_band_mean(surface, options.band_v_m->first, options.band_v_m->second);
             road.description = "OpenCRG " + text::quote_name(path) +
-                               " mean of v = " + text::format_number(options.band_v_m->first) + " to " +
-                               text::format_number(options.band_v_m->second) + " m";
+                               " mean of v = " + text::format_label(options.band_v_m->first) + " to " +
+                               text::format_label(options.band_v_m->second) + " m";
         } else {
             const double v = options.track_v_m.value_or(0.0);  // the reference line unless told
             road.profile = crg_track(surface, v);
             road.description =
-                "OpenCRG " + text::quote_name(path) + " track v = " + text::format_number(v) + " m";
+                "OpenCRG " + text::quote_name(path) + " track v = " + text::format_label(v) + " m";
         }
     } else {
         throw InputError(text::quote(path) + ": unknown road file type " + text::quote(ending) +
@@ -82,15 +82,15 @@ RoadFile read_road_file(const std::string& path, const RoadFileOptions& options)
     }
     if (options.envelope_m) {
         envelope(road.profile, *options.envelope_m);
-        road.description += ", enveloped over " + text::format_number(*options.envelope_m) + " m";
+        road.description += ", enveloped over " + text::format_label(*options.envelope_m) + " m";
     }
     if (options.follow_grade) {
         road.run_out_grade = follow_grade(road.profile);
         road.description += ", on its run-up grade";
     }
     const auto& x = road.profile.distance_m;
-    road.description += ": " + std::to_string(x.size()) + " samples from " + text::format_number(x.front()) +
-                        " m to " + text::format_number(x.back()) + " m";
+    road.description += ": " + std::to_string(x.size()) + " samples from " + text::format_label(x.front()) +
+                        " m to " + text::format_label(x.back()) + " m";
     return road;
 }
 

@@ -93,14 +93,14 @@ RoadSpec parse_road_spec(const std::string& spec) {
         if (!seen[2]) road.ramp_m = road.length_m / 3.0;  // spec section 8 (assumed)
         if (road.ramp_m < 0.0 || 2.0 * road.ramp_m > road.length_m)
             throw fail("ramp " + text::format_number(road.ramp_m) + " must satisfy 0 <= ramp <= length/2 (" +
-                       text::format_number(road.length_m / 2.0) + ")");
+                       text::format_label(road.length_m / 2.0) + ")");
     }
     return road;
 }
 
 std::string describe_road(const RoadSpec& spec) {
     const auto m = [](const char* name, double v) {
-        return std::string(" ") + name + "=" + text::format_number(v) + " m";
+        return std::string(" ") + name + "=" + text::format_label(v) + " m";
     };
     switch (spec.kind) {
         case RoadKind::flat:

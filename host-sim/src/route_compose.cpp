@@ -189,8 +189,8 @@ private:
         const double n = v / s;
         if (std::fabs(n - std::round(n)) <= 1e-6) return;
         throw InputError(at_ + ": " + what + " " + word + ": not a whole number of spacings (" +
-                         text::format_number(s) + " m): " + text::format_number(std::floor(n) * s) + " or " +
-                         text::format_number(std::ceil(n) * s) + " would be");
+                         text::format_number(s) + " m): " + text::format_label(std::floor(n) * s) + " or " +
+                         text::format_label(std::ceil(n) * s) + " would be");
     }
     double height_at(const std::vector<std::string>& w, std::size_t i) const {
         const double h = number_at(w, i, "height");

@@ -116,6 +116,35 @@ VehicleParams parse_params(const std::string& text, const std::string& source_na
     return p;
 }
 
+std::string param_origin(const VehicleParams& params, const std::string& key, const std::string* path,
+                         const std::string& truck) {
+    const ParamField* field = find_field(key);
+    if (!field) return "parameter '" + key + "'";
+    std::string set_by = key, note;
+    if (field->given && !(params.*(field->given))) {
+        set_by = spring_key(key);  // a bump-stop stiffness not given: 10 x its spring
+        note = " (10 x " + set_by + ")";
+    }
+    if (path) {
+        // The file was read once already: it is there and well formed. The value
+        // is named as the file writes it.
+        const std::string content_of_file = text::read_file(*path);
+        text::LineReader lines(content_of_file);
+        std::string_view line;
+        std::size_t number = 0;
+        while (lines.next(line, number)) {
+            const std::string_view content = text::trim(line.substr(0, line.find('#')));
+            const std::size_t eq = content.find('=');
+            if (eq == std::string_view::npos || text::trim(content.substr(0, eq)) != set_by) continue;
+            const std::string given(text::trim(content.substr(eq + 1)));
+            return where(*path, number) + ": parameter '" + key +
+                   "' = " + (note.empty() ? given : "10 x " + set_by + " = 10 x " + given + " (not given)");
+        }
+    }
+    return "parameter '" + key + "' = " + text::format_number(params.*(field->member)) + note + " (" + truck +
+           " truck's value" + (path ? ", not set in " + text::quote(*path) : "") + ")";
+}
+
 VehicleParams read_param_file(const std::string& path, const VehicleParams& base) {
     return parse_params(text::read_file(path), path, base);
 }

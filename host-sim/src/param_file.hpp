@@ -18,6 +18,14 @@ VehicleParams read_param_file(const std::string& path, const VehicleParams& base
 VehicleParams parse_params(const std::string& text, const std::string& source_name,
                            const VehicleParams& base = VehicleParams{});
 
+// A parameter as a message names it: "FILE:LINE: parameter 'KEY' = VALUE" with
+// the value in use and the line of `path` that sets it (a bump-stop stiffness
+// not given: "= VALUE (10 x SPRING)" at the spring's line); when `path` is
+// null or does not set it, "parameter 'KEY' = VALUE (TRUCK's value[, not set in
+// FILE])". `truck` names the built-in data the file was read over.
+std::string param_origin(const VehicleParams& params, const std::string& key, const std::string* path,
+                         const std::string& truck);
+
 // Writes every key of the table with its value, in the file format.
 std::string format_params(const VehicleParams& params);
 

@@ -172,6 +172,7 @@ int replay_command(const std::vector<std::string>& args) {
     config.features = features_from(options);
     config.params = params_from(options);
     if (const auto scalar = options.value("scalar")) config.scalar = parse_scalar(*scalar);
+    check_params_fit(config.params, config.features, config.scalar, options);
     const auto road_file = options.value("road-file");
     if (!road_file) throw InputError("replay: --road-file ROUTE is required (a .csv profile or a .crg)");
     const auto drive_file = options.value("drive");

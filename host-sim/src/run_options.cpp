@@ -1,6 +1,11 @@
 #include "run_options.hpp"
 
+#include <cstdio>
+
+#include "halftruck/half_truck_model.hpp"
+#include "host_fixed.hpp"
 #include "input_error.hpp"
+#include "input_text.hpp"
 #include "param_file.hpp"
 #include "road_spec.hpp"
 
@@ -133,7 +138,26 @@ RideRunConfig ride_config_from(const ParsedOptions& options) {
                              ": must be > 0");
         config.duration_s = *duration;
     }
+    check_params_fit(config.params, config.features, config.scalar, options);
     return config;
+}
+
+void check_params_fit(const VehicleParams& params, const ModelFeatures& features, Scalar scalar,
+                      const ParsedOptions& options) {
+    // Only fixed point has ranges that real data can leave; check_params (every
+    // scalar) is the reader's and the run's.
+    if (scalar != Scalar::fixed_point || !check_params(params).ok()) return;
+    HalfTruckModel<HostFixed> model;
+    const ParamCheck check = model.initialize(params, features);
+    if (check.status != ParamStatus::outside_scalar_range) return;
+    const auto path = options.value("params");
+    const std::string truck = options.value("truck").value_or("paper");
+    char folded[32];
+    std::snprintf(folded, sizeof folded, "%.6g", check.value);
+    throw InputError(
+        param_origin(params, check.key, path ? &*path : nullptr, truck) +
+        ": outside the range of --scalar fixed (folded per mass into the model's " + folded +
+        ", beyond its fixed-point format: docs/fixed-point.md); --scalar float or double runs it");
 }
 
 double positive_or(const ParsedOptions& options, const std::string& name, double fallback) {

@@ -34,6 +34,12 @@ std::vector<OptionSpec> run_command_options(const std::vector<OptionSpec>& own, 
 // Truck, model, --dt, --tau, --duration; the speed is left at 0.
 RideRunConfig ride_config_from(const ParsedOptions& options);
 
+// InputError unless the model can hold the truck's data in `scalar` (fixed
+// point has a finite range per quantity): one line naming the parameter file,
+// the line and the value in it, and the coefficient that does not fit.
+void check_params_fit(const VehicleParams& params, const ModelFeatures& features, Scalar scalar,
+                      const ParsedOptions& options);
+
 // Options for commands that sweep speeds (--from-kmh etc.) with their defaults.
 double positive_or(const ParsedOptions& options, const std::string& name, double fallback);
 

@@ -53,14 +53,49 @@ TEST(FixedPointCli, SweepInFixedCountsSaturations) {
     EXPECT_EQ(json_number(r.out, "saturations"), 0.0);
 }
 
-TEST(FixedPointCli, ATruckOutsideTheFormatsIsRefusedByName) {
+// The message names the file, the line and the value written there, not the
+// internal stiffness per mass (it said "= 33333.333333333336", with no file),
+// and every command that takes --scalar gives the same one line and exit 2
+// (limit said "internal check failed", replay "route: ok").
+TEST(FixedPointCli, ATruckOutsideTheFormatsIsRefusedByFileLineAndValue) {
     const std::string dir = scratch_dir();
-    write_text(dir + "/stiff.params", "front_tire_stiffness_npm = 2e7\n");
+    write_text(dir + "/stiff.params", "# a tire far too stiff for Q14.17\nfront_tire_stiffness_npm = 2e7\n");
+    write_text(dir + "/route.csv", "distance_m,elevation_m\n0,0\n50,0\n100,0\n");
+    write_text(dir + "/drive.csv", "time_s,speed_kmh\n0,10\n1,10\n");
+    const std::string params = " --scalar fixed --params " + dir + "/stiff.params";
+    const std::string expected =
+        dir +
+        "/stiff.params:2: parameter 'front_tire_stiffness_npm' = 2e7: outside the range of --scalar fixed";
+    for (const std::string& command :
+         {"simulate" + kBump + " --speed-kmh 60",
+          "sweep" + kBump + " --from-kmh 10 --to-kmh 20 --step-kmh 10", "limit" + kBump,
+          "replay --road-file " + dir + "/route.csv --drive " + dir + "/drive.csv"}) {
+        SCOPED_TRACE(command);
+        const CliResult r = run_halftruck(command + params);
+        EXPECT_EQ(r.exit_code, 2);
+        EXPECT_TRUE(r.out.empty()) << r.out;
+        EXPECT_EQ(r.err.rfind("halftruck: error: " + expected, 0), 0u) << r.err;
+        EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+        EXPECT_THAT(r.err, ::testing::Not(HasSubstr("33333.333")));
+    }
+    // The same file runs in float.
+    EXPECT_EQ(
+        run_halftruck("simulate" + kBump + " --speed-kmh 60 --scalar float --params " + dir + "/stiff.params")
+            .exit_code,
+        0);
+}
+
+// A value the file does not set is named as the truck's.
+TEST(FixedPointCli, AnOutOfRangeValueNotInTheFileIsNamedAsTheTrucks) {
+    const std::string dir = scratch_dir();
+    write_text(dir + "/light.params", "front_unsprung_mass_kg = 100\n");
     const CliResult r = run_halftruck("simulate" + kBump + " --speed-kmh 60 --scalar fixed --params " + dir +
-                                      "/stiff.params");
+                                      "/light.params");
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_THAT(r.err, HasSubstr("front_tire_stiffness_npm"));
-    EXPECT_THAT(r.err, HasSubstr("range of the scalar"));
+    EXPECT_THAT(
+        r.err,
+        HasSubstr("parameter 'front_tire_stiffness_npm' = 3000000 (damped truck's value, not set in '" + dir +
+                  "/light.params')"));
 }
 
 TEST(FixedPointCli, ARoadBeyondTheLengthFormatIsRefused) {

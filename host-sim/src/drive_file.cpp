@@ -11,8 +11,8 @@ namespace halftruck::host {
 
 namespace {
 
-enum Column { kTime, kSpeed, kAcc, kColumns };
-constexpr const char* kName[kColumns] = {"time_s", "speed_kmh", "acc_mps2"};
+enum Column { kTime, kSpeed, kAcc, kSpeedValid, kColumns };
+constexpr const char* kName[kColumns] = {"time_s", "speed_kmh", "acc_mps2", "speed_valid"};
 
 std::vector<std::string_view> split(std::string_view row) {
     std::vector<std::string_view> fields;
@@ -54,7 +54,7 @@ bool special_value(std::string_view s, double& out) {
 
 Drive parse_drive(const std::string& content, const std::string& source_name) {
     Drive drive;
-    int index[kColumns] = {-1, -1, -1};
+    int index[kColumns] = {-1, -1, -1, -1};
     std::size_t field_count = 0;
     bool have_header = false;
     std::size_t previous_line = 0;
@@ -72,7 +72,8 @@ Drive parse_drive(const std::string& content, const std::string& source_name) {
                 while (c < kColumns && fields[i] != kName[c]) ++c;
                 if (c == kColumns)
                     throw InputError(at + ": unknown column " + text::quote(fields[i]) +
-                                     " in the header (expected time_s, speed_kmh and optionally acc_mps2)");
+                                     " in the header (expected time_s, speed_kmh and optionally acc_mps2, "
+                                     "speed_valid)");
                 if (index[c] >= 0)
                     throw InputError(at + ": column " + text::quote(fields[i]) +
                                      " appears twice in the header");
@@ -81,7 +82,7 @@ Drive parse_drive(const std::string& content, const std::string& source_name) {
             for (int c = 0; c < kAcc; ++c)
                 if (index[c] < 0)
                     throw InputError(at + ": the header " + text::quote(row) + " has no " + kName[c] +
-                                     " column (expected time_s,speed_kmh[,acc_mps2])");
+                                     " column (expected time_s,speed_kmh[,acc_mps2][,speed_valid])");
             drive.has_acc_column = index[kAcc] >= 0;
             field_count = fields.size();
             have_header = true;
@@ -114,7 +115,16 @@ Drive parse_drive(const std::string& content, const std::string& source_name) {
                              text::quote(field_at(kTime)) + " is not greater than the previous time " +
                              text::format_number(drive.frames.back().time_s) + " on line " +
                              std::to_string(previous_line));
-        if (!special_value(field_at(kSpeed), f.speed_kmh)) {
+        if (index[kSpeedValid] >= 0) {
+            const std::string_view valid = field_at(kSpeedValid);
+            if (valid != "0" && valid != "1")
+                throw fail(kSpeedValid, "is not 0 or 1 (1: the frame's speed is valid; 0: not available)");
+            f.speed_valid = valid == "1";
+        }
+        // A frame whose speed is not available need not carry a value.
+        if (!f.speed_valid && field_at(kSpeed).empty()) {
+            f.speed_kmh = std::numeric_limits<double>::quiet_NaN();
+        } else if (!special_value(field_at(kSpeed), f.speed_kmh)) {
             if (const char* problem = text::parse_number(field_at(kSpeed), f.speed_kmh))
                 throw fail(kSpeed, problem);
         }
@@ -130,7 +140,8 @@ Drive parse_drive(const std::string& content, const std::string& source_name) {
     }
     if (!have_header)
         throw InputError(source_name +
-                         ": no header 'time_s,speed_kmh[,acc_mps2]' (the file is empty or only comments)");
+                         ": no header 'time_s,speed_kmh[,acc_mps2][,speed_valid]' (the file is empty or only "
+                         "comments)");
     if (drive.frames.empty())
         throw InputError(source_name + ": a drive needs at least one row after its header");
     return drive;

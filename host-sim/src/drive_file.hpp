@@ -1,5 +1,6 @@
 // Recorded drives (DRIVE.csv) for `halftruck replay`: a header naming the
-// columns `time_s,speed_kmh[,acc_mps2]` in any order, then one row per bus frame.
+// columns `time_s,speed_kmh[,acc_mps2][,speed_valid]` in any order, then one row
+// per bus frame.
 // Each row is held until the next one (zero-order hold, as a bus signal holds
 // its last frame), and each row advances the speed frame counter, so a gap
 // longer than the monitor's stale timeout is a stuck bus.
@@ -28,7 +29,9 @@ inline constexpr double kMaxDriveTimeS = 1e9;
 // does not increase strictly, lies beyond +-1e9 s or more than 24 h after the first row's, a speed or
 // acceleration that is not a number, no rows. For fault injection the speed and the acceleration may be
 // `nan`, `inf` or `-inf` (and the speed negative): the monitor must see them. An empty acc_mps2 cell is a
-// frame without a valid reading. `#` lines are comments.
+// frame without a valid reading. A speed_valid cell is 1 or 0: 0 is a frame whose
+// speed is marked not available (J1939's 0xFFFF; the monitor's speed_invalid),
+// and its speed cell may be empty. `#` lines are comments.
 Drive read_drive_file(const std::string& path);
 Drive parse_drive(const std::string& text, const std::string& source_name);
 

@@ -35,7 +35,7 @@ bool ReplayPlatform::read_inputs(MonitorInputs& in) {
     while (row_ + 1 < frames_.size() && to_us(frames_[row_ + 1].time_s - start_s_) <= clock_us_) ++row_;
     const DriveFrame& f = frames_[row_];
     in.speed_kmh = f.speed_kmh;
-    in.speed_valid = true;
+    in.speed_valid = f.speed_valid;
     in.speed_frame = static_cast<std::uint32_t>(row_);
     in.acc_valid = f.has_acc;
     in.acc_mps2 = f.has_acc ? f.acc_mps2 : 0.0;

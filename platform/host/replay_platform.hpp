@@ -18,8 +18,9 @@ namespace halftruck::host {
 // One row of a drive: one bus frame.
 struct DriveFrame {
     double time_s = 0.0;
-    double speed_kmh = 0.0;  // as recorded: NaN, infinities and negatives reach the monitor
-    bool has_acc = false;    // an empty acc cell: no reading (not valid)
+    double speed_kmh = 0.0;   // as recorded: NaN, infinities and negatives reach the monitor
+    bool speed_valid = true;  // the frame's validity (a J1939 speed 'not available'): speed_invalid
+    bool has_acc = false;     // an empty acc cell: no reading (not valid)
     double acc_mps2 = 0.0;
 };
 

@@ -231,6 +231,33 @@ TEST_F(ReplayFaults, EachFaultInTheEventsAndTheLogAndRecovered) {
         }
 }
 
+// A recorded drive marks frames whose speed is not available (J1939's 0xFFFF)
+// in its speed_valid column: the monitor's speed_invalid, on and off again.
+TEST_F(ReplayFaults, AFrameMarkedNotAvailableIsSpeedInvalid) {
+    std::string text = "time_s,speed_kmh,speed_valid\n";
+    for (int i = 0; i <= 60; ++i) {
+        const bool valid = i < 20 || i > 25;  // 2.0 to 2.5 s: not available
+        text += std::to_string(i / 10) + "." + std::to_string(i % 10) + (valid ? ",20,1\n" : ",,0\n");
+    }
+    write_text(*dir_ + "/not_available.csv", text);
+    const std::string log = *dir_ + "/not_available_log.csv";
+    const CliResult r = run_halftruck("replay --truck damped --road-file " + *dir_ + "/short.csv --drive " +
+                                      *dir_ + "/not_available.csv --out " + log + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("\"kind\": \"fault_on\",\n      \"reason\": \"speed_invalid\""));
+    EXPECT_THAT(r.out, HasSubstr("\"kind\": \"fault_off\",\n      \"reason\": \"speed_invalid\""));
+    EXPECT_EQ(json_number(r.out, "faults"), 1.0) << r.out;
+    bool seen = false;
+    for (const LogRow& row : read_log(log)) {
+        if (row.t_s >= 2.0 && row.t_s < 2.6) {
+            EXPECT_EQ(row.fault_reason, "speed_invalid") << row.t_s;
+            EXPECT_NEAR(row.speed_kmh, 20.0, 1e-9) << "the speed held at its last valid value, " << row.t_s;
+            seen = true;
+        }
+    }
+    EXPECT_TRUE(seen);
+}
+
 TEST_F(ReplayFaults, SameDriveTwiceGivesIdenticalLogs) {
     const std::string a = *dir_ + "/twice_a.csv", b = *dir_ + "/twice_b.csv";
     ASSERT_EQ(run_halftruck(replay("--scalar float --out " + a)).exit_code, 0);

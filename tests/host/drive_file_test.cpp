@@ -41,6 +41,34 @@ TEST(DriveFile, FaultValuesReachTheMonitor) {
     EXPECT_FALSE(parse_drive("time_s,speed_kmh\n0,1\n", "d.csv").has_acc_column);
 }
 
+// A recorded J1939 speed has a 'not available' value: a speed_valid column
+// carries it, as the frame's validity bit (issue 18: the monitor's
+// speed_invalid could not be produced from a drive file).
+TEST(DriveFile, ASpeedValidColumnMarksFramesNotAvailable) {
+    const Drive d =
+        parse_drive("time_s,speed_valid,speed_kmh\n0,1,10\n0.1,0,\n0.2,0,12\n0.3,1,11\n", "d.csv");
+    ASSERT_EQ(d.frames.size(), 4u);
+    EXPECT_TRUE(d.frames[0].speed_valid);
+    EXPECT_EQ(d.frames[0].speed_kmh, 10.0);
+    EXPECT_FALSE(d.frames[1].speed_valid);  // not available, no value
+    EXPECT_FALSE(d.frames[2].speed_valid);  // not available, a value the bus still carried
+    EXPECT_EQ(d.frames[2].speed_kmh, 12.0);
+    EXPECT_TRUE(d.frames[3].speed_valid);
+    // Without the column every frame is valid.
+    EXPECT_TRUE(parse_drive("time_s,speed_kmh\n0,1\n", "d.csv").frames[0].speed_valid);
+    const auto msg = [](const std::string& text) {
+        return input_error_message([&] { parse_drive(text, "drive.csv"); });
+    };
+    EXPECT_THAT(msg("time_s,speed_kmh,speed_valid\n0,10,yes\n"),
+                HasSubstr("drive.csv:2, column 3 (speed_valid): 'yes' is not 0 or 1"));
+    EXPECT_THAT(msg("time_s,speed_kmh,speed_valid\n0,10,\n"),
+                HasSubstr("drive.csv:2, column 3 (speed_valid): '' is not 0 or 1"));
+    // A valid frame needs its speed.
+    EXPECT_THAT(msg("time_s,speed_kmh,speed_valid\n0,,1\n"),
+                HasSubstr("drive.csv:2, column 2 (speed_kmh): ''"));
+    EXPECT_THAT(msg("time_s,speed_kmh\n0,\n"), HasSubstr("drive.csv:2, column 2 (speed_kmh): ''"));
+}
+
 TEST(DriveFile, EveryErrorNamesFileLineFieldAndValue) {
     const auto msg = [](const std::string& text) {
         return input_error_message([&] { parse_drive(text, "drive.csv"); });

@@ -75,7 +75,11 @@ void print_text(const RideRunConfig& config, const HostRoad& road, const RideRun
     std::printf("overall RCL                      %.2f dB\n", s.overall_rcl_db);
     std::printf("peak body bounce                 %.5f m\n", s.peak_z_m);
     std::printf("peak body pitch                  %.5f rad\n", s.peak_theta_rad);
-    std::printf("peak axle travel front / rear    %.5f / %.5f m\n", s.peak_zf_m, s.peak_zr_m);
+    // The axles' own displacement (zf_m, zr_m), and apart from it the suspension's
+    // compression from static (the CSV's travel_*_m, the JSON's peak_compression_m).
+    std::printf("peak axle bounce front / rear    %.5f / %.5f m\n", s.peak_zf_m, s.peak_zr_m);
+    std::printf("peak compression front / rear    %.5f / %.5f m (suspension, from static)\n",
+                s.front.peak_travel_m, s.rear.peak_travel_m);
     std::printf("wheel off the road front / rear  %.3f / %.3f s\n",
                 static_cast<double>(s.front.liftoff_samples) * config.dt_s,
                 static_cast<double>(s.rear.liftoff_samples) * config.dt_s);

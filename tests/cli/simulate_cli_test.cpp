@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
+#include <utility>
 
 #include "cli_runner.hpp"
 
@@ -25,6 +27,37 @@ TEST(SimulateCli, JsonReportHasThePromisedFields) {
     // at 10 m/s the rear axle leaves it after 0.7 s; plus 3 s is 3.7 s = 3700 steps.
     EXPECT_EQ(json_number(r.out, "steps"), 3700.0);
     EXPECT_GT(json_number(r.out, "peak_acc_mps2"), 0.1);
+}
+
+// The text names the axles' displacement and the suspensions' compression
+// apart: "peak axle travel" was the axle's displacement (0.78 m on the 0.2 m
+// bump) while the CSV's travel_*_m is the suspension's compression (at most
+// 0.157 m there). Each line is the JSON's figure.
+TEST(SimulateCli, TextNamesAxleBounceAndSuspensionCompressionApart) {
+    const std::string run = "simulate --road half-sine:height=0.2,length=1 --speed-kmh 30";
+    const CliResult text = run_halftruck(run);
+    const CliResult json = run_halftruck(run + " --json");
+    ASSERT_EQ(text.exit_code, 0) << text.err;
+    ASSERT_EQ(json.exit_code, 0) << json.err;
+    EXPECT_THAT(text.out, ::testing::Not(HasSubstr("travel")));
+    const auto figures = [&](const std::string& label) {
+        const auto at = text.out.find(label);
+        double front = NAN, rear = NAN;
+        if (at != std::string::npos)
+            std::sscanf(text.out.c_str() + at + label.size(), " %lf / %lf", &front, &rear);
+        return std::make_pair(front, rear);
+    };
+    const auto bounce = figures("peak axle bounce front / rear");
+    EXPECT_NEAR(bounce.first, json_number(json.out, "peak_zf_m"), 5e-6) << text.out;
+    EXPECT_NEAR(bounce.second, json_number(json.out, "peak_zr_m"), 5e-6) << text.out;
+    const auto compression = figures("peak compression front / rear");
+    const auto rear_at = json.out.find("\"rear_axle\"");
+    ASSERT_NE(rear_at, std::string::npos);
+    EXPECT_NEAR(compression.first, json_number(json.out, "peak_compression_m"), 5e-6) << text.out;
+    EXPECT_NEAR(compression.second, json_number(json.out.substr(rear_at), "peak_compression_m"), 5e-6)
+        << text.out;
+    EXPECT_GT(bounce.first, 0.7);        // the wheel hops off the bump
+    EXPECT_LT(compression.first, 0.16);  // the strut compresses far less
 }
 
 TEST(SimulateCli, OutWritesOneRowPerStepWithTheRequiredColumns) {

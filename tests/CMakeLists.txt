@@ -33,3 +33,20 @@ add_test(NAME target_golden_vectors_up_to_date
   COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:halftruck_target_golden>
           -DCOMMITTED=${CMAKE_CURRENT_SOURCE_DIR}/target/golden_vectors.hpp
           -P ${CMAKE_CURRENT_SOURCE_DIR}/target/compare_golden.cmake)
+
+# The documentation's commands (docs/testing.md, "The documentation is tested"):
+# every ```sh block of README.md and docs/*.md run against the tool in a scratch
+# folder, one test per page. In the optimised build only: it runs the tool users
+# run, and its longer examples (a map of the 2.6 km demo route) take minutes
+# under the sanitizers, whose build runs every command of the CLI tests.
+if(NOT HALFTRUCK_SANITIZE)
+  add_executable(doc_commands ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.cpp)
+  add_dependencies(doc_commands halftruck)
+  file(GLOB DOC_PAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+  foreach(page ${PROJECT_SOURCE_DIR}/README.md ${DOC_PAGES})
+    file(RELATIVE_PATH page_name ${PROJECT_SOURCE_DIR} ${page})
+    add_test(NAME doc_commands:${page_name}
+      COMMAND doc_commands --tool $<TARGET_FILE:halftruck> --source ${PROJECT_SOURCE_DIR} ${page})
+    set_tests_properties(doc_commands:${page_name} PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()

@@ -49,4 +49,14 @@ if(NOT HALFTRUCK_SANITIZE)
       COMMAND doc_commands --tool $<TARGET_FILE:halftruck> --source ${PROJECT_SOURCE_DIR} ${page})
     set_tests_properties(doc_commands:${page_name} PROPERTIES TIMEOUT 600)
   endforeach()
+
+  # The figures of docs/performance.md, ecu.md and monitor.md that the host gives
+  # (docs/figures/host.json: the demo replay's work and windows, the stretch limits,
+  # the limit searches' runs and steps, the monitor's size) against a run, and every
+  # generated section is what docs/figures/*.json render (docs/testing.md).
+  find_program(HALFTRUCK_PYTHON3 python3 REQUIRED)
+  add_test(NAME docs_figures
+    COMMAND ${HALFTRUCK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/lib/doc_figures.py check-host
+            --tool $<TARGET_FILE:halftruck> --core-tests $<TARGET_FILE:core_tests>)
+  set_tests_properties(docs_figures PROPERTIES TIMEOUT 600)
 endif()

@@ -22,6 +22,17 @@ endif()
 set(qemu_run qemu-system-arm -M ${qemu_machine} -nographic -monitor none -serial none
              -semihosting-config enable=on,target=native)
 
+# The same, with the console also written to target-logs/IMAGE.log (QEMU's chardev
+# logfile): the figures check (target_figures, below) reads what the image tests
+# printed instead of running them again.
+set(target_logs ${CMAKE_BINARY_DIR}/target-logs)
+file(MAKE_DIRECTORY ${target_logs})
+function(qemu_run_logged var image)
+  set(${var} qemu-system-arm -M ${qemu_machine} -nographic -monitor none -serial none
+      -chardev stdio,id=console,logfile=${target_logs}/${image}.log
+      -semihosting-config enable=on,target=native,chardev=console PARENT_SCOPE)
+endfunction()
+
 # One image: the sources, the startup code, the MPS2 linker script; per-function
 # stack frames (.su) and call graphs (.ci) beside the objects for stack_usage.py.
 function(halftruck_target_image name)
@@ -44,7 +55,8 @@ endfunction()
 
 # The core against the host's golden values; its stack high-water mark.
 halftruck_target_image(core_selftest core_selftest.cpp)
-add_test(NAME target_core_selftest COMMAND ${qemu_run} -kernel $<TARGET_FILE:core_selftest>)
+qemu_run_logged(qemu_selftest core_selftest)
+add_test(NAME target_core_selftest COMMAND ${qemu_selftest} -kernel $<TARGET_FILE:core_selftest>)
 set_tests_properties(target_core_selftest PROPERTIES TIMEOUT 300)
 
 # The firmware: the comfort monitor at 1 kHz over a route in flash, against the
@@ -54,8 +66,9 @@ halftruck_target_image(monitor_firmware monitor_firmware.cpp ${platform_dir}/sys
 # -O2 and little inlining on both CPUs: the firmware must fit its 64 KiB of flash
 # (68 KiB on the M3 at -O2 alone; 58 KiB so, for 2 % more instructions a tick).
 target_compile_options(monitor_firmware PRIVATE -O2 -finline-limit=30)
+qemu_run_logged(qemu_firmware monitor_firmware)
 add_test(NAME target_monitor_firmware
-  COMMAND ${qemu_run} -icount shift=0,sleep=off -kernel $<TARGET_FILE:monitor_firmware>)
+  COMMAND ${qemu_firmware} -icount shift=0,sleep=off -kernel $<TARGET_FILE:monitor_firmware>)
 set_tests_properties(target_monitor_firmware PROPERTIES TIMEOUT 600)
 
 # Instructions per step (./scripts/bench runs it with -icount shift=0).
@@ -63,10 +76,25 @@ halftruck_target_image(core_bench core_bench.cpp)
 
 # The 1 kHz tick, and the fixed-rate loop on it, in virtual time.
 halftruck_target_image(systick_test systick_test.cpp ${platform_dir}/systick.cpp)
-add_test(NAME target_systick COMMAND ${qemu_run} -icount shift=0,sleep=off -kernel $<TARGET_FILE:systick_test>)
+qemu_run_logged(qemu_systick systick_test)
+add_test(NAME target_systick COMMAND ${qemu_systick} -icount shift=0,sleep=off -kernel $<TARGET_FILE:systick_test>)
 set_tests_properties(target_systick PROPERTIES TIMEOUT 120)
 
 halftruck_target_image(fixed_rate_loop_test fixed_rate_loop_test.cpp ${platform_dir}/systick.cpp)
+qemu_run_logged(qemu_loop fixed_rate_loop_test)
 add_test(NAME target_fixed_rate_loop
-  COMMAND ${qemu_run} -icount shift=0,sleep=off -kernel $<TARGET_FILE:fixed_rate_loop_test>)
+  COMMAND ${qemu_loop} -icount shift=0,sleep=off -kernel $<TARGET_FILE:fixed_rate_loop_test>)
 set_tests_properties(target_fixed_rate_loop PROPERTIES TIMEOUT 120)
+
+# The figures of docs/performance.md, ecu.md and monitor.md that this target gives
+# (docs/figures/${HALFTRUCK_CPU}.json): instructions per step (core_bench, run here
+# under -icount) and per monitor tick, flash, RAM, painted and static stack, the
+# no-heap checks' count, against a run. Fails, naming each figure that moved, until
+# ./scripts/figures writes them again (docs/testing.md).
+set_tests_properties(target_core_selftest target_monitor_firmware target_systick target_fixed_rate_loop
+                     PROPERTIES FIXTURES_SETUP target_logs)
+find_program(HALFTRUCK_PYTHON3 python3 REQUIRED)
+add_test(NAME target_figures
+  COMMAND ${HALFTRUCK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/lib/doc_figures.py check-ecu
+          --build ${CMAKE_BINARY_DIR} --board ${qemu_machine} --cpu ${HALFTRUCK_CPU} --logs ${target_logs})
+set_tests_properties(target_figures PROPERTIES FIXTURES_REQUIRED target_logs TIMEOUT 600)

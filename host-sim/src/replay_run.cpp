@@ -1,6 +1,5 @@
 #include "replay_run.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -102,7 +101,11 @@ ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const Repla
         }
         if (out.limit_known && out.speed_kmh > out.limit_ahead_kmh) sum.seconds_over_limit += dt;
         if (out.warning) sum.seconds_warning += dt;
-        if (out.limit_state == LimitState::not_ready) sum.seconds_limit_not_ready += dt;
+        if (out.limit_state == LimitState::not_ready) {
+            sum.seconds_limit_not_ready += dt;
+            // Standing still, the search has all the time it needs: moving, it must keep up.
+            if (out.speed_kmh > 0.0) sum.seconds_limit_not_ready_moving += dt;
+        }
         if (out.predicted_rcl_db > config.calibration.limit_db) sum.seconds_predicted_over_limit += dt;
         if (out.predicted_rcl_db > sum.worst_predicted_rcl_db)
             sum.worst_predicted_rcl_db = out.predicted_rcl_db;
@@ -132,12 +135,11 @@ ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const Repla
     std::size_t searched = 0;
     while (loop.step()) {
         if (ahead.windows_searched() == searched) continue;
-        // One tick may finish several windows (a search and the level windows
-        // after it): each is written, the oldest first. They are the last ones
-        // before next_window(): a re-seed happens before a tick's searches.
-        const std::size_t done = std::min(ahead.windows_searched() - searched, ahead.next_window());
         searched = ahead.windows_searched();
-        for (std::size_t k = ahead.next_window() - done; k < ahead.next_window(); ++k) {
+        // Every window the tick's search finished (several: level ones are quick; a
+        // re-searched one, when the speed left its band, is not the last new one).
+        for (std::size_t i = 0; i < ahead.windows_completed(); ++i) {
+            const std::size_t k = ahead.completed_window(i);
             ReplayWindow w;
             w.from_m = ahead.window_start_m(k);
             w.to_m = ahead.window_to_m(k);
@@ -160,6 +162,8 @@ ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const Repla
     sum.windows_searched = last.windows_searched;
     sum.overruns = loop.overruns();
     sum.worst_window_steps = monitor->lookahead().worst_steps();
+    sum.speed_resets = monitor->lookahead().speed_resets();
+    sum.refinements = monitor->lookahead().refinements();
     sum.sustained_speed_kmh = monitor->sustained_speed_kmh();
     return sum;
 }

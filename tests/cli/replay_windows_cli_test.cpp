@@ -1,10 +1,11 @@
-// `replay --windows`: one row for every window the look-ahead searched, also when
+// `replay --windows`: one row for every search the look-ahead finished, also when
 // one tick finishes several (a search and the level windows after it), so the
 // file accounts for every window `windows_searched` counts (issue 18: a route
 // of two bumps gave 12 searched and 7 rows, about 300 k search steps in none).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -55,14 +56,16 @@ TEST(ReplayWindowsCli, EveryWindowSearchedHasItsRow) {
     ASSERT_GE(searched, 10.0) << r.out;
     EXPECT_EQ(static_cast<double>(rows.size()), searched) << "windows_searched against the rows of --windows";
     // The windows of a route end every hop (30 m) from the first's end, the
-    // last at the route's end: in route order, none left out.
-    ASSERT_FALSE(rows.empty());
-    EXPECT_DOUBLE_EQ(rows.front().to_m, 60.0);
-    for (std::size_t i = 1; i < rows.size(); ++i) {
-        const double expected = std::min(rows[i - 1].to_m + 30.0, 363.5);
-        EXPECT_NEAR(rows[i].to_m, expected, 1e-6) << "row " << i + 1;
-    }
-    EXPECT_DOUBLE_EQ(rows.back().to_m, 363.5);
+    // last at the route's end: each has a row, the first time in route order
+    // (a window may come again: searched again when the speed left its band,
+    // or its band answer refined into the whole sweep, each counted).
+    std::vector<double> ends;
+    for (const WindowRow& w : rows)
+        if (std::find(ends.begin(), ends.end(), w.to_m) == ends.end()) ends.push_back(w.to_m);
+    std::vector<double> expected;
+    for (double end = 60.0; end < 363.5; end += 30.0) expected.push_back(end);
+    expected.push_back(363.5);
+    EXPECT_EQ(ends, expected) << "every window, first seen in route order";
     // Both bumps were searched (the only windows with model steps).
     int with_steps = 0;
     for (const WindowRow& w : rows) with_steps += w.steps > 0 ? 1 : 0;

@@ -255,18 +255,21 @@ def host_figures(tool, core_tests):
     with tempfile.TemporaryDirectory(prefix="halftruck-figures-") as tmp:
         route = str(ROOT / "data" / "routes" / "demo_route.csv")
         drive = str(ROOT / "data" / "routes" / "demo_drive.csv")
+        keys = ("total_steps", "ticks", "windows_searched", "worst_window_steps", "sustained_speed_kmh",
+                "seconds_limit_not_ready", "budget_steps_per_tick", "warnings", "duration_s")
         replay = {}
         for scalar in ("double", "float", "fixed"):
-            args = ["replay", "--truck", "damped", "--road-file", route, "--drive", drive, "--scalar", scalar]
-            if scalar == "double":
-                args += ["--windows", f"{tmp}/windows.csv"]
-            j = tool_json(tool, args, tmp)
-            replay[scalar] = {k: j[k] for k in ("total_steps", "ticks", "windows_searched", "worst_window_steps",
-                                                "sustained_speed_kmh", "seconds_limit_not_ready",
-                                                "budget_steps_per_tick", "warnings", "duration_s")}
+            j = tool_json(tool, ["replay", "--truck", "damped", "--road-file", route, "--drive", drive, "--scalar",
+                                 scalar], tmp)
+            replay[scalar] = {k: j[k] for k in keys}
         f["replay"] = replay
+        # Every window's whole sweep (--search full: each window searched once, the
+        # limits a map holds): what the monitor's coarser search costs in accuracy.
+        j = tool_json(tool, ["replay", "--truck", "damped", "--road-file", route, "--drive", drive, "--search", "full",
+                             "--windows", f"{tmp}/windows.csv"], tmp)
+        f["replay_full"] = {k: j[k] for k in keys}
         windows = []
-        lines = Path(f"{tmp}/windows.csv").read_text().splitlines()
+        lines = Path(f"{tmp}/windows.csv").read_text().splitlines()  # --search full: each window once
         head = lines[0].split(",")
         for line in lines[1:]:
             w = dict(zip(head, line.split(",")))
@@ -476,13 +479,15 @@ def sections():
           kilo((rp[scalar]["total_steps"] - rp[scalar]["ticks"]) / rp[scalar]["windows_searched"]))
          for scalar, bm in [("double", "BM_ReplayDemoDouble"), ("float", "BM_ReplayDemoFloat"),
                             ("fixed", "BM_ReplayDemoFixed")]])
-    d = rp["double"]
+    d, full = rp["double"], host["replay_full"]
     s["perf-replay-costs"] = (
         f"Writing the per-tick log (`--out`, {n(d['ticks'])} rows) adds about "
         f"{max(0.0, bench['replay_with_log_s'] - bench['replay_s']):.1f} s (the tool's wall time with and without it). "
-        f"One window's search costs at worst {kilo(d['worst_window_steps'])} steps (every sweep speed comfortable: "
-        f"a level window), which at the default budget of {d['budget_steps_per_tick']} steps a tick keeps the "
-        f"look-ahead ahead of the truck up to {d['sustained_speed_kmh']:.0f} km/h at worst; see [monitor.md](monitor.md).")
+        f"One window's whole sweep costs at worst {kilo(full['worst_window_steps'])} steps (every sweep speed "
+        f"comfortable on a road that is not level), which at the default budget of {full['budget_steps_per_tick']} "
+        f"steps a tick keeps the look-ahead ahead of the truck up to {full['sustained_speed_kmh']:.0f} km/h at worst "
+        f"(`--search full`); the speed band, the default, keeps up to {d['sustained_speed_kmh']:.0f} km/h "
+        "(`sustained_speed_kmh`); see [monitor.md](monitor.md).")
     s["perf-commands"] = (
         f"`halftruck paper` (every case of the spec's section 12, the ablation, six plots): {bench['paper_s']:.1f} s. "
         f"`halftruck parity` (58 runs in each of three scalars): {bench['parity_s']:.0f} s.")
@@ -542,10 +547,10 @@ def sections():
     # ---- monitor.md
     w = host["windows"]
     s["monitor-demo-windows"] = (
-        f"At worst (every sweep speed comfortable on a road that is not level) one window takes "
-        f"{kilo(d['worst_window_steps'])} steps; on the demo route {w['level']} of its {w['count']} windows are "
+        f"At worst (every sweep speed comfortable on a road that is not level) one window's whole sweep takes "
+        f"{kilo(full['worst_window_steps'])} steps; on the demo route {w['level']} of its {w['count']} windows are "
         f"level and need none, the other {w['searched']} take {kilo(w['mean_steps'])} on average and "
-        f"{kilo(w['max_steps'])} at most (`halftruck replay ... --windows windows.csv`).")
+        f"{kilo(w['max_steps'])} at most (`halftruck replay --search full ... --windows windows.csv`).")
     notready = d["seconds_limit_not_ready"]
     s["monitor-not-ready"] = (
         f"On the demo drive it lasts {notready:.1f} s" + (
@@ -578,13 +583,15 @@ def sections():
         + (f". The window ends on the stretch ({win['to_m']:g} m, the stretch at {worst['to_m']:g} m): seen alone it "
            "continues its last 8 m's grade instead of coming down where the road does" if ends_inside else "")
         + ".")
-    W, Bsteps, f_hz = d["worst_window_steps"], d["budget_steps_per_tick"], 1000
+    W, Bsteps, f_hz = full["worst_window_steps"], full["budget_steps_per_tick"], 1000
     hop = 30.0
     s["monitor-keeps-up"] = (
-        f"One window's worst case, W = {kilo(W)} steps, at the spare budget B − 1 steps "
+        f"One window's whole sweep at worst, W = {kilo(W)} steps, at the spare budget B − 1 steps "
         f"a tick at f = {f_hz} ticks a second takes W / ((B − 1) f) = {W / ((Bsteps - 1) * f_hz):.1f} s with "
         f"B = {Bsteps}, in which the truck must not cover more than a hop: speed ≤ hop × (B − 1) × f / W = "
-        f"{d['sustained_speed_kmh']:.0f} km/h at worst (`sustained_speed_kmh()`, printed by `replay`). On real "
+        f"{hop * (Bsteps - 1) * f_hz / W * 3.6:.0f} km/h at worst (`sustained_speed_kmh` of `replay --search full`: "
+        f"{full['sustained_speed_kmh']:.0f} km/h; with the speed band, the default, `replay` reports "
+        f"{d['sustained_speed_kmh']:.0f} km/h: a band search asks only about the speeds around the truck's). On real "
         f"roads windows cost {w['mean_steps'] / W:.2f} of the worst, level windows nothing (the demo route: "
         f"{kilo(w['mean_steps'])} steps per searched window), and the ring runs up to 415 m ahead while the truck "
         "is slow, so short stretches faster than the worst-case speed are covered too;")

@@ -5,7 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <cctype>
 #include <string>
 
 #include "cli_runner.hpp"
@@ -21,10 +21,17 @@ TEST(HelpCli, EveryPageAHelpNamesExists) {
         SCOPED_TRACE(command);
         const CliResult r = run_halftruck(std::string(command) + " --help");
         EXPECT_EQ(r.exit_code, 0) << r.err;
-        const std::regex page("docs/[a-z-]+\\.md");
-        for (std::sregex_iterator it(r.out.begin(), r.out.end(), page), end; it != end; ++it)
-            EXPECT_FALSE(read_text(std::string(HALFTRUCK_SOURCE_DIR) + "/" + it->str()).empty())
-                << it->str() << " does not exist";
+        // Every docs/NAME.md the help names.
+        for (auto at = r.out.find("docs/"); at != std::string::npos; at = r.out.find("docs/", at + 1)) {
+            auto end = at + 5;
+            while (end < r.out.size() &&
+                   (std::islower(static_cast<unsigned char>(r.out[end])) || r.out[end] == '-'))
+                ++end;
+            if (r.out.compare(end, 3, ".md") != 0) continue;
+            const std::string page = r.out.substr(at, end + 3 - at);
+            EXPECT_FALSE(read_text(std::string(HALFTRUCK_SOURCE_DIR) + "/" + page).empty())
+                << page << " does not exist";
+        }
     }
 }
 

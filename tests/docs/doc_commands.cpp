@@ -20,7 +20,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -82,8 +81,30 @@ bool fence_of(const std::string& line, std::size_t& indent, std::string& marker,
     return true;
 }
 
-// `<!-- not run: REASON -->` on the line right before a ```sh fence.
-const std::regex kNotRun(R"(^\s*<!--\s*not run(:\s*(.*?))?\s*-->\s*$)");
+// `<!-- not run: REASON -->` on the line right before a ```sh fence: true and the
+// reason (empty when it gives none) when `line` is such a marker. (No std::regex:
+// GCC 12 warns inside it at -O1 with the sanitizers.)
+bool not_run_marker(const std::string& line, std::string& reason) {
+    const std::size_t open = line.find("<!--"), close = line.rfind("-->");
+    if (open == std::string::npos || close == std::string::npos || close < open) return false;
+    std::string inner = line.substr(open + 4, close - open - 4);
+    const std::size_t first = inner.find_first_not_of(' ');
+    inner = first == std::string::npos ? "" : rstrip(inner.substr(first));
+    if (inner.rfind("not run", 0) != 0) return false;
+    reason = inner.size() > 7 && inner[7] == ':' ? inner.substr(8) : "";
+    const std::size_t start = reason.find_first_not_of(' ');
+    reason = start == std::string::npos ? "" : reason.substr(start);
+    return true;
+}
+
+// A last shown line `[exit N]`: true and N.
+bool exit_line(const std::string& line, int& status) {
+    if (line.size() < 8 || line.rfind("[exit ", 0) != 0 || line.back() != ']') return false;
+    const std::string digits = line.substr(6, line.size() - 7);
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+    status = std::stoi(digits);
+    return true;
+}
 
 Page parse(const std::string& name, const std::vector<std::string>& lines) {
     Page page;
@@ -126,11 +147,10 @@ Page parse(const std::string& name, const std::vector<std::string>& lines) {
         }
         Block block;
         block.line = open + 1;
-        std::smatch m;
-        if (open > 0 && std::regex_match(lines[open - 1], m, kNotRun)) {
-            block.not_run = m[2].str();
-            if (block.not_run.empty())
-                problem(open, "a not-run marker must say why: <!-- not run: REASON -->");
+        std::string reason;
+        if (open > 0 && not_run_marker(lines[open - 1], reason)) {
+            block.not_run = reason;
+            if (reason.empty()) problem(open, "a not-run marker must say why: <!-- not run: REASON -->");
         }
         std::size_t k = 0;
         while (k < body.size() && body[k].empty()) ++k;
@@ -149,11 +169,7 @@ Page parse(const std::string& name, const std::vector<std::string>& lines) {
                 c.text += "\n" + body[++k];
             for (++k; k < body.size() && body[k].rfind("$ ", 0) != 0; ++k) c.shown.push_back(body[k]);
             while (!c.shown.empty() && c.shown.back().empty()) c.shown.pop_back();
-            static const std::regex exit_line(R"(^\[exit (\d+)\]$)");
-            if (!c.shown.empty() && std::regex_match(c.shown.back(), m, exit_line)) {
-                c.expected_status = std::stoi(m[1].str());
-                c.shown.pop_back();
-            }
+            if (!c.shown.empty() && exit_line(c.shown.back(), c.expected_status)) c.shown.pop_back();
             block.commands.push_back(c);
         }
         page.blocks.push_back(block);

@@ -102,7 +102,10 @@ TEST(MonitorSpeedBand, AWindowAnsweredForOneSpeedIsSearchedAgainAtAnother) {
     const TestRoute r(1500.0, humps);
     const MonitorCalibration cal;
     auto ahead = std::make_unique<LookaheadLimits<double, kEcuRmsCapacity, kEcuWindowCapacity>>();
-    ASSERT_TRUE(ahead->initialize(damped_example_truck(), ModelFeatures::nonlinear(), r.route, cal));
+    // LookaheadLimits keeps the truck by address (the monitor passes its own copy):
+    // a temporary here was read after its end (ASan: stack-use-after-scope).
+    const VehicleParams truck = damped_example_truck();
+    ASSERT_TRUE(ahead->initialize(truck, ModelFeatures::nonlinear(), r.route, cal));
     ahead->track_speed(70.0, 0.0);
     // Until the ring is full: new windows come before refinements.
     for (int i = 0; i < 100000 && ahead->next_window() < kEcuWindowCapacity; ++i) ahead->work(1000, 0.0);

@@ -14,6 +14,7 @@
 #include "gnuplot_plot.hpp"
 #include "halftruck/ride_comfort.hpp"
 #include "input_error.hpp"
+#include "input_text.hpp"
 #include "linear_modes.hpp"
 #include "output_file.hpp"
 #include "road_spec.hpp"
@@ -65,7 +66,8 @@ std::string limit_text(const std::string& spec, const VehicleParams& params, con
     char buf[64];
     switch (r.status) {
         case LimitStatus::found:
-            std::snprintf(buf, sizeof buf, "%.1f km/h", r.limit_kmh);
+            // Rounded down: the limit printed is itself comfortable.
+            std::snprintf(buf, sizeof buf, "%s km/h", text::format_rounded(r.limit_kmh, 1, true).c_str());
             break;
         case LimitStatus::below_range:
             std::snprintf(buf, sizeof buf, "below 5 km/h");
@@ -280,12 +282,12 @@ int paper_command(const std::vector<std::string>& args) {
         max_pitch, 100.0 * (1.0 - std::sin(max_pitch) / max_pitch));
 
     if (plots) {
-        write_png_plot(
+        write_plot(
             plot("Body displacement, half-sine 0.2 m x 1 m at 30 km/h (paper truck; cf. paper Fig. 7)",
                  "t, s", "z, m",
                  {{"nonlinear", bump_nl.t_s, bump_nl.z_m}, {"linear", bump_lin.t_s, bump_lin.z_m}}, false),
             dir + "/paper/fig7_displacement.png");
-        write_png_plot(
+        write_plot(
             plot("Body acceleration, half-sine 0.2 m x 1 m at 30 km/h (paper truck; cf. paper Fig. 8)",
                  "t, s", "acceleration, m/s^2",
                  {{"nonlinear", bump_nl.t_s, bump_nl.acc_mps2}, {"linear", bump_lin.t_s, bump_lin.acc_mps2}},
@@ -293,21 +295,20 @@ int paper_command(const std::vector<std::string>& args) {
             dir + "/paper/fig8_acceleration.png");
         for (const auto& truck :
              {std::make_pair(std::string("paper"), paper), std::make_pair(std::string("damped"), damped)}) {
-            write_png_plot(
-                plot("Peak RCL against speed, nonlinear, " + truck.first + " truck (cf. paper Fig. 9)",
-                     "speed, km/h", "peak RCL, dB",
-                     {curve_series("trapezoid 0.1 m x 0.3 m", rcl_curve(kTrap, truck.second, nl)),
-                      curve_series("half-sine 0.1 m x 1 m", rcl_curve(kSine10, truck.second, nl)),
-                      curve_series("half-sine 0.05 m x 1 m", rcl_curve(kSine05, truck.second, nl))},
-                     true),
-                dir + "/paper/fig9_rcl_speed_" + truck.first + ".png");
-            write_png_plot(plot("Peak RCL against speed, half-sine 0.1 m x 1 m, " + truck.first +
-                                    " truck (cf. paper Fig. 10)",
-                                "speed, km/h", "peak RCL, dB",
-                                {curve_series("nonlinear", rcl_curve(kSine10, truck.second, nl)),
-                                 curve_series("linear", rcl_curve(kSine10, truck.second, lin))},
-                                true),
-                           dir + "/paper/fig10_linear_nonlinear_" + truck.first + ".png");
+            write_plot(plot("Peak RCL against speed, nonlinear, " + truck.first + " truck (cf. paper Fig. 9)",
+                            "speed, km/h", "peak RCL, dB",
+                            {curve_series("trapezoid 0.1 m x 0.3 m", rcl_curve(kTrap, truck.second, nl)),
+                             curve_series("half-sine 0.1 m x 1 m", rcl_curve(kSine10, truck.second, nl)),
+                             curve_series("half-sine 0.05 m x 1 m", rcl_curve(kSine05, truck.second, nl))},
+                            true),
+                       dir + "/paper/fig9_rcl_speed_" + truck.first + ".png");
+            write_plot(plot("Peak RCL against speed, half-sine 0.1 m x 1 m, " + truck.first +
+                                " truck (cf. paper Fig. 10)",
+                            "speed, km/h", "peak RCL, dB",
+                            {curve_series("nonlinear", rcl_curve(kSine10, truck.second, nl)),
+                             curve_series("linear", rcl_curve(kSine10, truck.second, lin))},
+                            true),
+                       dir + "/paper/fig10_linear_nonlinear_" + truck.first + ".png");
         }
         md.print("## Figures\n\n");
         md.print("![Fig. 7](paper/fig7_displacement.png)\n\n![Fig. 8](paper/fig8_acceleration.png)\n\n");

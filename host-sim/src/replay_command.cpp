@@ -46,8 +46,8 @@ std::vector<OptionSpec> replay_options() {
     table.push_back(
         {"windows", true, false, "windows.csv", "write each look-ahead window searched and its limit"});
     table.push_back({"events", true, false, "events.csv", "write the warning and fault events"});
-    table.push_back(
-        {"plot", true, false, "plot.png", "plot speed, limit ahead and RCL along the route (gnuplot)"});
+    table.push_back({"plot", true, false, "plot.png|.svg",
+                     "plot speed, limit ahead and RCL along the route (gnuplot; PNG or SVG by the name)"});
     table.push_back({"json", false, false, "", "print one JSON object instead of the text summary"});
     table.push_back({"help", false, false, "", "show this help"});
     return table;
@@ -118,7 +118,7 @@ void draw(const PlotTrace& p, const std::string& path, const std::string& title)
     spec.horizontal_lines = {113.0};
     spec.horizontal_label = "113 dB";
     spec.width_px = 1400;
-    write_png_plot(spec, path);
+    write_plot(spec, path);
 }
 
 void print_text(const ReplaySummary& s, const RouteTable& route, const std::string& route_name,
@@ -159,7 +159,7 @@ void print_text(const ReplaySummary& s, const RouteTable& route, const std::stri
     for (const ReplayEvent& e : s.events)
         std::printf("       %8.2f  %8.1f  %9.1f  %9s  %-11s  %s\n", e.t_s, e.x_m, e.speed_kmh,
                     std::isfinite(e.limit_kmh)
-                        ? text::format_number(std::round(e.limit_kmh * 10.0) / 10.0).c_str()
+                        ? text::format_rounded(e.limit_kmh, 1, true).c_str()  // never above the limit
                         : "-",
                     e.kind.c_str(), e.reason.c_str());
 }
@@ -181,6 +181,7 @@ int replay_command(const std::vector<std::string>& args) {
     config.features = features_from(options);
     config.params = params_from(options);
     if (const auto scalar = options.value("scalar")) config.scalar = parse_scalar(*scalar);
+    check_params_fit(config.params, config.features, config.scalar, options);
     const auto road_file = options.value("road-file");
     if (!road_file) throw InputError("replay: --road-file ROUTE is required (a .csv profile or a .crg)");
     const auto drive_file = options.value("drive");

@@ -611,9 +611,8 @@ def sections():
         f"{n(fw3['tick_worst'])}, when a window's search starts); "
         + ("the emulator's 1 GHz of instructions carries that without an overrun"
            if fw4["overruns"] == 0 and fw3["overruns"] == 0 else "the emulator reports overruns")
-        + (", and a real 168 MHz M4F or 72 MHz M3 would too"
-           if fw4["tick_worst"] <= 168000 and fw3["tick_worst"] <= 72000
-           else ", but a real 168 MHz M4F or 72 MHz M3 would not")
+        + f"; on real parts (a 1 ms tick is 168 000 cycles on a 168 MHz M4F, 72 000 on a 72 MHz M3) "
+        + fits(fw4, 168000, "M4F") + "; " + fits(fw3, 72000, "M3")
         + f". The firmware does {steps_a_tick4:.1f} model steps a tick on average, so about "
         f"{n(round(fw4['tick_mean'] / steps_a_tick4, -3)) if steps_a_tick4 else '?'} instructions a step on the M4F "
         f"and {n(round(fw3['tick_mean'] / steps_a_tick4, -3)) if steps_a_tick4 else '?'} on the M3.")
@@ -766,7 +765,7 @@ def main():
             fresh = ecu_figures(a.build, a.board, a.logs)
             golden = (ROOT / "tests" / "target" / "golden_vectors.hpp").read_text()
             which = "kGoldenMonitorFloat" if PRESETS[preset][2] == "float" else "kGoldenMonitorFixed"
-            fresh["golden_steps"] = int(re.search(which + r" = \{.*?\n\s+(\d+)u, \d+u, \d+u, \d+u\};", golden,
+            fresh["golden_steps"] = int(re.search(which + r" = \{.*?\n\s+(\d+)u, \d+u, \d+u, \d+u(?:, \d+u)?\};", golden,
                                                   re.S).group(1))
             if a.what == "check-ecu":
                 return compare(preset, fresh)

@@ -156,7 +156,11 @@ def ecu_figures(build, board, logs=None):
     ram, route = find(r"monitor RAM (\d+) bytes; route in flash (\d+) bytes", m, "monitor_firmware", int)
     ticks, overruns = find(r"ticks (\d+), overruns (\d+)", m, "monitor_firmware", int)
     budget = find(r"\(budget (\d+) model steps\)", m, "monitor_firmware", int)
+    # The same drive again with the route's comfort-limit map attached (the search idle).
+    map_mean, map_worst, map_b = find(r"instructions per monitor tick with the map: mean (\d+), worst (\d+); "
+                                      r"map in flash (\d+) bytes", m, "monitor_firmware", int)
     f["firmware"] = {"tick_mean": mean, "tick_worst": worst, "monitor_ram_b": ram, "route_b": route,
+                     "map_tick_mean": map_mean, "map_tick_worst": map_worst, "map_b": map_b,
                      "ticks": ticks, "overruns": overruns, "budget_steps": budget,
                      "predicted_ppm": find(r"predicted acceleration every 0.5 s: worst ([0-9.]+) ppm", m,
                                            "monitor_firmware")}
@@ -517,12 +521,16 @@ def sections():
           "equal, positions to the bit"),
          ("limit ahead every 0.5 s", "equal", "equal"),
          ("predicted acceleration every 0.5 s",
-          f"{fw4['predicted_ppm']:.2f} ppm of the peak (bar 10 ppm: newlib's `sinf`/`cosf` against glibc's)",
+          f"{fw4['predicted_ppm']:.1f} ppm of the peak (bar 10 ppm: the compilers' float code; the core's own "
+          "sine and cosine on both)",
           "bit for bit" if fw3["predicted_ppm"] == 0 else f"{fw3['predicted_ppm']:g} ppm"),
          ("model steps and windows searched", "equal", "equal"),
          ("ticks, overruns", f"{n(fw4['ticks'])}, {fw4['overruns']}", f"{n(fw3['ticks'])}, {fw3['overruns']}"),
          ("instructions per tick, mean / worst", f"{n(fw4['tick_mean'])} / {n(fw4['tick_worst'])}",
           f"{n(fw3['tick_mean'])} / {n(fw3['tick_worst'])}"),
+         (f"the same with the route's map in flash ({n(fw4['map_b'])} B), mean / worst",
+          f"{n(fw4['map_tick_mean'])} / {n(fw4['map_tick_worst'])}",
+          f"{n(fw3['map_tick_mean'])} / {n(fw3['map_tick_worst'])}"),
          ("the monitor's RAM", f"{n(fw4['monitor_ram_b'])} B", f"{n(fw3['monitor_ram_b'])} B")])
     loop_rows = []
     for r4, r3 in zip(m4["loop"], m3["loop"]):

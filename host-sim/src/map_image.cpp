@@ -73,6 +73,15 @@ std::vector<std::uint8_t> encode_map_image(const RouteMap& map, const CompactRou
     return b;
 }
 
+std::string c_comment_text(const std::string& source) {
+    std::string safe;
+    for (char c : source) {
+        const unsigned char u = static_cast<unsigned char>(c);
+        safe += (u >= 32 && u < 127 && c != '*') ? c : '?';
+    }
+    return safe;
+}
+
 bool is_c_identifier(const std::string& name) {
     static const char* const kKeywords[] = {
         "auto",     "break",  "case",   "char",     "const",      "continue", "default",  "do",
@@ -92,11 +101,7 @@ bool is_c_identifier(const std::string& name) {
 
 std::string map_c_array(const std::vector<std::uint8_t>& image, const std::string& name,
                         const std::string& source) {
-    std::string safe;  // printable ASCII only, and no "*/"
-    for (char c : source) {
-        const unsigned char u = static_cast<unsigned char>(c);
-        safe += (u >= 32 && u < 127 && c != '*') ? c : '?';
-    }
+    const std::string safe = c_comment_text(source);
     std::string out = "/* Comfort-limit map (halftruck map, format version " + std::to_string(kMapVersion) +
                       ", docs/map.md) of " + safe + ". Generated: do not edit. */\n";
     out += "#include <stddef.h>\n#include <stdint.h>\n\n";

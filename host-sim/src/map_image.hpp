@@ -18,6 +18,10 @@ std::vector<std::uint8_t> encode_map_image(const RouteMap& map, const CompactRou
 std::string map_c_array(const std::vector<std::uint8_t>& image, const std::string& name,
                         const std::string& source);
 
+// `source` as text a C comment can hold: printable ASCII only, '*' and the rest
+// as '?', so no line break or comment end can come from it.
+std::string c_comment_text(const std::string& source);
+
 // A C identifier that is not a keyword: letters, digits and '_', not starting with a digit.
 bool is_c_identifier(const std::string& name);
 

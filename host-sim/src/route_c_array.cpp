@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "map_image.hpp"
+
 namespace halftruck::host {
 
 namespace {
@@ -15,13 +17,8 @@ std::string c_double(double v) {
 }  // namespace
 
 std::string route_c_array(const CompactRoute& route, const std::string& name, const std::string& source) {
-    std::string safe;  // printable ASCII only, and no "*/"
-    for (char c : source) {
-        const unsigned char u = static_cast<unsigned char>(c);
-        safe += (u >= 32 && u < 127 && c != '*') ? c : '?';
-    }
-    std::string out = "/* Route table (halftruck map --route-c-array, docs/map.md) of " + safe +
-                      ": 16-bit counts. Generated: do not edit. */\n";
+    std::string out = "/* Route table (halftruck map --route-c-array, docs/map.md) of " +
+                      c_comment_text(source) + ": 16-bit counts. Generated: do not edit. */\n";
     out += "#include <stddef.h>\n#include <stdint.h>\n\n";
     out += "const int16_t " + name + "_counts[] = {\n";
     char number[16];

@@ -9,10 +9,10 @@ The drive is the ECU benchmark's (tests/target/monitor_bench.cpp): 10 s standing
 when `halftruck replay` reports the limit ahead never not ready while the truck
 moves (seconds_limit_not_ready_moving == 0). The look-ahead's answers depend on
 model steps, not on time, so the host with the ECU's scalar and budget gives the
-ECU's figure. Speeds are tried from the sweep's top (125 km/h) down in 5 km/h
-steps, then 1 km/h above the highest that keeps up; the figure is the highest
-speed that keeps up with every speed below it, down to 5 km/h, also keeping up
-(so a speed that happens to keep up above one that does not is not the figure).
+ECU's figure. Speeds are tried up from 5 km/h in 5 km/h steps while they keep
+up, then in 1 km/h steps above the last that did; the figure is the highest
+speed reached so, every one below it having kept up too (a speed that happens
+to keep up above one that does not is not the figure).
 """
 import argparse
 import json

@@ -154,7 +154,6 @@ public:
             if (refine) refine_left -= before - allowed;
             scanned_ += job_.scanned - scanned_before;
             if (!finished) break;
-            done.exact = done.exact || refine || !band_on_;
             ring_[k % WindowCapacity] = done;
             job_.phase = Phase::idle;
             if (k == next_) ++next_;

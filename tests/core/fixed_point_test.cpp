@@ -78,6 +78,75 @@ TEST(FixedPoint, OverflowSaturatesEveryOperation) {
     EXPECT_EQ((rail * rail).raw(), INT32_MAX);
 }
 
+// Sums by a 32-bit add with an overflow test, products rounded and tested
+// before the shift: the results (and each saturation counted once) are those
+// of the 64-bit arithmetic they replaced, at the ends of the range too: a sum
+// of exactly -2^31 is beyond it (the range is symmetric), a rounded product of
+// exactly 2^31 - 1 inside.
+struct Tally {
+    static inline int count = 0;
+    static void add() { ++count; }
+};
+using Counted = Fixed<16, CountSaturations<Tally>>;
+
+std::int32_t saturated_raw(std::int64_t v) {
+    return v > INT32_MAX                  ? INT32_MAX
+           : v < -std::int64_t{INT32_MAX} ? -INT32_MAX
+                                          : static_cast<std::int32_t>(v);
+}
+
+TEST(FixedPoint, SumsAndProductsSaturateExactlyAtTheRangesEnds) {
+    const std::int32_t edges[] = {0,
+                                  1,
+                                  -1,
+                                  2,
+                                  -2,
+                                  1 << 30,
+                                  -(1 << 30),
+                                  INT32_MAX,
+                                  -INT32_MAX,
+                                  INT32_MAX - 1,
+                                  -INT32_MAX + 1,
+                                  (1 << 30) + 1,
+                                  -(1 << 30) - 1,
+                                  12345,
+                                  -67890};
+    for (std::int32_t x : edges)
+        for (std::int32_t y : edges) {
+            const Counted a = Counted::from_raw(x), b = Counted::from_raw(y);
+            for (int op = 0; op < 2; ++op) {
+                const std::int64_t exact = op == 0 ? std::int64_t{x} + y : std::int64_t{x} - y;
+                Tally::count = 0;
+                const Counted r = op == 0 ? a + b : a - b;
+                ASSERT_EQ(r.raw(), saturated_raw(exact)) << x << (op == 0 ? " + " : " - ") << y;
+                ASSERT_EQ(Tally::count, exact > INT32_MAX || exact < -std::int64_t{INT32_MAX} ? 1 : 0)
+                    << x << (op == 0 ? " + " : " - ") << y;
+            }
+        }
+    // Products of every shift the core uses (a 64-bit value of 17..60 fraction
+    // bits into Q16), at the rounded result's last value in range and the first beyond.
+    for (int bits = 17; bits <= 60; ++bits) {
+        const int shift = bits - 16;
+        const std::uint64_t half = std::uint64_t{1} << (shift - 1);
+        const std::uint64_t top =
+            shift < 33 ? (std::uint64_t{1} << (31 + shift)) - half : 0;  // rounds to 2^31
+        for (const std::uint64_t m : {top - 1, top, top + 1, std::uint64_t{1} << 62, std::uint64_t{12345}}) {
+            if (m == 0 || m > (std::uint64_t{1} << 62)) continue;
+            for (const int sign : {1, -1}) {
+                const std::int64_t v = sign * static_cast<std::int64_t>(m);
+                const std::uint64_t rounded = (m + half) >> shift;
+                const std::int32_t expected = rounded > static_cast<std::uint64_t>(INT32_MAX)
+                                                  ? sign * INT32_MAX
+                                                  : sign * static_cast<std::int32_t>(rounded);
+                Tally::count = 0;
+                ASSERT_EQ(Counted::from_wide_raw(v, bits, "*").raw(), expected) << v << " in Q" << bits;
+                ASSERT_EQ(Tally::count, rounded > static_cast<std::uint64_t>(INT32_MAX) ? 1 : 0)
+                    << v << " in Q" << bits;
+            }
+        }
+    }
+}
+
 TEST(FixedPoint, ExtremesOfEveryFormatStayDefined) {
     // The widest products and quotients of each format: UBSan would stop here on
     // a signed overflow or a shift of a negative value.

@@ -74,19 +74,21 @@ public:
         const std::uint64_t magnitude =
             negative ? 0 - static_cast<std::uint64_t>(value) : static_cast<std::uint64_t>(value);
         std::uint64_t result = 0;
-        if (frac_bits >= FracBits) {
+        if (frac_bits > FracBits) {
             const int shift = frac_bits - FracBits;
             // magnitude + half cannot wrap: magnitude <= 2^63 and half < 2^62.
-            result = shift > 0 ? (magnitude + (std::uint64_t{1} << (shift - 1))) >> shift : magnitude;
+            const std::uint64_t rounded = magnitude + (std::uint64_t{1} << (shift - 1));
+            // Beyond the range when rounded >> shift > kMaxRaw, that is rounded >=
+            // 2^(31 + shift): tested before the shift, on the high word alone;
+            // never from a shift of 33 on.
+            if (shift < 33 && (rounded >> (shift < 33 ? 31 + shift : 63)) != 0)
+                return overflowed(operation, wide_value(value, frac_bits), 0.0, negative ? -1 : 1);
+            result = rounded >> shift;
         } else {
             const int shift = FracBits - frac_bits;
-            result = magnitude > (static_cast<std::uint64_t>(kMaxRaw) >> shift) ? ~std::uint64_t{0}
-                                                                                : magnitude << shift;
-        }
-        if (result > static_cast<std::uint64_t>(kMaxRaw)) {
-            // The operand as a double only here: an FPU-less ECU pays for it only on overflow.
-            const double v = static_cast<double>(value) / static_cast<double>(std::uint64_t{1} << frac_bits);
-            return overflowed(operation, v, 0.0, negative ? -1 : 1);
+            if (magnitude > (static_cast<std::uint64_t>(kMaxRaw) >> shift))
+                return overflowed(operation, wide_value(value, frac_bits), 0.0, negative ? -1 : 1);
+            result = magnitude << shift;
         }
         const auto r = static_cast<std::int32_t>(result);
         return Fixed(negative ? -r : r);
@@ -97,8 +99,22 @@ public:
     // On a rail: the result of an overflow (or a value exactly at the range's end).
     constexpr bool saturated() const { return raw_ == kMaxRaw || raw_ == -kMaxRaw; }
 
-    friend Fixed operator+(Fixed a, Fixed b) { return from_wide(std::int64_t{a.raw_} + b.raw_, "+", a, b); }
-    friend Fixed operator-(Fixed a, Fixed b) { return from_wide(std::int64_t{a.raw_} - b.raw_, "-", a, b); }
+    // A sum beyond the range: a 32-bit sum that overflows (both operands of one
+    // sign: the sign of a) or lands on -2^31 (a < 0: b cannot be -2^31). The
+    // same results as forming it in 64 bits, in a 32-bit add and two tests.
+    friend Fixed operator+(Fixed a, Fixed b) {
+        std::int32_t sum = 0;
+        if (__builtin_add_overflow(a.raw_, b.raw_, &sum) || sum == INT32_MIN)
+            return overflowed("+", a.to_double(), b.to_double(), a.raw_ > 0 ? 1 : -1);
+        return Fixed(sum);
+    }
+    // The same for a - b: beyond the range upwards only when a > 0.
+    friend Fixed operator-(Fixed a, Fixed b) {
+        std::int32_t difference = 0;
+        if (__builtin_sub_overflow(a.raw_, b.raw_, &difference) || difference == INT32_MIN)
+            return overflowed("-", a.to_double(), b.to_double(), a.raw_ > 0 ? 1 : -1);
+        return Fixed(difference);
+    }
     friend constexpr Fixed operator-(Fixed a) { return Fixed(-a.raw_); }  // symmetric range: never overflows
 
     friend Fixed operator*(Fixed a, Fixed b) {
@@ -146,10 +162,9 @@ private:
         return Fixed(sign > 0 ? kMaxRaw : sign < 0 ? -kMaxRaw : 0);
     }
 
-    static Fixed from_wide(std::int64_t wide, const char* operation, Fixed a, Fixed b) {
-        if (wide > kMaxRaw) return overflowed(operation, a.to_double(), b.to_double(), 1);
-        if (wide < -std::int64_t{kMaxRaw}) return overflowed(operation, a.to_double(), b.to_double(), -1);
-        return Fixed(static_cast<std::int32_t>(wide));
+    // A wide value as a double, for the overflow policy only: an FPU-less ECU pays for it only on overflow.
+    static double wide_value(std::int64_t value, int frac_bits) {
+        return static_cast<double>(value) / static_cast<double>(std::uint64_t{1} << frac_bits);
     }
 
     static Fixed from_magnitude(std::uint64_t magnitude, bool negative, const char* operation, Fixed a,

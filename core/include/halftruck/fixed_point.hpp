@@ -36,6 +36,18 @@ struct TrapOnOverflow {
     static void overflow(const char* operation, double a, double b) { Handler::overflow(operation, a, b); }
 };
 
+// a b in 64 bits, from two 32-bit values. On Arm both first pass through an
+// empty asm statement, so that GCC sees two 32-bit values and emits one smull:
+// where an operand is also needed sign-extended (a saturating sum's result),
+// it built a 64 x 64 product instead (three multiplies and an add), 220
+// instructions in a model step on the M3. The value is the same either way.
+inline std::int64_t wide_product(std::int32_t a, std::int32_t b) {
+#if defined(__arm__)
+    __asm__("" : "+r"(a), "+r"(b));
+#endif
+    return std::int64_t{a} * b;
+}
+
 template <int FracBits, typename Overflow = SaturateOnOverflow>
 class Fixed {
     static_assert(FracBits >= 0 && FracBits <= 30, "0 to 30 fraction bits in 32-bit storage");
@@ -119,7 +131,7 @@ public:
 
     friend Fixed operator*(Fixed a, Fixed b) {
         // |a b| < 2^62: the product fits; round by magnitude so no negative is shifted.
-        const std::int64_t product = std::int64_t{a.raw_} * b.raw_;
+        const std::int64_t product = wide_product(a.raw_, b.raw_);
         const bool negative = product < 0;
         const std::uint64_t magnitude =
             negative ? 0 - static_cast<std::uint64_t>(product) : static_cast<std::uint64_t>(product);

@@ -83,7 +83,7 @@ constexpr Out mul(A a, B b) {
 }
 template <typename Out, int FA, int FB, typename O>
 Out mul(Fixed<FA, O> a, Fixed<FB, O> b) {
-    return Out::from_wide_raw(std::int64_t{a.raw()} * b.raw(), FA + FB, "*");  // |.| < 2^62
+    return Out::from_wide_raw(wide_product(a.raw(), b.raw()), FA + FB, "*");  // |.| < 2^62
 }
 
 // a / b in the format Out (b must not be zero; fixed point saturates if it is).

@@ -429,9 +429,9 @@ private:
         const std::int32_t di = static_cast<std::int32_t>(cell.index) - start_index_;
         const std::int32_t df = static_cast<std::int32_t>(cell.fraction_q30) - start_fraction_;
         const std::int64_t line =
-            std::int64_t{grade_q20_} * di +
+            wide_product(grade_q20_, di) +
             static_cast<std::int64_t>((std::uint64_t{grade_rest_} * static_cast<std::uint32_t>(di)) >> 32) +
-            floor_shift(std::int64_t{grade_q20_} * df, 30);
+            floor_shift(wide_product(grade_q20_, df), 30);
         return difference - line;
     }
     // The height in Q(FL), in 64 bits (set-up: the run-out's end).
@@ -458,7 +458,7 @@ private:
     }
     // c0 + fraction step in Q20: the product (below 2^46) rounded half up from Q30.
     static std::int64_t counts_q20(RouteCounts c, RouteCell cell) {
-        const std::int64_t along = std::int64_t{static_cast<std::int32_t>(cell.fraction_q30)} * c.step;
+        const std::int64_t along = wide_product(static_cast<std::int32_t>(cell.fraction_q30), c.step);
         return std::int64_t{c.first} * 1048576 + floor_shift(along + (1 << 9), 10);
     }
     // round(v / 2^32), half up: |v| <= (2^31 - 1) 2^32 (the limits above), so v + 2^31

@@ -11,9 +11,9 @@ namespace halftruck {
 // S = k d, or S = k d (1 + beta max(d, 0)): hardening in compression only, so the
 // law and its slope stay continuous through the free length.
 template <typename S>
-typename Quantities<S>::accel spring_force(typename Quantities<S>::stiffness stiffness,
-                                           typename Quantities<S>::coefficient beta_per_m,
-                                           typename Quantities<S>::length compression_m, bool nonlinear) {
+[[gnu::always_inline]] inline typename Quantities<S>::accel spring_force(
+    typename Quantities<S>::stiffness stiffness, typename Quantities<S>::coefficient beta_per_m,
+    typename Quantities<S>::length compression_m, bool nonlinear) {
     using Q = Quantities<S>;
     using G = typename Q::accel;
     using R = typename Q::ratio;
@@ -49,8 +49,8 @@ struct DamperLaw {
 // (v < 0) the same expression gives |D| = c |v| (1 + alpha |v|), larger than in
 // compression, as the paper's eq. 21 intends.
 template <typename S>
-typename Quantities<S>::accel damper_force(const DamperLaw<S>& law,
-                                           typename Quantities<S>::velocity rate_mps) {
+[[gnu::always_inline]] inline typename Quantities<S>::accel damper_force(
+    const DamperLaw<S>& law, typename Quantities<S>::velocity rate_mps) {
     using G = typename Quantities<S>::accel;
     using R = typename Quantities<S>::ratio;
     const G linear = mul<G>(law.damping, rate_mps);

@@ -13,6 +13,9 @@ Each source of figures is collected into a JSON file under docs/figures/:
                                    demo replay's work and windows, the stretch
                                    limits, limit searches' runs and steps, the
                                    monitor's size on the host
+  ecu.json                         the ECU budget (docs/ecu.md): build/bench/ecu.json
+                                   of ./scripts/bench ecu --write-docs; the tests check
+                                   its steps and RAM against the images' run
   bench.json                       host timings (Google Benchmark, the tool's
                                    wall time): written by ./scripts/bench
                                    --write-docs only, never checked by a test
@@ -25,6 +28,9 @@ usage:
   doc_figures.py ecu   --build build/cortex-m4f --board mps2-an386 [--cpu cortex-m4f] [--logs DIR] [--write]
   doc_figures.py host  --tool build/host/bin/halftruck --core-tests build/host/bin/core_tests [--write]
   doc_figures.py bench --build build/host
+  doc_figures.py ecu-bench --json build/bench/ecu.json [--write]
+                                   with --write: docs/figures/ecu.json and the pages;
+                                   without: what differs from the committed figures
   doc_figures.py render            rewrite every generated section from docs/figures/*.json
   doc_figures.py check-ecu  ...    (the ecu options) fail unless a run gives the committed figures
   doc_figures.py check-host ...    (the host options) the same for the host's, and every
@@ -149,6 +155,9 @@ def ecu_figures(build, board, logs=None):
                                  int),
         "flat_linear": find(r"^model step, linear, flat road:\s+(\d+)", b, "core_bench", int),
         "scored_hump": find(r"^scored step \(model \+ running RMS\), hump:\s+(\d+)", b, "core_bench", int),
+        # The step over the firmware's route in flash, level and on a 2 % grade (issue 11's goal).
+        "route": find(r"^figure step_instructions\.route (\d+)$", b, "core_bench", int),
+        "route_graded": find(r"^figure step_instructions\.route_graded (\d+)$", b, "core_bench", int),
     }
 
     m = out["monitor_firmware"]
@@ -552,6 +561,8 @@ def sections():
         f"recorded profile; on the M3, in fixed point, {n(i3['flat_linear'])} to {n(i3['flat_nonlinear'])} on a flat "
         f"road, {n(i3['hump'])} and {n(i3['profile'])} (`core_bench`, the table in [performance.md](performance.md)).")
 
+    s.update(budget_sections(m4, m3, load("ecu")))
+
     # ---- monitor.md
     w = host["windows"]
     s["monitor-demo-windows"] = (
@@ -625,6 +636,115 @@ def sections():
         f"{n(round(fw4['tick_mean'] / steps_a_tick4, -3)) if steps_a_tick4 else '?'} instructions a step on the M4F "
         f"and {n(round(fw3['tick_mean'] / steps_a_tick4, -3)) if steps_a_tick4 else '?'} on the M3.")
     return s
+
+
+# The ECU budget (docs/ecu.md, issue 11): docs/figures/ecu.json is build/bench/ecu.json of
+# `./scripts/bench ecu --write-docs`; its steps and RAM are checked against the images' run.
+CLOCK_MHZ = {"cortex-m4f": 168, "cortex-m3": 72}
+BUDGET_GOALS = {  # issue 11's goals: reported, never tuned for
+    "cortex-m4f": {"step": 1500, "map": (5000, 10000), "search": (34000, 100000), "kmh": 90},
+    "cortex-m3": {"step": 4000, "map": (10000, 20000), "search": (36000, 72000), "kmh": 50},
+}
+# The step before issue 11's cheap steps (core_bench on d89ee9f): history, not a run of this tree.
+STEPS_BEFORE = {"cortex-m4f": {"flat": 1557, "route": 12612}, "cortex-m3": {"flat": 7645, "route": 22180}}
+
+
+def budget_sections(m4, m3, ecu):
+    s = {}
+    parts = (("cortex-m4f", m4), ("cortex-m3", m3))
+
+    def share(instr, cpu):
+        percent = 100 * instr / (CLOCK_MHZ[cpu] * 1000)
+        return f"{percent:.0f} %" if percent >= 10 else f"{percent:.1f} %"
+
+    def listed(items):
+        return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+
+    rows = []
+
+    def row(label, per_part):
+        r = [label]
+        for cpu, _ in parts:
+            r += per_part(cpu)
+        rows.append(r)
+
+    def step_text(cpu):
+        i = ecu[cpu]["step_instructions"]
+        return [f"{n(i['flat'])} / {n(i['route'])}", f"≤ {n(BUDGET_GOALS[cpu]['step'])}"]
+
+    def graded_text(cpu):
+        return [n(ecu[cpu]["step_instructions"]["route_graded"]), f"≤ {n(BUDGET_GOALS[cpu]['step'])}"]
+
+    def tick_text(kind):
+        def f(cpu):
+            t = ecu[cpu]["tick_instructions"][kind]
+            g = BUDGET_GOALS[cpu][kind]
+            return [f"{n(t['mean'])} / {n(t['worst'])} ({share(t['mean'], cpu)} / {share(t['worst'], cpu)} of "
+                    f"{CLOCK_MHZ[cpu]} MHz)", f"≤ {n(g[0])} / {n(g[1])}"]
+        return f
+
+    row("model step, flat / route (`step_instructions`)", step_text)
+    row("model step, the route on a 2 % grade (`step_instructions.route_graded`)", graded_text)
+    row("tick with the map, mean / worst (`tick_instructions.map`)", tick_text("map"))
+    row("tick searching, mean / worst (`tick_instructions.search`)", tick_text("search"))
+    row("sustained speed of the on-board search (`search_sustained_kmh`)",
+        lambda cpu: [f"{ecu[cpu]['search_sustained_kmh']:g} km/h", f"≥ {BUDGET_GOALS[cpu]['kmh']}"])
+    row("code in flash, route and map excluded (`flash_code_bytes`)",
+        lambda cpu: [kib(ecu[cpu]["flash_code_bytes"]), "≤ 64 KiB"])
+    row("the monitor's RAM (`ram_bytes`)", lambda cpu: [f"{n(ecu[cpu]['ram_bytes'])} B", "≤ 8 KiB"])
+    s["ecu-budget"] = table(["figure (`ecu.json` key)", "Cortex-M4F, float", "goal", "Cortex-M3, fixed", "goal"],
+                            rows)
+
+    def verdict(cpu, name):
+        e, g = ecu[cpu], BUDGET_GOALS[cpu]
+        i, tm, ts = e["step_instructions"], e["tick_instructions"]["map"], e["tick_instructions"]["search"]
+        checks = [("the step", max(i["flat"], i["route"], i["route_graded"]) <= g["step"]),
+                  ("the tick with a map", tm["mean"] <= g["map"][0] and tm["worst"] <= g["map"][1]),
+                  ("the tick searching", ts["mean"] <= g["search"][0] and ts["worst"] <= g["search"][1]),
+                  ("the sustained speed", e["search_sustained_kmh"] >= g["kmh"]),
+                  ("flash", e["flash_code_bytes"] <= 64 * 1024), ("RAM", e["ram_bytes"] <= 8192)]
+        met = [c for c, ok in checks if ok]
+        missed = [c for c, ok in checks if not ok]
+        if not missed:
+            return f"the {name} meets every goal"
+        if not met:
+            return f"the {name} meets none"
+        return f"the {name} meets those for {listed(met)} and misses those for {listed(missed)}"
+    m4t, m3t = ecu["cortex-m4f"]["tick_instructions"], ecu["cortex-m3"]["tick_instructions"]
+    s["ecu-budget-verdict"] = (
+        f"With a map on board a tick takes on average {share(m4t['map']['mean'], 'cortex-m4f')} of the M4F's "
+        f"millisecond and {share(m3t['map']['mean'], 'cortex-m3')} of the M3's; searching on board, "
+        f"{share(m4t['search']['mean'], 'cortex-m4f')} and {share(m3t['search']['mean'], 'cortex-m3')}. Against "
+        f"issue 11's goals {verdict('cortex-m4f', 'M4F')}; {verdict('cortex-m3', 'M3')}.")
+
+    srows = []
+    for label, key, before in (("flat road", "flat", True), ("route in flash", "route", True),
+                               ("the route on a 2 % grade", "route_graded", False)):
+        if before:
+            srows.append((f"{label}, before (`core_bench` on d89ee9f)", n(STEPS_BEFORE["cortex-m4f"][key]),
+                          n(STEPS_BEFORE["cortex-m3"][key])))
+        srows.append((f"{label}, now", n(ecu["cortex-m4f"]["step_instructions"][key]),
+                      n(ecu["cortex-m3"]["step_instructions"][key])))
+    s["ecu-route-steps"] = table(["step", "Cortex-M4F, float (goal ≤ 1 500)", "Cortex-M3, fixed (goal ≤ 4 000)"],
+                                 srows)
+    return s
+
+
+def budget_consistent(preset, fresh):
+    """docs/figures/ecu.json (./scripts/bench ecu --write-docs) against this run of the images:
+    the step and the monitor's RAM are measured by both, so a stale budget table fails here."""
+    ecu = load("ecu").get(preset)
+    if ecu is None:
+        return [f"docs/figures/ecu.json has no {preset}"]
+    out = []
+    for key, have in (("flat", fresh["step_instructions"]["flat_nonlinear"]),
+                      ("route", fresh["step_instructions"]["route"]),
+                      ("route_graded", fresh["step_instructions"]["route_graded"])):
+        if ecu["step_instructions"][key] != have:
+            out.append(f"step_instructions.{key}: ecu.json {ecu['step_instructions'][key]}, this run {have}")
+    if ecu["ram_bytes"] != fresh["firmware"]["monitor_ram_b"]:
+        out.append(f"ram_bytes: ecu.json {ecu['ram_bytes']}, this run {fresh['firmware']['monitor_ram_b']}")
+    return out
 
 
 def fits(fw, cycles, cpu):
@@ -727,11 +847,11 @@ def differences(old, new, path=""):
     return out
 
 
-def compare(name, fresh):
+def compare(name, fresh, regenerate=REGENERATE):
     committed = load(name)
     diff = differences(committed, fresh)
     if diff:
-        print(f"docs/figures/{name}.json is not what a run gives (regenerate the figures with {REGENERATE}):")
+        print(f"docs/figures/{name}.json is not what a run gives (regenerate the figures with {regenerate}):")
         for d in diff:
             print("  " + d)
         return 1
@@ -756,13 +876,14 @@ def check_paper(tool):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["ecu", "host", "bench", "render", "check-ecu", "check-host"])
+    p.add_argument("what", choices=["ecu", "host", "bench", "ecu-bench", "render", "check-ecu", "check-host"])
     p.add_argument("--build")
     p.add_argument("--board")
     p.add_argument("--cpu", help="cortex-m4f or cortex-m3 (default: the build folder's name)")
     p.add_argument("--logs")
     p.add_argument("--tool")
     p.add_argument("--core-tests")
+    p.add_argument("--json", help="ecu-bench: build/bench/ecu.json of ./scripts/bench ecu")
     p.add_argument("--write", action="store_true")
     a = p.parse_args()
     try:
@@ -776,7 +897,11 @@ def main():
             fresh["golden_steps"] = int(re.search(which + r" = \{.*?\n\s+(\d+)u, \d+u, \d+u, \d+u(?:, \d+u)?\};", golden,
                                                   re.S).group(1))
             if a.what == "check-ecu":
-                return compare(preset, fresh)
+                stale = budget_consistent(preset, fresh)
+                for d in stale:
+                    print(f"docs/figures/ecu.json is not what this build measures (regenerate it with "
+                          f"./scripts/bench ecu --write-docs): {d}")
+                return compare(preset, fresh) or (1 if stale else 0)
             if a.write:
                 (FIGURES / f"{preset}.json").write_text(json.dumps(fresh, indent=1) + "\n")
             else:
@@ -796,6 +921,13 @@ def main():
                 (FIGURES / "host.json").write_text(json.dumps(fresh, indent=1) + "\n")
             else:
                 print(json.dumps(fresh, indent=1))
+        elif a.what == "ecu-bench":
+            fresh = json.loads(Path(a.json).read_text())
+            if a.write:
+                (FIGURES / "ecu.json").write_text(json.dumps(fresh, indent=1, sort_keys=True) + "\n")
+                render()
+            else:
+                compare("ecu", fresh, "./scripts/bench ecu --write-docs")
         elif a.what == "bench":
             (FIGURES / "bench.json").write_text(json.dumps(bench_figures(a.build), indent=1) + "\n")
         elif a.what == "render":

@@ -165,7 +165,7 @@ TEST(MonitorFaults, LateTickAndClockBackwards) {
     EXPECT_EQ(log[2500].fault_reason, FaultReason::tick_late);
     EXPECT_FALSE(log.back().fault);
     // A late tick is a report, not a speed fault: the warning logic runs on.
-    EXPECT_EQ(log[1000].fault_bits & InputFaults::kSpeedBits, 0u);
+    EXPECT_EQ(log[1000].fault_bits & kSpeedFaultBits, 0u);
 }
 
 TEST(MonitorFaults, WarningHeldWhileSpeedIsUnknown) {

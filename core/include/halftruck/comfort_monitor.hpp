@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "halftruck/calibration_range.hpp"
 #include "halftruck/comfort_limit_map.hpp"
@@ -27,6 +28,7 @@
 #include "halftruck/lookahead_fit.hpp"
 #include "halftruck/lookahead_limits.hpp"
 #include "halftruck/monitor_calibration.hpp"
+#include "halftruck/monitor_numbers.hpp"
 #include "halftruck/monitor_signals.hpp"
 #include "halftruck/ride_comfort.hpp"
 #include "halftruck/ride_simulation.hpp"
@@ -83,6 +85,9 @@ template <typename T, std::size_t RmsCapacity = kEcuRmsCapacity,
 class ComfortMonitor {
 public:
     using P = Position<T>;
+    using R = typename MonitorNumbers<T>::Real;
+    using Pos = typename MonitorNumbers<T>::Pos;
+    using V = typename Quantities<T>::velocity;
 
     ComfortMonitor() = default;
     // Its parts point at each other: the monitor stays where it was made.
@@ -138,11 +143,23 @@ public:
         started_ = false;
         last_us_ = 0;
         monitor_us_ = 0;
-        monitor_s_ = 0.0;
-        twin_s_ = 0.0;
-        steps_per_s_ = 1.0 / cal.model_dt_s;  // a multiply a tick: an ECU divides doubles in software
-        x_m_ = route.begin_m;
-        pending_m_ = 0.0;
+        twin_ns_ = 0;
+        // Whole nanoseconds: model_dt_s is at most the tick (1 s at most, calibration_range.hpp).
+        dt_ns_ = static_cast<std::uint64_t>(cal.model_dt_s * 1e9 + 0.5);
+        if (dt_ns_ == 0) dt_ns_ = 1;
+        dt_ns32_ = static_cast<std::uint32_t>(dt_ns_);
+        late_after_us_ = us_of(cal.tick_period_s + cal.late_tick_tolerance_s);
+        dt_s_ = static_cast<R>(cal.model_dt_s);
+        max_mps_ = static_cast<R>(cal.max_speed_kmh / 3.6);
+        lead_time_s_ = static_cast<R>(cal.lead_time_s);
+        min_lookahead_m_ = static_cast<R>(cal.min_lookahead_m);
+        correction_share_ = static_cast<R>(cal.odometer_correction_share);
+        correction_mps_ = static_cast<R>(cal.odometer_correction_mps);
+        params_mass_kg_ = static_cast<float>(params.sprung_mass_kg);
+        x_ = pos_of<Pos>(route.begin_m);
+        begin_ = pos_of<Pos>(route.begin_m);
+        end_ = pos_of<Pos>(route.end_m());
+        pending_m_ = 0;
         last_odometer_m_ = 0.0;
         have_odometer_ = false;
         odometer_jumps_ = 0;
@@ -187,43 +204,43 @@ public:
             else
                 late = true;
         }
-        const double elapsed_s = static_cast<double>(elapsed_us) * 1e-6;
-        late = late || elapsed_s > c.tick_period_s + c.late_tick_tolerance_s;
+        late = late || elapsed_us > late_after_us_;
         started_ = true;
         last_us_ = in.time_us;
         monitor_us_ += elapsed_us;
-        monitor_s_ = static_cast<double>(monitor_us_) * 1e-6;
 
         // 2. Inputs.
-        faults_.update(in, monitor_s_, late);
-        const double speed_kmh = faults_.speed_kmh();
-        const double speed_mps = speed_kmh * (1.0 / 3.6);
+        faults_.update(in, monitor_us_, late);
+        const R speed_kmh = faults_.speed_kmh();
+        const R speed_mps = speed_kmh * R(1.0 / 3.6);
 
         // 3. Position along the route: the speed integrated, corrected towards
         // the odometer at a bounded rate; a reading far off is a jump.
-        const bool jumped = follow_odometer(in, speed_mps, elapsed_s);
+        const bool jumped = follow_odometer(in, speed_mps, elapsed_us);
         if (jumped) restart_twin(speed_mps);
 
         // 4. The twin, following the position: at the measured speed, corrected
         // (beyond a 1 mm dead band) when the odometer or a capped tick moved it away.
         const std::uint32_t budget = c.budget_steps_per_tick;
-        double due = (monitor_s_ - twin_s_) * steps_per_s_ + 1e-6;
-        if (due > 1000.0) {  // more than a second behind (a long pause): let the time go
-            twin_s_ = monitor_s_ - 1000.0 * c.model_dt_s;
-            due = 1000.0;
-        }
-        std::uint32_t n = due >= 1.0 ? static_cast<std::uint32_t>(due) : 0;
-        if (n > budget) n = budget;
+        const std::uint64_t now_ns = monitor_us_ * 1000u;
+        if (now_ns - twin_ns_ > 1000u * dt_ns_)
+            twin_ns_ = now_ns - 1000u * dt_ns_;  // a long pause: let it go
+        const std::uint64_t lag_ns = now_ns - twin_ns_;
+        const std::uint64_t due =
+            lag_ns <= 0xffffffffu ? static_cast<std::uint32_t>(lag_ns) / dt_ns32_ : lag_ns / dt_ns_;
+        const std::uint32_t n = due < budget ? static_cast<std::uint32_t>(due) : budget;
         if (n > 0) {
-            const double span_s = static_cast<double>(n) * c.model_dt_s;
-            twin_s_ += span_s;
-            const double target_m = x_m_ - speed_mps * (monitor_s_ - twin_s_);
-            const double error_m = target_m - (static_cast<double>(twin_.front_x_m()) + speed_mps * span_s);
-            double twin_mps = speed_mps;
-            if (error_m > 1e-3 || error_m < -1e-3) twin_mps = speed_mps + error_m / span_s;
-            if (!(twin_mps > 0.0)) twin_mps = 0.0;
-            if (twin_mps > c.max_speed_kmh / 3.6) twin_mps = c.max_speed_kmh / 3.6;
-            twin_.set_speed_mps(lit<typename Quantities<T>::velocity>(twin_mps));
+            twin_ns_ += n * dt_ns_;
+            const R span_s = static_cast<R>(n) * dt_s_;
+            const R behind_s = static_cast<R>(now_ns - twin_ns_) * R(1e-9);
+            // Where the twin should be at the end of its steps, less where it will be at this speed.
+            const R error_m = pos_minus(pos_plus(x_, -(speed_mps * behind_s)),
+                                        pos_plus(twin_.front_x_m(), speed_mps * span_s));
+            R twin_mps = speed_mps;
+            if (error_m > R(1e-3) || error_m < R(-1e-3)) twin_mps = speed_mps + error_m / span_s;
+            if (!(twin_mps > R(0))) twin_mps = 0;
+            if (twin_mps > max_mps_) twin_mps = max_mps_;
+            twin_.set_speed_mps(velocity_of(twin_mps));
             for (std::uint32_t i = 0; i < n; ++i) {
                 twin_.step();
                 twin_rms_.push(twin_.current().comfort_acc_mps2);
@@ -242,17 +259,17 @@ public:
         const bool measured_valid = measured_samples_ >= measured_window_samples();
 
         // 5. The limit ahead: from the map when it can serve, else the search.
-        const double wheelbase_m = params_.wheelbase_m();
-        double lookahead_m = speed_mps * c.lead_time_s;
-        if (lookahead_m < c.min_lookahead_m) lookahead_m = c.min_lookahead_m;
+        const double x_m = pos_metres(x_);
+        R lookahead_m = speed_mps * lead_time_s_;
+        if (lookahead_m < min_lookahead_m_) lookahead_m = min_lookahead_m_;
         LimitAhead limit;
         bool load_outside = false;
         bool from_map = false;
         std::uint64_t searched = 0;
         if (map_.is_open()) {
-            const double mass_kg = c.has_load_sensor ? in.sprung_mass_kg : params_.sprung_mass_kg;
+            const float mass_kg = c.has_load_sensor ? static_cast<float>(in.sprung_mass_kg) : params_mass_kg_;
             const bool load_ok = !c.has_load_sensor || in.load_valid;
-            from_map = load_ok && map_limit(static_cast<float>(mass_kg), x_m_, x_m_ + lookahead_m, limit);
+            from_map = load_ok && map_limit(mass_kg, x_m, pos_plus(x_, lookahead_m), limit);
             load_outside = !from_map;
             if (from_map) searching_since_map_ = false;
         }
@@ -262,30 +279,31 @@ public:
                 ahead_.restart();
                 searching_since_map_ = true;
             }
-            ahead_.track_speed(speed_kmh, x_m_);
-            searched = ahead_.work(budget - n, x_m_ - wheelbase_m);
+            const double wheelbase_m = params_.wheelbase_m();
+            ahead_.track_speed(static_cast<double>(speed_kmh), x_m);
+            searched = ahead_.work(budget - n, x_m - wheelbase_m);
             const double most_m = ahead_.max_lookahead_m(wheelbase_m);
-            if (lookahead_m > most_m) lookahead_m = most_m;
-            limit = ahead_.query(x_m_, x_m_ + lookahead_m);
+            if (static_cast<double>(lookahead_m) > most_m) lookahead_m = static_cast<R>(most_m);
+            limit = ahead_.query(x_m, x_m + static_cast<double>(lookahead_m));
         }
 
         // 6. The warning.
-        WarningDemand d;
+        WarningDemand<R> d;
         d.speed_kmh = speed_kmh;
         d.limit_known = limit.known;
         d.limit_ready = limit.state == LimitState::ready;
         d.route_over = limit.state == LimitState::none_ahead;
-        d.limit_kmh = limit.limit_kmh;
+        d.limit_kmh = static_cast<R>(limit.limit_kmh);
         d.rcl_valid = measured_valid;
         d.rcl_db = measured_valid ? measured_db_.of(measured_rms_) : 0.0;
         d.speed_fault = !faults_.speed_sound();
-        warning_.update(monitor_s_, d);
+        warning_.update(monitor_us_, d);
 
         out_.time_us = in.time_us;
         out_.warning = warning_.on();
         out_.warning_reason = warning_.reason();
-        out_.speed_kmh = speed_kmh;
-        out_.front_x_m = x_m_;
+        out_.speed_kmh = static_cast<double>(speed_kmh);
+        out_.front_x_m = x_m;
         out_.predicted_acc_mps2 = as_double(twin_.current().comfort_acc_mps2);
         out_.predicted_rcl_db = twin_db_.of(twin_rms_);
         out_.limit_state = limit.state;
@@ -293,7 +311,7 @@ public:
         out_.limit_below = limit.below;
         out_.limit_ahead_kmh = limit.limit_kmh;
         out_.limit_from_m = limit.from_m;
-        out_.lookahead_m = lookahead_m;
+        out_.lookahead_m = static_cast<double>(lookahead_m);
         out_.measured_rcl_db = d.rcl_db;
         out_.measured_rcl_valid = measured_valid;
         out_.fault_bits = faults_.bits() | (map_refused_ ? fault_bit(FaultReason::map_refused) : 0u) |
@@ -342,8 +360,8 @@ private:
     // payloads. O(cells in the look-ahead): 34 at 150 km/h, 4 s, 5 m cells.
     // The cells' lowest is kept until the range of cells or the mass changes
     // (a new cell every 5 m: every 200 ticks at 90 km/h).
-    bool map_limit(float mass_kg, double from_m, double to_m, LimitAhead& a) {
-        const std::size_t first = map_.cell_of(from_m), last = map_.cell_of(to_m);
+    bool map_limit(float mass_kg, double from_m, Pos to, LimitAhead& a) {
+        const std::size_t first = cell_at(x_), last = cell_at(to);
         if (!map_cache_.valid || first != map_cache_.first || last != map_cache_.last ||
             !(mass_kg == map_cache_.mass_kg)) {
             map_cache_.lowest = map_.lowest_for_mass(mass_kg, first, last);
@@ -351,20 +369,41 @@ private:
             map_cache_.last = last;
             map_cache_.mass_kg = mass_kg;
             map_cache_.valid = true;
+            map_cache_.limit_kmh = static_cast<double>(map_cache_.lowest.limit.limit_dkmh) * 0.1;
+            map_cache_.cell_from_m =
+                map_.route_begin_m() + map_.cell_m() * static_cast<double>(map_cache_.lowest.cell);
         }
         const MapLimit& lowest = map_cache_.lowest;
         if (lowest.load != LoadStatus::ok) return false;
         a = LimitAhead{};
-        if (from_m > route_->end_m()) {
+        if (x_ > end_) {
             a.state = LimitState::none_ahead;
             return true;
         }
         a.state = LimitState::ready;
         a.known = true;
-        a.limit_kmh = static_cast<double>(lowest.limit.limit_dkmh) * 0.1;
-        const double cell_from_m = map_.route_begin_m() + map_.cell_m() * static_cast<double>(lowest.cell);
-        a.from_m = cell_from_m > from_m ? cell_from_m : from_m;
+        a.limit_kmh = map_cache_.limit_kmh;
+        a.from_m = map_cache_.cell_from_m > from_m ? map_cache_.cell_from_m : from_m;
         return true;
+    }
+
+    // The map's cell at a position: the double build as the map reads a
+    // double; else from whole millimetres past the route's begin, in integers
+    // (cells are whole millimetres, so the edge is where the double build has it).
+    std::size_t cell_at(double x) const { return map_.cell_of(x); }
+    std::size_t cell_at(RoadPosition x) const {
+        const std::int64_t u = (x - begin_).units();
+        if (u <= 0) return 0;
+        const std::uint64_t mm = ((static_cast<std::uint64_t>(u) >> 16) * 1000u) >> 16;
+        return map_.cell_of_mm(mm < 0xffffffffu ? static_cast<std::uint32_t>(mm) : 0xffffffffu);
+    }
+
+    // The twin's speed in its velocity format (set when it changes).
+    static V velocity_of(R mps) {
+        if constexpr (std::is_same<V, R>::value)
+            return mps;
+        else
+            return lit<V>(static_cast<double>(mps));
     }
 
     // Fixed point: a road the monitor runs (the twin's whole route, each
@@ -380,29 +419,31 @@ private:
     }
 
     // The position from the integrated speed and the odometer; true on a jump.
-    bool follow_odometer(const MonitorInputs& in, double speed_mps, double elapsed_s) {
+    bool follow_odometer(const MonitorInputs& in, R speed_mps, std::uint64_t elapsed_us) {
         const MonitorCalibration& c = *cal_;
-        x_m_ += speed_mps * elapsed_s;
+        const R elapsed_s = static_cast<R>(elapsed_us) * R(1e-6);
+        x_ = pos_plus(x_, speed_mps * elapsed_s);
         const bool usable =
             in.odometer_valid && is_finite(in.odometer_m) && in.odometer_m > -1e9 && in.odometer_m < 1e9;
         bool jumped = false;
         if (usable && (!have_odometer_ || in.odometer_m != last_odometer_m_)) {
-            const double error_m = in.odometer_m - x_m_;
+            const double error_m = in.odometer_m - pos_metres(x_);
             if (!have_odometer_ || error_m > c.odometer_jump_m || error_m < -c.odometer_jump_m) {
                 jumped = have_odometer_;
-                x_m_ = in.odometer_m;
-                pending_m_ = 0.0;
+                x_ = pos_of<Pos>(in.odometer_m);
+                pending_m_ = 0;
             } else {
-                pending_m_ = error_m;
+                pending_m_ = static_cast<R>(error_m);
             }
             have_odometer_ = true;
             last_odometer_m_ = in.odometer_m;
         }
-        const double most_m =
-            (c.odometer_correction_share * speed_mps + c.odometer_correction_mps) * elapsed_s;
-        const double step_m = pending_m_ > most_m ? most_m : (pending_m_ < -most_m ? -most_m : pending_m_);
-        x_m_ += step_m;
-        pending_m_ -= step_m;
+        if (pending_m_ != R(0)) {  // nothing to correct on most ticks
+            const R most_m = (correction_share_ * speed_mps + correction_mps_) * elapsed_s;
+            const R step_m = pending_m_ > most_m ? most_m : (pending_m_ < -most_m ? -most_m : pending_m_);
+            x_ = pos_plus(x_, step_m);
+            pending_m_ -= step_m;
+        }
         if (jumped) ++odometer_jumps_;
         return jumped;
     }
@@ -414,15 +455,15 @@ private:
 
     // After a jump the twin starts again where the truck is, at rest on the
     // road there, and its window starts empty.
-    void restart_twin(double speed_mps) {
+    void restart_twin(R speed_mps) {
         const RoadSource<T> whole = whole_route();
-        double start = x_m_;
+        double start = pos_metres(x_);
         if (start < route_->begin_m) start = route_->begin_m;
-        twin_.initialize(params_, features_, whole, speed_mps < 0.0 ? 0.0 : speed_mps, cal_->model_dt_s,
-                         start);
+        const double v = static_cast<double>(speed_mps);
+        twin_.initialize(params_, features_, whole, v < 0.0 ? 0.0 : v, cal_->model_dt_s, start);
         twin_rms_.reset();
         twin_db_.clear();
-        twin_s_ = monitor_s_;
+        twin_ns_ = monitor_us_ * 1000u;
     }
 
     std::size_t measured_window_samples() const {
@@ -465,20 +506,26 @@ private:
         std::size_t first = 0, last = 0;
         float mass_kg = 0.0f;
         MapLimit lowest{};
+        double limit_kmh = 0.0, cell_from_m = 0.0;  // the lowest's, for the outputs
     };
     MapCache map_cache_{};
     LookaheadLimits<T, RmsCapacity, WindowCapacity> ahead_{};
-    InputFaults faults_{};
-    ComfortWarning warning_{};
+    InputFaults<R> faults_{};
+    ComfortWarning<R> warning_{};
     MonitorOutputs out_{};
     MonitorSetup setup_{};
     std::uint64_t last_us_ = 0;
     std::uint64_t monitor_us_ = 0;  // monotonic time since the first tick
-    double monitor_s_ = 0.0;        // the same in seconds
-    double twin_s_ = 0.0;           // the time the twin has reached
-    double steps_per_s_ = 1000.0;   // 1 / model_dt_s
-    double x_m_ = 0.0;              // front axle along the route
-    double pending_m_ = 0.0;        // the odometer's correction still to make
+    std::uint64_t twin_ns_ = 0;     // the time the twin has reached, in nanoseconds
+    // The calibration in the tick's numbers (monitor_numbers.hpp), made once.
+    std::uint64_t dt_ns_ = 1000000, late_after_us_ = 1500;
+    std::uint32_t dt_ns32_ = 1000000;
+    R dt_s_ = R(0.001), max_mps_ = 0, lead_time_s_ = 0, min_lookahead_m_ = 0;
+    R correction_share_ = 0, correction_mps_ = 0;
+    float params_mass_kg_ = 0.0f;
+    Pos x_{};              // front axle along the route
+    Pos begin_{}, end_{};  // the route's
+    R pending_m_ = 0;      // the odometer's correction still to make
     double last_odometer_m_ = 0.0;
     bool have_odometer_ = false;
     std::size_t odometer_jumps_ = 0;

@@ -7,50 +7,61 @@
 // because the bus went quiet), for at most speed_fault_hold_s: after that a
 // speed that cannot be trusted no longer keeps a warning on. The measured-RCL
 // demand needs no speed and keeps working through a speed fault.
+// Time in whole microseconds, speeds in R (monitor_numbers.hpp).
 #pragma once
 
+#include <cstdint>
+
 #include "halftruck/monitor_calibration.hpp"
+#include "halftruck/monitor_numbers.hpp"
 #include "halftruck/monitor_signals.hpp"
 
 namespace halftruck {
 
+template <typename R>
 struct WarningDemand {
-    double speed_kmh = 0.0;
+    R speed_kmh = 0;
     bool limit_known = false;  // the limit ahead is known (over the whole look-ahead or part of it)
     bool limit_ready = false;  // over the whole look-ahead: only then may the speed demand drop
     bool route_over = false;   // past the route's end: nothing ahead to warn of
-    double limit_kmh = 0.0;
+    R limit_kmh = 0;
     bool rcl_valid = false;
     double rcl_db = 0.0;
     bool speed_fault = false;  // the speed cannot be trusted: hold the speed demand
 };
 
+template <typename R>
 class ComfortWarning {
 public:
     void reset(const MonitorCalibration& c) {
         cal_ = &c;
         on_ = false;
         ever_switched_ = false;
-        switched_at_s_ = 0.0;
+        switched_at_us_ = 0;
         speed_demand_ = false;
         rcl_demand_ = false;
         reason_ = WarningReason::none;
         in_speed_fault_ = false;
-        speed_fault_since_s_ = 0.0;
+        speed_fault_since_us_ = 0;
+        margin_kmh_ = static_cast<R>(c.warning_margin_kmh);
+        hysteresis_kmh_ = static_cast<R>(c.warning_hysteresis_kmh);
+        hold_us_ = us_of(c.speed_fault_hold_s);
+        min_on_us_ = us_of(c.min_on_s);
+        min_off_us_ = us_of(c.min_off_s);
     }
 
-    void update(double now_s, const WarningDemand& d) {
-        if (d.speed_fault && !in_speed_fault_) speed_fault_since_s_ = now_s;
+    void update(std::uint64_t now_us, const WarningDemand<R>& d) {
+        if (d.speed_fault && !in_speed_fault_) speed_fault_since_us_ = now_us;
         in_speed_fault_ = d.speed_fault;
-        const double on_below = d.limit_kmh - cal_->warning_margin_kmh;
+        const R on_below = d.limit_kmh - margin_kmh_;
         if (d.speed_fault) {
             // Held as it was, until the hold time has run out.
-            if (!(now_s - speed_fault_since_s_ < cal_->speed_fault_hold_s)) speed_demand_ = false;
+            if (!(now_us - speed_fault_since_us_ < hold_us_)) speed_demand_ = false;
         } else if (d.route_over) {
             speed_demand_ = false;
         } else if (d.limit_known && d.speed_kmh > on_below) {
             speed_demand_ = true;
-        } else if (d.limit_ready && d.speed_kmh <= on_below - cal_->warning_hysteresis_kmh) {
+        } else if (d.limit_ready && d.speed_kmh <= on_below - hysteresis_kmh_) {
             speed_demand_ = false;  // a limit not yet searched never counts as comfortable
         }
         if (d.rcl_valid && d.rcl_db > cal_->measured_rcl_on_db)
@@ -59,11 +70,11 @@ public:
             rcl_demand_ = false;
 
         const bool want = speed_demand_ || rcl_demand_;
-        const double held_s = now_s - switched_at_s_;
-        if (want != on_ && (!ever_switched_ || held_s >= (on_ ? cal_->min_on_s : cal_->min_off_s))) {
+        const std::uint64_t held_us = now_us - switched_at_us_;
+        if (want != on_ && (!ever_switched_ || held_us >= (on_ ? min_on_us_ : min_off_us_))) {
             on_ = want;
             ever_switched_ = true;
-            switched_at_s_ = now_s;
+            switched_at_us_ = now_us;
         }
         if (on_ && want) reason_ = speed_demand_ ? WarningReason::limit_ahead : WarningReason::measured_rcl;
         if (!on_) reason_ = WarningReason::none;
@@ -76,12 +87,14 @@ private:
     const MonitorCalibration* cal_ = &kDefaultMonitorCalibration;
     bool on_ = false;
     bool ever_switched_ = false;
-    double switched_at_s_ = 0.0;
+    std::uint64_t switched_at_us_ = 0;
     bool speed_demand_ = false;
     bool rcl_demand_ = false;
     WarningReason reason_ = WarningReason::none;
     bool in_speed_fault_ = false;
-    double speed_fault_since_s_ = 0.0;
+    std::uint64_t speed_fault_since_us_ = 0;
+    R margin_kmh_ = 0, hysteresis_kmh_ = 0;
+    std::uint64_t hold_us_ = 0, min_on_us_ = 0, min_off_us_ = 0;
 };
 
 }  // namespace halftruck

@@ -3,16 +3,28 @@
 // has stayed away for the recovery time. Every comparison is written so that
 // NaN and infinities take the fault branch: no input can reach undefined
 // behaviour (nothing is converted to an integer, nothing indexes with it).
+// Time in whole microseconds, speeds in R (monitor_numbers.hpp): the checks are
+// made on the input's double, the speed kept and limited in R.
 #pragma once
 
 #include <cstdint>
 
 #include "halftruck/monitor_calibration.hpp"
+#include "halftruck/monitor_numbers.hpp"
 #include "halftruck/monitor_signals.hpp"
 #include "halftruck/scalar_traits.hpp"
 
 namespace halftruck {
 
+inline constexpr std::uint32_t kSpeedFaultBits =
+    fault_bit(FaultReason::speed_invalid) | fault_bit(FaultReason::speed_not_finite) |
+    fault_bit(FaultReason::speed_negative) | fault_bit(FaultReason::speed_implausible) |
+    fault_bit(FaultReason::speed_stale) | fault_bit(FaultReason::speed_jump);
+inline constexpr std::uint32_t kAccFaultBits = fault_bit(FaultReason::acc_missing) |
+                                               fault_bit(FaultReason::acc_not_finite) |
+                                               fault_bit(FaultReason::acc_implausible);
+
+template <typename R>
 class InputFaults {
 public:
     // The calibration is caller-owned (in flash) and must outlive this object.
@@ -21,25 +33,31 @@ public:
         for (Latch& l : latch_) l = Latch{};
         have_frame_ = false;
         have_speed_ = false;
-        speed_kmh_ = 0.0;
+        speed_kmh_ = 0;
         acc_mps2_ = 0.0;
         acc_good_ = false;
+        bits_ = 0;
+        stale_us_ = us_of(c.stale_timeout_s);
+        recovery_us_ = us_of(c.recovery_s);
+        up_kmh_per_us_ = static_cast<R>(c.max_accel_mps2 * 3.6 * 1e-6);
+        down_kmh_per_us_ = static_cast<R>(c.max_decel_mps2 * 3.6 * 1e-6);
+        slack_kmh_ = static_cast<R>(c.speed_jump_slack_kmh);
     }
 
-    // One tick at now_s (seconds since the first tick); tick_late as the
+    // One tick at now_us (microseconds since the first tick); tick_late as the
     // caller's clock judged it.
-    void update(const MonitorInputs& in, double now_s, bool tick_late) {
-        now_s_ = now_s;
+    void update(const MonitorInputs& in, std::uint64_t now_us, bool tick_late) {
+        now_us_ = now_us;
         // Stale: the frame counter has not moved for the timeout.
         const bool new_frame = !have_frame_ || in.speed_frame != last_frame_;
         if (new_frame) {
             last_frame_ = in.speed_frame;
-            frame_at_s_ = now_s;
+            frame_at_us_ = now_us;
             have_frame_ = true;
         }
         const double v = in.speed_kmh;
         const bool finite = is_finite(v);
-        const bool stale = now_s - frame_at_s_ > cal_->stale_timeout_s;
+        const bool stale = now_us - frame_at_us_ > stale_us_;
         set(FaultReason::speed_invalid, !in.speed_valid);
         set(FaultReason::speed_not_finite, in.speed_valid && !finite);
         set(FaultReason::speed_negative, in.speed_valid && finite && v < 0.0);
@@ -48,25 +66,25 @@ public:
         const bool value_ok = in.speed_valid && finite && v >= 0.0 && v <= cal_->max_speed_kmh && !stale;
         bool jump = false;
         if (value_ok && new_frame) {
+            const R vr = static_cast<R>(v);
             if (!have_speed_) {
-                speed_kmh_ = v;
+                speed_kmh_ = vr;
             } else {
                 // What a truck can do since the last accepted value, plus the
                 // signal's resolution; beyond it the used speed follows at that rate.
-                const double since_s = now_s - accepted_at_s_;
-                const double up = cal_->max_accel_mps2 * 3.6 * since_s + cal_->speed_jump_slack_kmh;
-                const double down = cal_->max_decel_mps2 * 3.6 * since_s + cal_->speed_jump_slack_kmh;
-                if (v > speed_kmh_ + up) {
+                const R since_us = static_cast<R>(now_us - accepted_at_us_);
+                const R up = up_kmh_per_us_ * since_us, down = down_kmh_per_us_ * since_us;
+                if (vr > speed_kmh_ + (up + slack_kmh_)) {
                     jump = true;
-                    speed_kmh_ += up - cal_->speed_jump_slack_kmh;  // the slack only for detection
-                } else if (v < speed_kmh_ - down) {
+                    speed_kmh_ += up;  // the slack only for detection
+                } else if (vr < speed_kmh_ - (down + slack_kmh_)) {
                     jump = true;
-                    speed_kmh_ -= down - cal_->speed_jump_slack_kmh;
+                    speed_kmh_ -= down;
                 } else {
-                    speed_kmh_ = v;
+                    speed_kmh_ = vr;
                 }
             }
-            accepted_at_s_ = now_s;
+            accepted_at_us_ = now_us;
             have_speed_ = true;
         }
         set(FaultReason::speed_jump, jump);
@@ -85,54 +103,50 @@ public:
 
     // The speed to go on: the last plausible one (rate-limited after a jump),
     // held while the bus gives nothing usable; 0 before the first.
-    double speed_kmh() const { return speed_kmh_; }
+    R speed_kmh() const { return speed_kmh_; }
     bool have_speed() const { return have_speed_; }
     // No speed fault active (none has happened within the recovery time).
-    bool speed_sound() const { return (bits() & kSpeedBits) == 0 && have_speed_; }
+    bool speed_sound() const { return (bits_ & kSpeedBits) == 0 && have_speed_; }
     // This tick's acceleration is good and no acceleration fault is active.
-    bool acc_sound() const { return acc_good_ && (bits() & kAccBits) == 0; }
+    bool acc_sound() const { return acc_good_ && (bits_ & kAccBits) == 0; }
     double acc_mps2() const { return acc_mps2_; }
 
-    std::uint32_t bits() const {
-        std::uint32_t b = 0;
-        for (int i = 1; i < kFaultReasonCount; ++i)
-            if (latch_[i].active) b |= fault_bit(static_cast<FaultReason>(i));
-        return b;
-    }
-    FaultReason first() const { return first_fault(bits()); }
+    std::uint32_t bits() const { return bits_; }
+    FaultReason first() const { return first_fault(bits_); }
 
-    static constexpr std::uint32_t kSpeedBits =
-        fault_bit(FaultReason::speed_invalid) | fault_bit(FaultReason::speed_not_finite) |
-        fault_bit(FaultReason::speed_negative) | fault_bit(FaultReason::speed_implausible) |
-        fault_bit(FaultReason::speed_stale) | fault_bit(FaultReason::speed_jump);
-    static constexpr std::uint32_t kAccBits = fault_bit(FaultReason::acc_missing) |
-                                              fault_bit(FaultReason::acc_not_finite) |
-                                              fault_bit(FaultReason::acc_implausible);
+    static constexpr std::uint32_t kSpeedBits = kSpeedFaultBits;
+    static constexpr std::uint32_t kAccBits = kAccFaultBits;
 
 private:
     struct Latch {
         bool active = false;
-        double clear_at_s = 0.0;
+        std::uint64_t clear_at_us = 0;
     };
 
+    // The latch, and its bit in bits_ (kept so, not gathered from the latches each time they are read).
     void set(FaultReason r, bool bad) {
         Latch& l = latch_[static_cast<int>(r)];
         if (bad) {
             l.active = true;
-            l.clear_at_s = now_s_ + cal_->recovery_s;
-        } else if (l.active && !(now_s_ < l.clear_at_s)) {
+            l.clear_at_us = now_us_ + recovery_us_;
+            bits_ |= fault_bit(r);
+        } else if (l.active && !(now_us_ < l.clear_at_us)) {
             l.active = false;
+            bits_ &= ~fault_bit(r);
         }
     }
 
     const MonitorCalibration* cal_ = &kDefaultMonitorCalibration;
     Latch latch_[kFaultReasonCount] = {};
-    double now_s_ = 0.0;
+    std::uint32_t bits_ = 0;
+    std::uint64_t now_us_ = 0;
+    std::uint64_t stale_us_ = 0, recovery_us_ = 0;
+    R up_kmh_per_us_ = 0, down_kmh_per_us_ = 0, slack_kmh_ = 0;
     std::uint32_t last_frame_ = 0;
-    double frame_at_s_ = 0.0;
+    std::uint64_t frame_at_us_ = 0;
     bool have_frame_ = false;
-    double speed_kmh_ = 0.0;
-    double accepted_at_s_ = 0.0;
+    R speed_kmh_ = 0;
+    std::uint64_t accepted_at_us_ = 0;
     bool have_speed_ = false;
     double acc_mps2_ = 0.0;
     bool acc_good_ = false;

@@ -725,6 +725,15 @@ def budget_sections(m4, m3, ecu):
                           n(STEPS_BEFORE["cortex-m3"][key])))
         srows.append((f"{label}, now", n(ecu["cortex-m4f"]["step_instructions"][key]),
                       n(ecu["cortex-m3"]["step_instructions"][key])))
+    m4e, m3e = ecu["cortex-m4f"], ecu["cortex-m3"]
+    s["monitor-budget"] = (
+        f"with a map, {n(m4t['map']['mean'])} instructions a tick on the M4F ({share(m4t['map']['mean'], 'cortex-m4f')} "
+        f"of 168 MHz) and {n(m3t['map']['mean'])} on the M3 ({share(m3t['map']['mean'], 'cortex-m3')} of 72 MHz); "
+        f"searching on board with the speed band at {m4e['budget_steps_per_tick']} and {m3e['budget_steps_per_tick']} "
+        f"steps a tick, {n(m4t['search']['mean'])} on the M4F ({share(m4t['search']['mean'], 'cortex-m4f')}) and "
+        f"{n(m3t['search']['mean'])} on the M3 ({share(m3t['search']['mean'], 'cortex-m3')}), the look-ahead keeping "
+        f"up with every cruise up to {m4e['search_sustained_kmh']:g} km/h on the M4F and "
+        f"{m3e['search_sustained_kmh']:g} km/h on the M3.")
     s["ecu-route-steps"] = table(["step", "Cortex-M4F, float (goal ≤ 1 500)", "Cortex-M3, fixed (goal ≤ 4 000)"],
                                  srows)
     return s

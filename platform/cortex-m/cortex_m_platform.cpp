@@ -13,12 +13,12 @@ volatile std::uint32_t& fpgaio_led() {
 }  // namespace
 
 std::uint64_t CortexMPlatform::now_us() {
-    return static_cast<std::uint64_t>(ticks()) * (1000000u / kTickHz);
+    return ticks() * (1000000u / kTickHz);  // the 64-bit count: never backwards
 }
 
 void CortexMPlatform::wait_until_us(std::uint64_t deadline_us) {
     const std::uint64_t per_tick = 1000000u / kTickHz;
-    wait_for_tick(static_cast<std::uint32_t>((deadline_us + per_tick - 1) / per_tick));
+    wait_for_tick((deadline_us + per_tick - 1) / per_tick);
 }
 
 void CortexMPlatform::set_warning(bool on, WarningReason /*reason*/) {

@@ -5,7 +5,7 @@
 // executive does, skips the ticks that passed during it (no step is started
 // late); the next step starts at the next tick.
 //
-// Clock is the tick source: static ticks() (a tick count that wraps),
+// Clock is the tick source: static ticks() (a 64-bit tick count),
 // now_us() (microseconds, for the worst step time) and wait_for_tick(t)
 // (returns once ticks() has reached t). On the Cortex-M targets it is
 // SysTickClock (systick.hpp). Nothing here knows the core or the host.
@@ -29,17 +29,17 @@ public:
         }
         for (std::uint32_t i = 0; i < steps; ++i) {
             Clock::wait_for_tick(next_);
-            const std::uint32_t release = next_;
+            const std::uint64_t release = next_;
             const std::uint64_t start_us = Clock::now_us();
             app_.step();
             const std::uint64_t took_us = Clock::now_us() - start_us;
-            const std::uint32_t now = Clock::ticks();
+            const std::uint64_t now = Clock::ticks();
             ++steps_;
             worst_step_us_ = took_us > worst_step_us_ ? took_us : worst_step_us_;
             if (now != release) {  // the next tick came before the step returned
                 ++overruns_;
                 overrun_ = true;
-                skipped_ticks_ += now - release;
+                skipped_ticks_ += static_cast<std::uint32_t>(now - release);
                 next_ = now + 1;
             } else {
                 next_ = release + 1;
@@ -60,7 +60,7 @@ private:
     App& app_;
     bool initialized_ = false;
     bool overrun_ = false;
-    std::uint32_t next_ = 0;
+    std::uint64_t next_ = 0;
     std::uint32_t steps_ = 0;
     std::uint32_t overruns_ = 0;
     std::uint32_t skipped_ticks_ = 0;

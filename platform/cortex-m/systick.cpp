@@ -1,6 +1,8 @@
 // SysTick as the 1 kHz tick (systick.hpp).
 #include "systick.hpp"
 
+#include "halftruck/platform/tick_count.hpp"
+
 namespace {
 
 struct SysTickRegisters {
@@ -23,7 +25,9 @@ volatile std::uint32_t& icsr() {
 }
 constexpr std::uint32_t kSysTickPending = 1u << 26;
 
-volatile std::uint32_t g_ticks = 0;
+// The tick count, two words kept by systick_handler (tick_count.hpp).
+volatile std::uint32_t g_ticks_low = 0;
+volatile std::uint32_t g_ticks_high = 0;
 std::uint32_t g_counts_per_tick = 1;
 std::uint32_t g_counts_per_us = 1;
 std::uint32_t g_us_per_tick = 1;
@@ -31,12 +35,12 @@ std::uint32_t g_us_per_tick = 1;
 }  // namespace
 
 extern "C" void systick_handler() {
-    g_ticks = g_ticks + 1;
+    halftruck::platform::advance_tick_count(g_ticks_low, g_ticks_high);
 }
 
 namespace halftruck::platform {
 
-bool systick_start(std::uint32_t core_clock_hz, std::uint32_t tick_hz) {
+bool systick_start(std::uint32_t core_clock_hz, std::uint32_t tick_hz, std::uint64_t first_tick) {
     // now_us() wants whole counts per microsecond and whole microseconds per tick.
     if (core_clock_hz == 0 || core_clock_hz % 1000000u != 0) return false;
     if (tick_hz == 0 || 1000000u % tick_hz != 0) return false;
@@ -46,7 +50,7 @@ bool systick_start(std::uint32_t core_clock_hz, std::uint32_t tick_hz) {
     g_counts_per_tick = counts;
     g_counts_per_us = core_clock_hz / 1000000u;
     g_us_per_tick = 1000000u / tick_hz;
-    g_ticks = 0;
+    set_tick_count(g_ticks_low, g_ticks_high, first_tick);  // the tick is stopped: no handler runs
     syst().rvr = counts - 1;
     syst().cvr = 0;  // any write clears the counter; it reloads on the next clock
     syst().csr = kEnable | kTickInterrupt | kProcessorClock;
@@ -57,8 +61,8 @@ void systick_stop() {
     syst().csr = 0;
 }
 
-std::uint32_t ticks() {
-    return g_ticks;
+std::uint64_t ticks() {
+    return read_tick_count(g_ticks_low, g_ticks_high);
 }
 
 std::uint64_t now_us() {
@@ -70,26 +74,29 @@ std::uint64_t now_us() {
     // between. If the counter has stepped to 0 but the handler has not run yet
     // (the exception is pending) and the counter was read after that step (it
     // reads 0 or lies in the upper half of its range), that tick counts too.
-    std::uint32_t before, counter, after;
+    // The count is 64 bits, read whole (tick_count.hpp), so the microseconds
+    // never fall back when its low word wraps.
+    std::uint64_t before, after;
+    std::uint32_t counter;
     bool pending;
     do {
-        before = g_ticks;
+        before = ticks();
         counter = syst().cvr;
         pending = (icsr() & kSysTickPending) != 0;
-        after = g_ticks;
+        after = ticks();
     } while (before != after);
     const bool wrapped = counter == 0 || counter > g_counts_per_tick / 2;
-    const std::uint32_t whole = before + (pending && wrapped ? 1u : 0u);
+    const std::uint64_t whole = before + (pending && wrapped ? 1u : 0u);
     const std::uint32_t elapsed = counter == 0 ? 0u : g_counts_per_tick - counter;
-    return static_cast<std::uint64_t>(whole) * g_us_per_tick + elapsed / g_counts_per_us;
+    return whole * g_us_per_tick + elapsed / g_counts_per_us;
 }
 
-void wait_for_tick(std::uint32_t tick) {
+void wait_for_tick(std::uint64_t tick) {
     for (;;) {
         // With interrupts masked a tick cannot slip in between the test and the
         // wfi; a pending SysTick still wakes the wfi, and runs once unmasked.
         __asm__ volatile("cpsid i" ::: "memory");
-        if (static_cast<std::int32_t>(g_ticks - tick) >= 0) {
+        if (ticks() >= tick) {
             __asm__ volatile("cpsie i" ::: "memory");
             return;
         }

@@ -64,9 +64,9 @@ template <typename App>
 int check_run(const char* name, App& app, std::uint32_t steps, std::uint32_t want_overruns,
               std::uint32_t want_skipped) {
     FixedRateLoop<App, SysTickClock> loop(app);
-    const std::uint32_t t0 = halftruck::platform::ticks();
+    const std::uint64_t t0 = halftruck::platform::ticks();
     loop.run(steps);
-    const std::uint32_t elapsed = halftruck::platform::ticks() - t0;
+    const std::uint64_t elapsed = halftruck::platform::ticks() - t0;
     const bool ok = loop.steps() == steps && loop.overruns() == want_overruns &&
                     loop.overrun() == (want_overruns > 0) && loop.skipped_ticks() == want_skipped;
     return check(ok, Line()
@@ -74,7 +74,7 @@ int check_run(const char* name, App& app, std::uint32_t steps, std::uint32_t wan
                          .text(": ")
                          .integer(loop.steps())
                          .text(" steps in ")
-                         .integer(elapsed)
+                         .integer(static_cast<std::int64_t>(elapsed))
                          .text(" ticks, ")
                          .integer(loop.overruns())
                          .text(" overruns (want ")

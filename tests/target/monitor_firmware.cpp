@@ -5,8 +5,10 @@
 // of a tick, searching on board and again with the route's comfort-limit map
 // in flash. Fixed point (the M3) must match bit for bit; float (the M4F) must
 // give the same events and limits, and predicted accelerations within 10 ppm of
-// their peak (newlib's sinf/cosf against glibc's: docs/ecu.md). The result is
-// the emulator's exit status.
+// their peak (newlib's sinf/cosf against glibc's: docs/ecu.md). The tick count
+// starts 10 s before its 32-bit wrap (49.7 days at 1 kHz), so the drive crosses
+// it: the host's run, which starts at 0, is matched only by a clock that does
+// not fall back there. The result is the emulator's exit status.
 #include "cortex_m_platform.hpp"
 #include "golden_vectors.hpp"
 #include "monitor_app.hpp"
@@ -52,6 +54,8 @@ public:
     Recorder(MonitorDigest& digest, const CompiledDrive& drive) : recorder_(digest), drive_(drive) {}
     void publish(const MonitorOutputs& out) override {
         recorder_.record(out);
+        if (steps_ > 0 && !(out.time_us > last_time_us_)) ++clock_not_forward_;
+        last_time_us_ = out.time_us;
         const std::uint64_t us_x1000 = (platform::now_us() - drive_.step_began_us()) * 1000;
         busy_ns_ += us_x1000;
         if (us_x1000 > worst_ns_) worst_ns_ = us_x1000;
@@ -62,12 +66,34 @@ public:
         return steps_ ? static_cast<double>(busy_ns_) / static_cast<double>(steps_) : 0.0;
     }
     double worst_instructions() const { return static_cast<double>(worst_ns_); }
+    // Ticks whose time was not after the tick before's.
+    std::uint64_t clock_not_forward() const { return clock_not_forward_; }
+    std::uint64_t last_time_us() const { return last_time_us_; }
 
 private:
     DigestRecorder recorder_;
     const CompiledDrive& drive_;
     std::uint64_t busy_ns_ = 0, worst_ns_ = 0, steps_ = 0;
+    std::uint64_t last_time_us_ = 0, clock_not_forward_ = 0;
 };
+
+// The first tick: 10 000 ticks (10 s) before the 32-bit count wraps, so that
+// the first drive's 20 000 ticks cross it.
+constexpr std::uint64_t kFirstTick = (std::uint64_t{1} << 32) - 10000u;
+
+int check_clock(const Recorder& recorder) {
+    const bool ok =
+        recorder.clock_not_forward() == 0 && recorder.last_time_us() / 1000 > (kFirstTick + 10000u);
+    semihost_write(Line()
+                       .text(ok ? "ok   " : "FAIL ")
+                       .text("the clock went forward every tick across the 32-bit tick count's wrap (")
+                       .integer(static_cast<std::int64_t>(recorder.clock_not_forward()))
+                       .text(" did not; last tick at ")
+                       .integer(static_cast<std::int64_t>(recorder.last_time_us() / 1000))
+                       .text(")\n")
+                       .c_str());
+    return ok ? 0 : 1;
+}
 
 #if defined(HALFTRUCK_TARGET_SCALAR_FIXED)
 const MonitorDigest& kGolden = kGoldenMonitorFixed;
@@ -137,7 +163,7 @@ int compare(const MonitorDigest& run, const MonitorDigest& golden) {
 }  // namespace
 
 int main() {
-    platform::systick_start();
+    platform::systick_start(platform::kMps2CoreClockHz, platform::kTickHz, kFirstTick);
     semihost_write(Line()
                        .text("halftruck comfort monitor firmware, ")
                        .text(kTargetScalarName)
@@ -152,6 +178,7 @@ int main() {
     while (g_app.step()) {
     }
     int failures = compare(g_digest, kGolden);
+    failures += check_clock(g_recorder);
     const bool on_time = g_app.loop().overruns() == 0;
     semihost_write(Line()
                        .text(on_time ? "ok   " : "FAIL ")

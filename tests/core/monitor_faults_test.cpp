@@ -162,7 +162,11 @@ TEST(MonitorFaults, LateTickAndClockBackwards) {
     EXPECT_EQ(log[1000].twin_steps_this_tick, 5u);  // the twin catches the time up
     EXPECT_FALSE(log[999].fault);
     EXPECT_FALSE(log[2200].fault);
-    EXPECT_EQ(log[2500].fault_reason, FaultReason::tick_late);
+    // The reading 3 ms back is a clock that jumped, not a late tick; the tick
+    // after it, 4 ms on from that reading, is late.
+    EXPECT_EQ(log[2500].fault_reason, FaultReason::clock_jump);
+    EXPECT_EQ(log[2500].fault_bits & fault_bit(FaultReason::tick_late), 0u);
+    EXPECT_NE(log[2501].fault_bits & fault_bit(FaultReason::tick_late), 0u);
     EXPECT_FALSE(log.back().fault);
     // A late tick is a report, not a speed fault: the warning logic runs on.
     EXPECT_EQ(log[1000].fault_bits & InputFaults::kSpeedBits, 0u);

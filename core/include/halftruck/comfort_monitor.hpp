@@ -137,6 +137,12 @@ public:
         out_.front_x_m = route.begin_m;
         started_ = false;
         last_us_ = 0;
+        period_us_ = static_cast<std::uint64_t>(cal.tick_period_s * 1e6 + 0.5);  // at most 10^6: checked
+        {
+            const double gap_s =
+                cal.stale_timeout_s > cal.tick_period_s ? cal.stale_timeout_s : cal.tick_period_s;
+            max_gap_us_ = gap_s < 1e9 ? static_cast<std::uint64_t>(gap_s * 1e6 + 0.5) : ~std::uint64_t{0};
+        }
         monitor_us_ = 0;
         monitor_s_ = 0.0;
         twin_s_ = 0.0;
@@ -177,25 +183,28 @@ public:
     const MonitorOutputs& step(const MonitorInputs& in) {
         if (!ready_) return out_;
         const MonitorCalibration& c = *cal_;
-        // 1. The clock. A clock that goes backwards counts as a late tick, never as negative time.
-        // Monitor time is kept in whole microseconds, so timers land on exact ticks.
+        // 1. The clock: the time since the tick before. Monitor time is kept in
+        // whole microseconds, so timers land on exact ticks, and only ever goes
+        // forward. A clock that went backwards (its source reset) or forward by
+        // more than the speed's stale timeout (no speed is trusted that long, so
+        // no position can be integrated across it) has jumped: the tick counts
+        // as one period (clock_jump) and the monitor's time, which every timer
+        // runs on, goes on from there; the next tick is measured from the new reading.
         std::uint64_t elapsed_us = 0;
-        bool late = false;
+        bool late = false, clock_jump = false;
         if (started_) {
-            if (in.time_us >= last_us_)
-                elapsed_us = in.time_us - last_us_;
-            else
-                late = true;
+            clock_jump = in.time_us < last_us_ || in.time_us - last_us_ > max_gap_us_;
+            elapsed_us = clock_jump ? period_us_ : in.time_us - last_us_;
         }
         const double elapsed_s = static_cast<double>(elapsed_us) * 1e-6;
-        late = late || elapsed_s > c.tick_period_s + c.late_tick_tolerance_s;
+        late = !clock_jump && elapsed_s > c.tick_period_s + c.late_tick_tolerance_s;
         started_ = true;
         last_us_ = in.time_us;
         monitor_us_ += elapsed_us;
         monitor_s_ = static_cast<double>(monitor_us_) * 1e-6;
 
         // 2. Inputs.
-        faults_.update(in, monitor_s_, late);
+        faults_.update(in, monitor_s_, late, clock_jump);
         const double speed_kmh = faults_.speed_kmh();
         const double speed_mps = speed_kmh * (1.0 / 3.6);
 
@@ -473,12 +482,14 @@ private:
     MonitorOutputs out_{};
     MonitorSetup setup_{};
     std::uint64_t last_us_ = 0;
-    std::uint64_t monitor_us_ = 0;  // monotonic time since the first tick
-    double monitor_s_ = 0.0;        // the same in seconds
-    double twin_s_ = 0.0;           // the time the twin has reached
-    double steps_per_s_ = 1000.0;   // 1 / model_dt_s
-    double x_m_ = 0.0;              // front axle along the route
-    double pending_m_ = 0.0;        // the odometer's correction still to make
+    std::uint64_t period_us_ = 1000;      // the tick period: what a tick whose clock jumped counts
+    std::uint64_t max_gap_us_ = 2000000;  // the longest step of the clock that is time (stale timeout)
+    std::uint64_t monitor_us_ = 0;        // monotonic time since the first tick
+    double monitor_s_ = 0.0;              // the same in seconds
+    double twin_s_ = 0.0;                 // the time the twin has reached
+    double steps_per_s_ = 1000.0;         // 1 / model_dt_s
+    double x_m_ = 0.0;                    // front axle along the route
+    double pending_m_ = 0.0;              // the odometer's correction still to make
     double last_odometer_m_ = 0.0;
     bool have_odometer_ = false;
     std::size_t odometer_jumps_ = 0;

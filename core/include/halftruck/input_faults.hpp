@@ -26,9 +26,9 @@ public:
         acc_good_ = false;
     }
 
-    // One tick at now_s (seconds since the first tick); tick_late as the
-    // caller's clock judged it.
-    void update(const MonitorInputs& in, double now_s, bool tick_late) {
+    // One tick at now_s (seconds since the first tick); tick_late and
+    // clock_jump as the caller's clock judged them.
+    void update(const MonitorInputs& in, double now_s, bool tick_late, bool clock_jump) {
         now_s_ = now_s;
         // Stale: the frame counter has not moved for the timeout.
         const bool new_frame = !have_frame_ || in.speed_frame != last_frame_;
@@ -71,6 +71,7 @@ public:
         }
         set(FaultReason::speed_jump, jump);
         set(FaultReason::tick_late, tick_late);
+        set(FaultReason::clock_jump, clock_jump);
 
         const double a = in.acc_mps2;
         const bool sensor = cal_->has_accelerometer;

@@ -55,6 +55,9 @@ enum class FaultReason : std::uint8_t {
     acc_implausible,   // beyond the calibration's maximum magnitude
     map_refused,       // the comfort-limit map did not open (CRC, route checksum, ...): own search
     load_outside_map,  // the load input is missing or outside the map's payloads: own search
+    // The clock went backwards (its source reset) or forward by more than the
+    // speed's stale timeout: the tick counted as one period, not the clock's step.
+    clock_jump,
     count_,
 };
 
@@ -88,6 +91,8 @@ constexpr const char* fault_reason_name(FaultReason r) {
             return "map_refused";
         case FaultReason::load_outside_map:
             return "load_outside_map";
+        case FaultReason::clock_jump:
+            return "clock_jump";
         case FaultReason::count_:
             break;
     }

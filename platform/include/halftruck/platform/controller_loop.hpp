@@ -28,6 +28,7 @@ public:
         period_us_ = static_cast<std::uint64_t>(period);
         next_due_us_ = platform_.now_us();
         overruns_ = 0;
+        clock_resets_ = 0;
         overrun_ = false;
         ready_ = setup.ok();
         return setup;
@@ -40,6 +41,7 @@ public:
     // One tick. False when the platform has no more inputs or the monitor is not ready.
     bool step() {
         if (!ready_) return false;
+        follow_clock(platform_.now_us());
         platform_.wait_until_us(next_due_us_);
         MonitorInputs in;
         if (!platform_.read_inputs(in)) return false;
@@ -58,19 +60,37 @@ public:
             // after now, so that no two ticks ever run at the same time.
             next_due_us_ += period_us_ * ((now - next_due_us_) / period_us_ + 1);
         }
+        follow_clock(now);
         return true;
     }
 
     bool overrun() const { return overrun_; }  // the last step missed its deadline
     std::uint64_t overruns() const { return overruns_; }
     std::uint64_t period_us() const { return period_us_; }
+    // Times the clock was found behind the schedule: gone backwards (its source reset).
+    std::uint64_t clock_resets() const { return clock_resets_; }
 
 private:
+    // The next tick is due at most a period after the last reading of the
+    // clock; a clock further behind went backwards (its source reset), and
+    // waiting for the old schedule would take as long as the clock had run
+    // before: the schedule starts again from now. (The monitor reports the
+    // tick: clock_jump.) A clock that leaps forward is an overrun: the ticks
+    // it passed are skipped.
+    void follow_clock(std::uint64_t now) {
+        if (now + period_us_ >= next_due_us_) return;
+        if (clock_resets_ == 0)
+            platform_.log_line("clock went backwards: the tick schedule starts again from now");
+        ++clock_resets_;
+        next_due_us_ = now + period_us_;
+    }
+
     ControllerPlatform& platform_;
     Monitor& monitor_;
     std::uint64_t period_us_ = 1000;
     std::uint64_t next_due_us_ = 0;
     std::uint64_t overruns_ = 0;
+    std::uint64_t clock_resets_ = 0;
     bool overrun_ = false;
     bool ready_ = false;
 };

@@ -13,6 +13,7 @@
 #include "input_error.hpp"
 #include "input_text.hpp"
 #include "utf8_text.hpp"
+#include "whole_file.hpp"
 
 namespace halftruck::host {
 
@@ -132,9 +133,7 @@ void check_plot_target(const std::string& png_path) {
     if (!gnuplot_available())
         throw InputError("cannot draw " + text::quote(png_path) +
                          ": gnuplot is not installed (apt-get install gnuplot-nox)");
-    std::FILE* probe = std::fopen(png_path.c_str(), "ab");
-    if (!probe) throw InputError("cannot create " + text::quote(png_path) + ": " + std::strerror(errno));
-    std::fclose(probe);
+    check_writable(png_path);  // nothing left under the name: the plot comes whole, later
 }
 
 void write_plot(const PlotSpec& spec, const std::string& png_path) {
@@ -184,11 +183,7 @@ void write_plot(const PlotSpec& spec, const std::string& png_path) {
     if (!read_whole(files.image, png) || !is_plot_file(format, png))
         throw InputError(what + ": gnuplot exited without writing a" +
                          (format == PlotFormat::svg ? "n " : " ") + plot_format_name(format));
-    std::FILE* out = std::fopen(png_path.c_str(), "wb");
-    if (!out) throw InputError("cannot create " + text::quote(png_path) + ": " + std::strerror(errno));
-    const bool written = std::fwrite(png.data(), 1, png.size(), out) == png.size();
-    if (std::fclose(out) != 0 || !written)
-        throw InputError("cannot write " + text::quote(png_path) + ": " + std::strerror(errno));
+    write_whole_file(png_path, png);
 }
 
 }  // namespace halftruck::host

@@ -1,11 +1,14 @@
 // halftruck: ride comfort of a non-linear half truck, from the command line.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "input_error.hpp"
+#include "whole_file.hpp"
 
 namespace {
 
@@ -24,6 +27,21 @@ void usage(std::FILE* to) {
                  "'halftruck COMMAND --help' lists a command's options.\n");
 }
 
+// The command, and the standard output checked: a report that could not be
+// written (a full disk, /dev/full, a closed pipe's EPIPE) is an error, as a
+// file that could not be is.
+int finish(int status) {
+    errno = 0;
+    const bool flush_failed = std::fflush(stdout) != 0;
+    const int error = errno;
+    if (status != 0 || (!flush_failed && std::ferror(stdout) == 0)) return status;  // one error line at most
+    std::fprintf(stderr, "halftruck: error: cannot write the standard output%s%s\n", error ? ": " : "",
+                 error ? std::strerror(error) : " (a write failed)");
+    return 2;
+}
+
+int run(const std::string& command, const std::vector<std::string>& args);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -34,6 +52,15 @@ int main(int argc, char** argv) {
     }
     const std::string command = args.front();
     args.erase(args.begin());
+    // Ctrl-C (or SIGTERM, SIGHUP) removes the files still being written: none
+    // is left half-written under its name (whole_file.hpp).
+    halftruck::host::remove_partial_files_on_signals();
+    return finish(run(command, args));
+}
+
+namespace {
+
+int run(const std::string& command, const std::vector<std::string>& args) {
     try {
         if (command == "simulate") return halftruck::host::simulate_command(args);
         if (command == "sweep") return halftruck::host::sweep_command(args);
@@ -61,3 +88,5 @@ int main(int argc, char** argv) {
         return 1;
     }
 }
+
+}  // namespace

@@ -25,6 +25,7 @@
 #include "route_table.hpp"
 #include "run_options.hpp"
 #include "utf8_text.hpp"
+#include "whole_file.hpp"
 
 namespace halftruck::host {
 
@@ -368,7 +369,7 @@ int map_command(const std::vector<std::string>& args) {
     if (const auto path = options.value("c-array")) c_array.emplace(*path);
     std::optional<OutputFile> route_c;
     if (const auto path = options.value("route-c-array")) route_c.emplace(*path);
-    if (const auto path = options.value("image")) write_binary_file(*path, {});
+    if (const auto path = options.value("image")) check_writable(*path);
 
     const RouteMap map = build_route_map(r.table.route(), config);
     const std::vector<std::uint8_t> image = encode_map_image(map, r.table.route());

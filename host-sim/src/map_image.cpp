@@ -8,6 +8,7 @@
 
 #include "input_error.hpp"
 #include "input_text.hpp"
+#include "whole_file.hpp"
 
 namespace halftruck::host {
 
@@ -119,11 +120,8 @@ std::string map_c_array(const std::vector<std::uint8_t>& image, const std::strin
 }
 
 void write_binary_file(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-    std::FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) throw InputError("cannot create " + text::quote(path) + ": " + std::strerror(errno));
-    // An empty vector's data() may be null, which fwrite must not see.
-    const bool ok = bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-    if (std::fclose(f) != 0 || !ok) throw InputError("cannot write " + text::quote(path) + ": write failed");
+    // Whole or not at all (whole_file.hpp): a flash image cut short must never be flashed.
+    write_whole_file(path, std::string(bytes.begin(), bytes.end()));
 }
 
 std::vector<std::uint8_t> read_binary_file(const std::string& path) {

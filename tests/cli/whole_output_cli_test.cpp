@@ -1,0 +1,202 @@
+// Output is whole or absent (issue 16). A standard output that cannot be
+// written is an error (exit 2, one line), as a file is. Files are written under
+// a temporary name and renamed when complete, so a run that fails (a write
+// beyond the file-size limit) or is interrupted (Ctrl-C: the tool dies of
+// SIGINT, exit 130 as a shell reports it) leaves nothing under the final name,
+// and no temporary: the old file, if there was one, stays as it was.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli_runner.hpp"
+
+namespace halftruck::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct ShellResult {
+    int exit_code = -1;
+    std::string err;
+};
+
+// `script` run by sh in the source folder, with `$H` the tool; stderr captured.
+ShellResult shell(const std::string& script) {
+    static int counter = 0;
+    const std::string err = scratch_dir() + "/whole" + std::to_string(++counter) + ".err";
+    const std::string command = std::string("cd ") + HALFTRUCK_SOURCE_DIR + " && H=" + HALFTRUCK_BIN +
+                                " sh -c '" + script + "' 2>" + err;
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_text(err)};
+}
+
+std::string fresh_dir(const std::string& name) {
+    const std::string dir = scratch_dir() + "/" + name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+// The names in a directory (a temporary left behind would show here).
+std::vector<std::string> names_in(const std::string& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+bool exists(const std::string& path) {
+    struct stat st {};
+    return ::stat(path.c_str(), &st) == 0;
+}
+
+TEST(WholeOutput, AStandardOutputThatCannotBeWrittenIsAnError) {
+    if (!exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
+    for (const std::string command : {
+             "simulate --truck damped --road half-sine:height=0.06,length=10 --speed-kmh 30",
+             "simulate --truck damped --road half-sine:height=0.06,length=10 --speed-kmh 30 --json",
+             "sweep --truck damped --road flat --from-kmh 10 --to-kmh 30 --step-kmh 10",
+             "limit --truck damped --road half-sine:height=0.06,length=10 --json",
+             "road info data/roads/belgian_block_track.csv",
+             "--help",
+         }) {
+        SCOPED_TRACE(command);
+        const ShellResult r = shell("$H " + command + " >/dev/full");
+        EXPECT_EQ(r.exit_code, 2);
+        EXPECT_EQ(r.err, "halftruck: error: cannot write the standard output: No space left on device\n");
+    }
+    // The control: the same commands with somewhere to write succeed.
+    EXPECT_EQ(shell("$H road info data/roads/belgian_block_track.csv >/dev/null").exit_code, 0);
+}
+
+TEST(WholeOutput, AFailedWriteLeavesNoFileAndKeepsTheOldOne) {
+    // A file-size limit of 64 KiB (ulimit -f counts 1024-byte blocks), with
+    // SIGXFSZ ignored: the write past it fails with EFBIG, as a full disk's does.
+    const std::string dir = fresh_dir("failed_write");
+    const std::string limit = "ulimit -f 64; trap \"\" XFSZ; ";
+    const ShellResult r = shell(limit + "$H simulate --road flat --speed-kmh 30 --duration 2 --out " + dir +
+                                "/run.csv >/dev/null");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_THAT(r.err, HasSubstr("halftruck: error: writing '" + dir + "/run.csv' failed: File too large"));
+    EXPECT_EQ(names_in(dir), std::vector<std::string>{});  // neither the file nor a temporary
+    // An older run's file stays whole.
+    write_text(dir + "/run.csv", "the old run\n");
+    EXPECT_EQ(shell(limit + "$H simulate --road flat --speed-kmh 30 --duration 2 --out " + dir +
+                    "/run.csv >/dev/null")
+                  .exit_code,
+              2);
+    EXPECT_EQ(read_text(dir + "/run.csv"), "the old run\n");
+    EXPECT_EQ(names_in(dir), std::vector<std::string>{"run.csv"});
+    // The control: under the limit the same run writes its file.
+    EXPECT_EQ(shell(limit + "$H simulate --road flat --speed-kmh 30 --duration 0.1 --out " + dir +
+                    "/run.csv >/dev/null")
+                  .exit_code,
+              0);
+    EXPECT_THAT(read_text(dir + "/run.csv"), HasSubstr("t_s,"));
+}
+
+TEST(WholeOutput, AFlashImageCutShortIsNeverWritten) {
+    // A 3 km level route: a map image of 1 278 bytes, over a limit of 1 KiB.
+    const std::string dir = fresh_dir("image");
+    write_text(dir + "/route.spec", "flat 3000\n");
+    ASSERT_EQ(
+        shell("$H road compose " + dir + "/route.spec --out " + dir + "/route.csv >/dev/null").exit_code, 0);
+    // The plot, checked before the search and drawn after the image, is not
+    // there either (its check once left an empty file under its name).
+    const std::string map = "$H map --route-file " + dir + "/route.csv --truck damped --image " + dir +
+                            "/map.bin --plot " + dir + "/map.png";
+    const ShellResult r = shell("ulimit -f 1; trap \"\" XFSZ; " + map + " >/dev/null");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_THAT(r.err, HasSubstr("writing '" + dir + "/map.bin' failed: File too large"));
+    EXPECT_FALSE(exists(dir + "/map.bin"));
+    EXPECT_EQ(names_in(dir), (std::vector<std::string>{"route.csv", "route.spec"}));
+    ASSERT_EQ(shell(map + " >/dev/null").exit_code, 0);  // the control
+    EXPECT_GT(std::filesystem::file_size(dir + "/map.bin"), 1024u);
+    EXPECT_EQ(names_in(dir), (std::vector<std::string>{"map.bin", "map.png", "route.csv", "route.spec"}));
+}
+
+TEST(WholeOutput, ABadPathFailsBeforeTheRunAndLeavesNothing) {
+    const std::string dir = fresh_dir("bad_path");
+    std::filesystem::create_directories(dir + "/a_directory");
+    const CliResult r = run_halftruck("simulate --road flat --speed-kmh 30 --out " + dir + "/a_directory");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "halftruck: error: cannot create '" + dir + "/a_directory': Is a directory\n");
+    EXPECT_EQ(r.out, "");
+    write_text(dir + "/read_only.csv", "kept\n");
+    ::chmod((dir + "/read_only.csv").c_str(), 0444);
+    if (::geteuid() != 0) {  // root may write anything: access() says yes
+        const CliResult ro =
+            run_halftruck("simulate --road flat --speed-kmh 30 --out " + dir + "/read_only.csv");
+        EXPECT_EQ(ro.exit_code, 2);
+        EXPECT_THAT(ro.err, HasSubstr("Permission denied"));
+    }
+    EXPECT_EQ(read_text(dir + "/read_only.csv"), "kept\n");
+    EXPECT_EQ(names_in(dir), (std::vector<std::string>{"a_directory", "read_only.csv"}));
+}
+
+TEST(WholeOutput, ADeviceIsWrittenDirectly) {
+    // /dev/null is no file to keep whole: written to, never replaced.
+    const CliResult r = run_halftruck("simulate --road flat --speed-kmh 30 --duration 0.1 --out /dev/null");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    struct stat st {};
+    ASSERT_EQ(::stat("/dev/null", &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode));
+}
+
+// Runs the tool in the background, waits until its output's temporary holds
+// data, sends `signal_number`, and returns the wait status.
+int interrupted_run(const std::string& dir, int signal_number) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        const std::string out = dir + "/run.csv";
+        ::freopen("/dev/null", "w", stdout);
+        ::execl(HALFTRUCK_BIN, HALFTRUCK_BIN, "simulate", "--road", "flat", "--speed-kmh", "30", "--duration",
+                "100000", "--out", out.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    bool writing = false;
+    while (!writing && std::chrono::steady_clock::now() < deadline) {
+        for (const std::string& name : names_in(dir))
+            if (name.rfind(".run.csv.partial-", 0) == 0 &&
+                std::filesystem::file_size(dir + "/" + name) > 100000)
+                writing = true;
+        if (!writing) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    EXPECT_TRUE(writing) << "the run's temporary never grew";
+    ::kill(pid, signal_number);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return status;
+}
+
+TEST(WholeOutput, CtrlCLeavesNoHalfWrittenFile) {
+    const std::string dir = fresh_dir("interrupted");
+    const int status = interrupted_run(dir, SIGINT);
+    ASSERT_TRUE(WIFSIGNALED(status));  // dies of the signal: a shell's $? is 130
+    EXPECT_EQ(128 + WTERMSIG(status), 130);
+    EXPECT_EQ(names_in(dir), std::vector<std::string>{});
+    // With an older file there: kept as it was.
+    write_text(dir + "/run.csv", "the old run\n");
+    const int term = interrupted_run(dir, SIGTERM);
+    ASSERT_TRUE(WIFSIGNALED(term));
+    EXPECT_EQ(WTERMSIG(term), SIGTERM);
+    EXPECT_EQ(read_text(dir + "/run.csv"), "the old run\n");
+    EXPECT_EQ(names_in(dir), std::vector<std::string>{"run.csv"});
+}
+
+}  // namespace
+}  // namespace halftruck::test

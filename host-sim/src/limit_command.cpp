@@ -51,6 +51,7 @@ int limit_command(const std::vector<std::string>& args) {
     }
     const RideRunConfig config = ride_config_from(options);
     const HostRoad road = road_from(options);
+    for (const char* name : {"from-kmh", "to-kmh"}) require_plausible_speed(options, name);
     SweepConfig sweep;
     sweep.v_lo_kmh = positive_or(options, "from-kmh", sweep.v_lo_kmh);
     sweep.v_hi_kmh = positive_or(options, "to-kmh", sweep.v_hi_kmh);

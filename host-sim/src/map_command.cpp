@@ -113,8 +113,8 @@ std::vector<VehicleParams> payloads_from(const ParsedOptions& options, const std
             p.pitch_inertia_kgm2 = base.pitch_inertia_kgm2 * m / base.sprung_mass_kg;
             const ParamCheck check = check_params(p);
             if (!check.ok())
-                throw InputError("map: --masses-kg " + text::format_number(m) + ": " + check.key + " " +
-                                 text::format_number(check.value) + " " + describe(check.status));
+                throw InputError("map: --masses-kg " + text::format_number(m) + ": parameter '" + check.key +
+                                 "' = " + text::format_number(check.value) + ": " + param_problem(check));
             payloads.push_back(p);
         }
     }

@@ -71,6 +71,7 @@ VehicleParams parse_params(const std::string& text, const std::string& source_na
                            const VehicleParams& base) {
     VehicleParams p = base;
     std::size_t line_of[kParamFieldCount] = {};  // where each key was set, 0 if not
+    std::string given[kParamFieldCount];         // and the value as written there
     text::LineReader lines(text);
     std::string_view line;
     std::size_t number = 0;
@@ -96,6 +97,7 @@ VehicleParams parse_params(const std::string& text, const std::string& source_na
         p.*(field->member) = v;
         if (field->given) p.*(field->given) = true;
         line_of[index] = number;
+        given[index] = std::string(value);
     }
 
     const ParamCheck check = check_params(p);
@@ -104,14 +106,17 @@ VehicleParams parse_params(const std::string& text, const std::string& source_na
         std::string note;
         const ParamField* field = find_field(key);
         std::size_t line_no = field ? line_of[field - kParamFields] : 0;
+        // The value as the file gives it ("1e308", not "1e+308"), where it does.
+        std::string value = line_no ? given[field - kParamFields] : text::format_number(check.value);
         if (field && field->given && !(p.*(field->given))) {
             // A derived bump-stop stiffness: the spring it is derived from is to blame.
             const std::string spring = spring_key(key);
             note = " (10 x " + spring + ")";
+            value = text::format_number(check.value);
             if (const ParamField* s = find_field(spring)) line_no = line_of[s - kParamFields];
         }
-        throw InputError(where(source_name, line_no) + ": parameter '" + key +
-                         "' = " + text::format_number(check.value) + note + ": " + describe(check.status));
+        throw InputError(where(source_name, line_no) + ": parameter '" + key + "' = " + value + note + ": " +
+                         param_problem(check));
     }
     return p;
 }
@@ -143,6 +148,16 @@ std::string param_origin(const VehicleParams& params, const std::string& key, co
     }
     return "parameter '" + key + "' = " + text::format_number(params.*(field->member)) + note + " (" + truck +
            " truck's value" + (path ? ", not set in " + text::quote(*path) : "") + ")";
+}
+
+std::string param_problem(const ParamCheck& check) {
+    if (check.status != ParamStatus::implausible || check.field == nullptr) return describe(check.status);
+    const ParamField& f = *check.field;
+    const bool above = check.value > f.max;
+    return std::string(above ? "above the plausible maximum of " : "below the plausible minimum of ") +
+           text::format_number(above ? f.max : f.min) + " " + f.unit + " (the range " +
+           text::format_number(f.min) + " to " + text::format_number(f.max) + " " + f.unit +
+           ": docs/model.md)";
 }
 
 VehicleParams read_param_file(const std::string& path, const VehicleParams& base) {

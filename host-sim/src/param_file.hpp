@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "halftruck/param_check.hpp"
 #include "halftruck/vehicle_params.hpp"
 
 namespace halftruck::host {
@@ -25,6 +26,11 @@ VehicleParams parse_params(const std::string& text, const std::string& source_na
 // FILE])". `truck` names the built-in data the file was read over.
 std::string param_origin(const VehicleParams& params, const std::string& key, const std::string* path,
                          const std::string& truck);
+
+// What is wrong with a refused parameter, to follow "parameter 'KEY' = VALUE: ":
+// the rule it breaks, and for a value outside its plausible range the limit
+// it passes, with its unit ("above the plausible maximum of 1e+06 kg (docs/model.md)").
+std::string param_problem(const ParamCheck& check);
 
 // Writes every key of the table with its value, in the file format.
 std::string format_params(const VehicleParams& params);

@@ -10,6 +10,7 @@
 #include "host_fixed.hpp"
 #include "input_error.hpp"
 #include "input_text.hpp"
+#include "param_file.hpp"
 #include "replay_platform.hpp"
 
 namespace halftruck::host {
@@ -47,7 +48,7 @@ std::string setup_message(const MonitorSetup& s) {
             return std::string("monitor calibration '") + s.calibration_field + "': out of range";
         case MonitorStatus::invalid_params:
             return std::string("parameter '") + s.params.key + "' = " + text::format_number(s.params.value) +
-                   ": " + describe(s.params.status);
+                   ": " + param_problem(s.params);
         case MonitorStatus::invalid_route:
             return std::string("route: ") + describe(s.route) +
                    (s.road != RoadStatus::ok ? std::string(", ") + describe(s.road) : "");

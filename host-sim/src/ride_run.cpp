@@ -8,6 +8,7 @@
 #include "host_fixed.hpp"
 #include "input_error.hpp"
 #include "input_text.hpp"
+#include "param_file.hpp"
 
 namespace halftruck::host {
 
@@ -17,7 +18,7 @@ std::string setup_message(const SimSetup& setup, const RideRunConfig& config) {
     switch (setup.status) {
         case SimStatus::invalid_params:
             return std::string("parameter '") + setup.params.key +
-                   "' = " + text::format_number(setup.params.value) + ": " + describe(setup.params.status);
+                   "' = " + text::format_number(setup.params.value) + ": " + param_problem(setup.params);
         case SimStatus::invalid_road:
             return std::string("road: ") + describe(setup.road);
         case SimStatus::step_not_positive:
@@ -45,7 +46,7 @@ RideRunInfo plan_ride(const HostRoad& road, const RideRunConfig& config) {
     const ParamCheck check = check_params(config.params);
     if (!check.ok())
         throw InputError(std::string("parameter '") + check.key + "' = " + text::format_number(check.value) +
-                         ": " + describe(check.status));
+                         ": " + param_problem(check));
     const RoadSource<double> source = road.source();
     const RoadStatus road_status = source.check();
     if (road_status != RoadStatus::ok)

@@ -160,6 +160,14 @@ void check_params_fit(const VehicleParams& params, const ModelFeatures& features
         ", beyond its fixed-point format: docs/fixed-point.md); --scalar float or double runs it");
 }
 
+void require_plausible_speed(const ParsedOptions& options, const std::string& name) {
+    const auto v = options.number(name);
+    if (!v || !(*v > kMaxPlausibleSpeedKmh)) return;  // NaN and negatives: each command's own message
+    throw InputError(options.command + ": --" + name + " " + *options.value(name) +
+                     ": beyond the plausible speed range of a road vehicle, 0 to " +
+                     text::format_number(kMaxPlausibleSpeedKmh) + " km/h (docs/simulate.md)");
+}
+
 double positive_or(const ParsedOptions& options, const std::string& name, double fallback) {
     const auto v = options.number(name);
     if (!v) return fallback;

@@ -40,6 +40,14 @@ RideRunConfig ride_config_from(const ParsedOptions& options);
 void check_params_fit(const VehicleParams& params, const ModelFeatures& features, Scalar scalar,
                       const ParsedOptions& options);
 
+// The speeds a command accepts (--speed-kmh, --from-kmh, --to-kmh): a road
+// vehicle's, 0 to 300 km/h (docs/simulate.md). Beyond, the tool would simulate
+// a truck at 10^9 km/h without a word.
+inline constexpr double kMaxPlausibleSpeedKmh = 300.0;
+
+// InputError naming the option and the value given, when it is above that.
+void require_plausible_speed(const ParsedOptions& options, const std::string& name);
+
 // Options for commands that sweep speeds (--from-kmh etc.) with their defaults.
 double positive_or(const ParsedOptions& options, const std::string& name, double fallback);
 

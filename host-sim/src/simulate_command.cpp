@@ -108,6 +108,7 @@ int simulate_command(const std::vector<std::string>& args) {
     const HostRoad road = road_from(options);
     const auto speed = options.number("speed-kmh");
     if (!speed) throw InputError("simulate: --speed-kmh is required");
+    require_plausible_speed(options, "speed-kmh");
     config.speed_kmh = *speed;
     plan_ride(road, config);  // every input error before any file is created
 

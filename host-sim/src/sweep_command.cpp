@@ -59,6 +59,7 @@ int sweep_command(const std::vector<std::string>& args) {
     }
     const RideRunConfig config = ride_config_from(options);
     const HostRoad road = road_from(options);
+    for (const char* name : {"from-kmh", "to-kmh"}) require_plausible_speed(options, name);
     const auto speeds = sweep_speeds(required(options, "from-kmh"), required(options, "to-kmh"),
                                      required(options, "step-kmh"));
     if (config.scalar == Scalar::fixed_point) {

@@ -257,7 +257,10 @@ INSTANTIATE_TEST_SUITE_P(
                       // Below the spacing of doubles: the bisection never ended (issue 17).
                       BadInput{"--resolution-kmh 2e-15", "--resolution-kmh 2e-15: must be at least 0.001"},
                       BadInput{"--resolution-kmh 0.0009", "--resolution-kmh 0.0009: must be at least 0.001"},
-                      BadInput{"--to-kmh 2000", "--to-kmh 2000: must be at most 1000"},
+                      // Beyond a road vehicle's speeds (issue 16): before, 2000 was refused by the
+                      // search's own bound (1000 km/h) and 500 was searched.
+                      BadInput{"--to-kmh 2000", "--to-kmh 2000: beyond the plausible speed range"},
+                      BadInput{"--to-kmh 500", "--to-kmh 500: beyond the plausible speed range"},
                       // Beyond fixed point's velocity format: every run there failed (issue 17).
                       BadInput{"--scalar fixed --to-kmh 300",
                                "--to-kmh 300: above the fixed-point speed range (230.4 km/h"},

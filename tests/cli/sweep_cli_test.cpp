@@ -238,7 +238,12 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"--from-kmh -1 --to-kmh 10 --step-kmh 10", "--from-kmh -1"},
                       BadInput{"--from-kmh ten --to-kmh 30 --step-kmh 10", "'ten' is not a number"},
                       BadInput{"--from-kmh 10 --to-kmh inf --step-kmh 10", "'inf'"},
-                      BadInput{"--from-kmh 0 --to-kmh 1e9 --step-kmh 1", "at most 100000"},
+                      BadInput{"--from-kmh 0 --to-kmh 300 --step-kmh 0.001", "at most 100000"},
+                      // Beyond a road vehicle's speeds (issue 16).
+                      BadInput{
+                          "--from-kmh 0 --to-kmh 1e9 --step-kmh 1e8",
+                          "--to-kmh 1e9: beyond the plausible speed range of a road vehicle, 0 to 300 km/h"},
+                      BadInput{"--from-kmh 400 --to-kmh 500 --step-kmh 10", "--from-kmh 400: beyond"},
                       // Beyond fixed point's velocity format (issue 17).
                       BadInput{"--from-kmh 10 --to-kmh 300 --step-kmh 100 --scalar fixed",
                                "--to-kmh 300: above the fixed-point speed range (230.4 km/h"},

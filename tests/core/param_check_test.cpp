@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <initializer_list>
 #include <limits>
 #include <string>
 
+#include "halftruck/half_truck_model.hpp"
 #include "halftruck/ride_simulation.hpp"
 
 namespace halftruck {
@@ -92,11 +94,70 @@ TEST(ParamCheck, CgMustLieStrictlyBetweenTheAxles) {
     }
 }
 
-// A derived bump-stop stiffness (10 k) overflows for a finite k above DBL_MAX / 10.
-TEST(ParamCheck, OverflowingDerivedBumpStiffnessIsRejected) {
+// A derived bump-stop stiffness (10 k) overflowed for a finite k above
+// DBL_MAX / 10; such a k is now refused itself, beyond its plausible range.
+TEST(ParamCheck, ASpringWhoseDerivedBumpStiffnessWouldOverflowIsRejected) {
     VehicleParams p = paper_truck();
     p.rear_stiffness_npm = 1e308;
-    expect_rejected(p, ParamStatus::not_finite, "rear_bump_stiffness_npm", "10 k overflows");
+    expect_rejected(p, ParamStatus::implausible, "rear_stiffness_npm", "1e308");
+}
+
+// Every key's plausible range: its bounds accepted, just beyond refused with
+// the key's row (its range and unit), and within them every coefficient the
+// model folds is a finite double: the range's corners initialise the model.
+TEST(ParamCheck, EveryKeyRefusesValuesBeyondItsPlausibleRange) {
+    for (const ParamField& f : kParamFields) {
+        SCOPED_TRACE(f.key);
+        ASSERT_LT(f.min, f.max);
+        ASSERT_NE(f.unit, nullptr);
+        for (const double edge : {f.min, f.max}) {
+            VehicleParams p = with(f, edge);
+            if (f.member == &VehicleParams::front_axle_x_m || f.member == &VehicleParams::rear_axle_x_m)
+                continue;  // the axles' far bounds break the CG's rule: below
+            EXPECT_TRUE(check_params(p).ok()) << edge;
+        }
+        const double above = f.max * (1.0 + 1e-12) + 1e-300;
+        const double below = f.min - (f.min == 0.0 ? 1e-300 : std::abs(f.min) * 1e-12);
+        const ParamCheck high = check_params(with(f, above));
+        EXPECT_EQ(high.status, ParamStatus::implausible);
+        EXPECT_STREQ(high.key, f.key);
+        EXPECT_EQ(high.field, &f);
+        const ParamCheck low = check_params(with(f, below));
+        if (f.rule == ParamRule::finite || f.min > 0.0) {
+            EXPECT_EQ(low.status, ParamStatus::implausible);
+            EXPECT_EQ(low.field, &f);
+        } else {
+            EXPECT_EQ(low.status, ParamStatus::negative);  // the rule speaks first
+        }
+    }
+    VehicleParams p = paper_truck();
+    p.front_axle_x_m = 100.0;
+    p.rear_axle_x_m = -100.0;
+    EXPECT_TRUE(check_params(p).ok());
+    p.front_axle_x_m = 100.0001;
+    EXPECT_EQ(check_params(p).status, ParamStatus::implausible);
+}
+
+TEST(ParamCheck, TheRangesCornersFoldIntoFiniteCoefficients) {
+    // The lightest masses with the stiffest springs and dampers, and the
+    // reverse: every ratio the model folds stays a finite double.
+    for (const bool light : {true, false}) {
+        VehicleParams p = paper_truck();
+        for (const ParamField& f : kParamFields) {
+            const bool is_mass = f.member == &VehicleParams::sprung_mass_kg ||
+                                 f.member == &VehicleParams::pitch_inertia_kgm2 ||
+                                 f.member == &VehicleParams::front_unsprung_mass_kg ||
+                                 f.member == &VehicleParams::rear_unsprung_mass_kg;
+            if (f.rule == ParamRule::finite) continue;
+            p.*(f.member) = is_mass == light ? f.min : f.max;
+            if (f.given != nullptr) p.*(f.given) = true;
+        }
+        p.gravity_mps2 = 100.0;
+        SCOPED_TRACE(light ? "light and stiff" : "heavy and soft");
+        ASSERT_TRUE(check_params(p).ok());
+        HalfTruckModel<double> model;
+        EXPECT_TRUE(model.initialize(p, ModelFeatures::nonlinear()).ok());
+    }
 }
 
 SimStatus initialize(const RoadSource<double>& road, double speed, double dt,

@@ -167,11 +167,36 @@ TEST(ParamFile, CheckFailureOfTheBaseHasNoLine) {
               "params.txt: parameter 'sprung_mass_kg' = -1: must be finite and greater than zero");
 }
 
-TEST(ParamFile, DerivedBumpStiffnessOverflowBlamesTheSpring) {
-    const std::string message = parse_error("\nfront_stiffness_npm = 1e308\n");
-    EXPECT_THAT(message, HasSubstr("params.txt:2: parameter 'front_bump_stiffness_npm' = inf"));
-    EXPECT_THAT(message, HasSubstr("10 x front_stiffness_npm"));
-    EXPECT_THAT(message, HasSubstr("must be a finite number"));
+TEST(ParamFile, DerivedBumpStiffnessBlamesTheSpring) {
+    // A spring of 1e308 N/m once gave a derived bump-stop stiffness of inf;
+    // it is now beyond the spring's plausible range, named as written.
+    EXPECT_EQ(parse_error("\nfront_stiffness_npm = 1e308\n"),
+              "params.txt:2: parameter 'front_stiffness_npm' = 1e308: above the plausible maximum of "
+              "10000000000 N/m "
+              "(the range 0.001 to 10000000000 N/m: docs/model.md)");
+    // A spring in range whose derived bump stop is not: the spring's line.
+    VehicleParams base = paper_truck();
+    base.rear_bump_clearance_m = 0.08;
+    const std::string message =
+        parse_error("\n\nrear_stiffness_npm = 9e9\nrear_bump_stiffness_npm = 2e11\n", base);
+    EXPECT_EQ(message,
+              "params.txt:4: parameter 'rear_bump_stiffness_npm' = 2e11: above the plausible maximum of "
+              "100000000000 N/m "
+              "(the range 0 to 100000000000 N/m: docs/model.md)");
+}
+
+TEST(ParamFile, AValueBeyondItsPlausibleRangeIsNamedAsGivenWithTheLimit) {
+    // Once: "parameter 'front_stiffness_npm' = -nan: ... outside the range of the scalar".
+    EXPECT_EQ(parse_error("# truck\nsprung_mass_kg = 1e308\n"),
+              "params.txt:2: parameter 'sprung_mass_kg' = 1e308: above the plausible maximum of 1000000 kg "
+              "(the range 0.001 to 1000000 kg: docs/model.md)");
+    EXPECT_EQ(parse_error("gravity_mps2 = 981\n"),
+              "params.txt:1: parameter 'gravity_mps2' = 981: above the plausible maximum of 100 m/s^2 "
+              "(the range 0 to 100 m/s^2: docs/model.md)");
+    EXPECT_EQ(
+        parse_error("front_unsprung_mass_kg = 1E-4\n"),
+        "params.txt:1: parameter 'front_unsprung_mass_kg' = 1E-4: below the plausible minimum of 0.001 kg "
+        "(the range 0.001 to 1000000 kg: docs/model.md)");
 }
 
 TEST(ParamFile, BinaryInputGivesAOneLinePrintableMessage) {
@@ -244,8 +269,8 @@ TEST(ParamFormat, RoundTripsExactly) {
     p.rear_axle_x_m = -1.0e-300;
     p.comfort_point_z_m = -0.0;
     p.comfort_point_x_m = 1.0e-5;
-    p.gravity_mps2 = 123456789012345.6;
-    p.rear_stiffness_npm = 1.0e300;
+    p.gravity_mps2 = 12.345678901234567;  // digits a shorter form would lose, within the plausible ranges
+    p.rear_stiffness_npm = 9.87654321012345e9;
     p.front_bump_stiffness_npm = 1234567.891;
     p.front_bump_stiffness_given = true;
     const std::string text = format_params(p);

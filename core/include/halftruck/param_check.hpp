@@ -14,12 +14,14 @@ enum class ParamStatus {
     negative,
     cg_not_between_axles,
     outside_scalar_range,  // a folded coefficient does not fit the model's scalar
+    implausible,           // outside the key's plausible range (ParamField::min, max)
 };
 
 struct ParamCheck {
     ParamStatus status = ParamStatus::ok;
     const char* key = nullptr;  // the offending parameter's file key
     double value = 0.0;
+    const ParamField* field = nullptr;  // implausible: the key's row, with its range
 
     constexpr bool ok() const { return status == ParamStatus::ok; }
 };
@@ -39,6 +41,8 @@ constexpr const char* describe(ParamStatus s) {
         case ParamStatus::outside_scalar_range:
             return "gives a model coefficient outside the range of the scalar in use (see "
                    "docs/fixed-point.md)";
+        case ParamStatus::implausible:
+            return "outside the key's plausible range (docs/model.md)";
     }
     return "unknown";
 }
@@ -49,6 +53,7 @@ constexpr ParamCheck check_params(const VehicleParams& p) {
         if (!is_finite(v)) return {ParamStatus::not_finite, f.key, v};
         if (f.rule == ParamRule::positive && !(v > 0.0)) return {ParamStatus::not_positive, f.key, v};
         if (f.rule == ParamRule::non_negative && v < 0.0) return {ParamStatus::negative, f.key, v};
+        if (v < f.min || v > f.max) return {ParamStatus::implausible, f.key, v, &f};
     }
     // A derived bump-stop stiffness (10 k) of a finite k can still overflow to infinity.
     if (!is_finite(p.front_bump_stiffness()))

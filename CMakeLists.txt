@@ -10,6 +10,7 @@ option(HALFTRUCK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(HALFTRUCK_TESTS "Build the GoogleTest suites" ON)
 option(HALFTRUCK_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HALFTRUCK_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(HALFTRUCK_TSAN "Build the threaded code and its tests under ThreadSanitizer" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -18,6 +19,13 @@ if(HALFTRUCK_FUZZ)
   # Everything instrumented for coverage; only the fuzz targets link libFuzzer's main.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+elseif(HALFTRUCK_TSAN)
+  # The map's window searches run on threads (map_builder.cpp): every access
+  # they share is checked; -O1 as the sanitizer build, for its speed.
+  # GCC 12 warns falsely of a std::optional<double> "maybe used uninitialized"
+  # under -fsanitize=thread (the GCC 80635 family); the other builds keep the warning.
+  add_compile_options(-fsanitize=thread -O1 -g $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  add_link_options(-fsanitize=thread)
 elseif(HALFTRUCK_SANITIZE)
   # -O1: the sanitizers keep every check, and the parity runs (minutes at -O0) take one.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)

@@ -1,6 +1,24 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Under ThreadSanitizer (preset host-tsan) only the tests of the code that runs
+# on threads: the map builder's window searches (host/map_builder_test.cpp) and
+# `halftruck map` run as a user runs it, on 1 to 3 threads (cli/map_cli_test.cpp).
+if(HALFTRUCK_TSAN)
+  add_executable(thread_tests ${CMAKE_CURRENT_SOURCE_DIR}/host/map_builder_test.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_cli_test.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_runner.cpp)
+  target_link_libraries(thread_tests PRIVATE halftruck_host GTest::gtest_main)
+  target_include_directories(thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+  target_compile_definitions(thread_tests PRIVATE
+    HALFTRUCK_BIN="$<TARGET_FILE:halftruck>"
+    HALFTRUCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HALFTRUCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_dependencies(thread_tests halftruck)
+  gtest_discover_tests(thread_tests DISCOVERY_TIMEOUT 60)
+  return()
+endif()
+
 # Physics of the core, against the spec and against closed-form references.
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(core_tests ${CORE_TEST_SOURCES})
@@ -61,3 +79,7 @@ if(NOT HALFTRUCK_SANITIZE)
             --tool $<TARGET_FILE:halftruck> --core-tests $<TARGET_FILE:core_tests>)
   set_tests_properties(docs_figures PROPERTIES TIMEOUT 600)
 endif()
+
+# The monitor soaked for hours of ticks (./scripts/soak; ./scripts/test runs 20 minutes of them).
+add_executable(halftruck_soak ${CMAKE_CURRENT_SOURCE_DIR}/soak/monitor_soak.cpp)
+target_link_libraries(halftruck_soak PRIVATE halftruck_host)

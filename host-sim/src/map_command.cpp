@@ -25,6 +25,7 @@
 #include "route_table.hpp"
 #include "run_options.hpp"
 #include "utf8_text.hpp"
+#include "whole_file.hpp"
 
 namespace halftruck::host {
 
@@ -112,8 +113,8 @@ std::vector<VehicleParams> payloads_from(const ParsedOptions& options, const std
             p.pitch_inertia_kgm2 = base.pitch_inertia_kgm2 * m / base.sprung_mass_kg;
             const ParamCheck check = check_params(p);
             if (!check.ok())
-                throw InputError("map: --masses-kg " + text::format_number(m) + ": " + check.key + " " +
-                                 text::format_number(check.value) + " " + describe(check.status));
+                throw InputError("map: --masses-kg " + text::format_number(m) + ": parameter '" + check.key +
+                                 "' = " + text::format_number(check.value) + ": " + param_problem(check));
             payloads.push_back(p);
         }
     }
@@ -368,7 +369,7 @@ int map_command(const std::vector<std::string>& args) {
     if (const auto path = options.value("c-array")) c_array.emplace(*path);
     std::optional<OutputFile> route_c;
     if (const auto path = options.value("route-c-array")) route_c.emplace(*path);
-    if (const auto path = options.value("image")) write_binary_file(*path, {});
+    if (const auto path = options.value("image")) check_writable(*path);
 
     const RouteMap map = build_route_map(r.table.route(), config);
     const std::vector<std::uint8_t> image = encode_map_image(map, r.table.route());

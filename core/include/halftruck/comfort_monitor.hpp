@@ -142,6 +142,9 @@ public:
         out_.front_x_m = route.begin_m;
         started_ = false;
         last_us_ = 0;
+        period_us_ = us_of(cal.tick_period_s);  // at most 10^6: checked
+        max_gap_us_ =
+            us_of(cal.stale_timeout_s > cal.tick_period_s ? cal.stale_timeout_s : cal.tick_period_s);
         monitor_us_ = 0;
         twin_ns_ = 0;
         // Whole nanoseconds: model_dt_s is at most the tick (1 s at most, calibration_range.hpp).
@@ -194,23 +197,26 @@ public:
     const MonitorOutputs& step(const MonitorInputs& in) {
         if (!ready_) return out_;
         const MonitorCalibration& c = *cal_;
-        // 1. The clock. A clock that goes backwards counts as a late tick, never as negative time.
-        // Monitor time is kept in whole microseconds, so timers land on exact ticks.
+        // 1. The clock: the time since the tick before. Monitor time is kept in
+        // whole microseconds, so timers land on exact ticks, and only ever goes
+        // forward. A clock that went backwards (its source reset) or forward by
+        // more than the speed's stale timeout (no speed is trusted that long, so
+        // no position can be integrated across it) has jumped: the tick counts
+        // as one period (clock_jump) and the monitor's time, which every timer
+        // runs on, goes on from there; the next tick is measured from the new reading.
         std::uint64_t elapsed_us = 0;
-        bool late = false;
+        bool clock_jump = false;
         if (started_) {
-            if (in.time_us >= last_us_)
-                elapsed_us = in.time_us - last_us_;
-            else
-                late = true;
+            clock_jump = in.time_us < last_us_ || in.time_us - last_us_ > max_gap_us_;
+            elapsed_us = clock_jump ? period_us_ : in.time_us - last_us_;
         }
-        late = late || elapsed_us > late_after_us_;
+        const bool late = !clock_jump && elapsed_us > late_after_us_;
         started_ = true;
         last_us_ = in.time_us;
         monitor_us_ += elapsed_us;
 
         // 2. Inputs.
-        faults_.update(in, monitor_us_, late);
+        faults_.update(in, monitor_us_, late, clock_jump);
         const R speed_kmh = faults_.speed_kmh();
         const R speed_mps = speed_kmh * R(1.0 / 3.6);
 
@@ -515,8 +521,10 @@ private:
     MonitorOutputs out_{};
     MonitorSetup setup_{};
     std::uint64_t last_us_ = 0;
-    std::uint64_t monitor_us_ = 0;  // monotonic time since the first tick
-    std::uint64_t twin_ns_ = 0;     // the time the twin has reached, in nanoseconds
+    std::uint64_t period_us_ = 1000;      // the tick period: what a tick whose clock jumped counts
+    std::uint64_t max_gap_us_ = 2000000;  // the longest step of the clock that is time (stale timeout)
+    std::uint64_t monitor_us_ = 0;        // monotonic time since the first tick
+    std::uint64_t twin_ns_ = 0;           // the time the twin has reached, in nanoseconds
     // The calibration in the tick's numbers (monitor_numbers.hpp), made once.
     std::uint64_t dt_ns_ = 1000000, late_after_us_ = 1500;
     std::uint32_t dt_ns32_ = 1000000;

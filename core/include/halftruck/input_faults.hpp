@@ -44,9 +44,9 @@ public:
         slack_kmh_ = static_cast<R>(c.speed_jump_slack_kmh);
     }
 
-    // One tick at now_us (microseconds since the first tick); tick_late as the
-    // caller's clock judged it.
-    void update(const MonitorInputs& in, std::uint64_t now_us, bool tick_late) {
+    // One tick at now_us (microseconds since the first tick); tick_late and
+    // clock_jump as the caller's clock judged them.
+    void update(const MonitorInputs& in, std::uint64_t now_us, bool tick_late, bool clock_jump) {
         now_us_ = now_us;
         // Stale: the frame counter has not moved for the timeout.
         const bool new_frame = !have_frame_ || in.speed_frame != last_frame_;
@@ -89,6 +89,7 @@ public:
         }
         set(FaultReason::speed_jump, jump);
         set(FaultReason::tick_late, tick_late);
+        set(FaultReason::clock_jump, clock_jump);
 
         const double a = in.acc_mps2;
         const bool sensor = cal_->has_accelerometer;

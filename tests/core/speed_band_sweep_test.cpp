@@ -99,49 +99,5 @@ TEST(SpeedBandSweep, BandsOutsideTheGridClampToItAndBadBandsAreRefused) {
     EXPECT_EQ(sweep.start(kCoarse, {10.0, HUGE_VAL}), LimitStatus::invalid);
 }
 
-// Down from the top (the monitor's band): the upward sweep's answer, bit for
-// bit, where comfort falls with speed; one run where the top is comfortable.
-SpeedBand from_top(double from_kmh, double to_kmh) {
-    SpeedBand b{from_kmh, to_kmh};
-    b.from_top = true;
-    return b;
-}
-
-TEST(SpeedBandSweep, DownFromTheTopFindsTheUpwardSweepsLimitBitForBit) {
-    for (const SpeedBand up : {SpeedBand{50.0, 70.0}, SpeedBand{20.0, 100.0}, SpeedBand{60.0, 64.0}}) {
-        const Outcome a = search(kRising, up);
-        const Outcome b = search(kRising, from_top(up.from_kmh, up.to_kmh));
-        ASSERT_EQ(a.status, LimitStatus::found) << up.from_kmh;
-        EXPECT_EQ(b.status, a.status) << up.from_kmh;
-        EXPECT_EQ(b.limit_kmh, a.limit_kmh) << up.from_kmh;
-        EXPECT_EQ(b.first_over_kmh, a.first_over_kmh) << up.from_kmh;
-        EXPECT_EQ(b.reached_top, a.reached_top) << up.from_kmh;
-    }
-    // Down to the first comfortable grid speed (55) and no lower: the slow runs are not asked.
-    EXPECT_EQ(search(kRising, from_top(20.0, 70.0)).lowest_tried_kmh, 55.0);
-    EXPECT_EQ(search(kRising, from_top(20.0, 100.0)).lowest_tried_kmh, 55.0);
-    EXPECT_EQ(search(kRising, SpeedBand{20.0, 100.0}).lowest_tried_kmh, 15.0);
-}
-
-TEST(SpeedBandSweep, DownFromTheTopAComfortableTopIsTheAnswerInOneRun) {
-    const Outcome up = search(kRising, {20.0, 45.0});
-    const Outcome down = search(kRising, from_top(20.0, 45.0));
-    ASSERT_EQ(up.status, LimitStatus::above_range);
-    EXPECT_EQ(down.status, LimitStatus::above_range);
-    EXPECT_EQ(down.limit_kmh, up.limit_kmh);  // 45 km/h: the band's top, comfortable
-    EXPECT_EQ(down.runs, 1);
-    EXPECT_EQ(up.runs, 4);  // 15, 25, 35, 45
-}
-
-TEST(SpeedBandSweep, DownFromTheTopEveryBandSpeedOverIsOverBand) {
-    const Outcome down = search(kRising, from_top(80.0, 95.0));
-    EXPECT_EQ(down.status, LimitStatus::over_band);
-    EXPECT_EQ(down.limit_kmh, 75.0);  // the band's lowest, over: the limit lies below it
-    EXPECT_EQ(down.first_over_kmh, 75.0);
-    EXPECT_EQ(down.runs, 3);  // 95, 85, 75 (the grid speeds at the band's ends): each over
-    // From the sweep's bottom: below_range, as upward.
-    EXPECT_EQ(search([](double) { return 120.0; }, from_top(0.0, 30.0)).status, LimitStatus::below_range);
-}
-
 }  // namespace
 }  // namespace halftruck

@@ -198,9 +198,7 @@ public:
             ahead_m > 0.0 ? 3.6 * ScalarTraits<double>::sqrt(v_mps * v_mps + 2.0 * band_accel_mps2_ * ahead_m)
                           : speed_kmh;
         const double top = reach_kmh > speed_kmh + band_kmh_ ? reach_kmh : speed_kmh + band_kmh_;
-        SpeedBand band{speed_kmh - band_kmh_, top + warning_span_kmh_};
-        band.from_top = true;
-        return band;
+        return {speed_kmh - band_kmh_, top + warning_span_kmh_};
     }
 
     // Empties the ring: the next work() starts again where the truck is (after

@@ -110,8 +110,6 @@ constexpr const char* limit_status_name(LimitStatus s) {
 struct SpeedBand {
     double from_kmh = 0.0;            // the band's lowest speed: the grid speed at or below it
     double to_kmh = kMaxSweepTopKmh;  // its highest: the grid speed at or above it
-    // Down from the top instead of up from the lowest (see SpeedLimitSweep::start).
-    bool from_top = false;
 };
 
 class SpeedLimitSweep {
@@ -129,15 +127,6 @@ public:
     // spec's whenever no grid speed below checked_from_kmh() is over the limit:
     // a caller that knows the truck's speed stays above that asks only about
     // the speeds it can reach, and asks again when it leaves them.
-    //
-    // from_top: the band's grid speeds from its top down to the first
-    // comfortable one, then bisection above it. The fastest run is the
-    // shortest, and on most windows the top is comfortable and ends the search
-    // in one run; the slowest (a 5 km/h run over a 60 m window is 43 000
-    // steps) is asked only when every speed above it is over. The same answer
-    // as the upward sweep wherever comfort falls with speed across the band
-    // (the upward sweep takes the first crossing from below; this the first
-    // from above).
     LimitStatus start(const SweepConfig& config, const SpeedBand& band) {
         config_ = config;
         bisecting_ = false;
@@ -154,8 +143,7 @@ public:
             last_ = grid_index_above(band.to_kmh);
             if (last_ < first_) last_ = first_;
         }
-        descending_ = valid && band.from_top;
-        index_ = descending_ ? last_ : first_;
+        index_ = first_;
         next_kmh_ = speed_at(index_);
         status_ = valid ? LimitStatus::running : LimitStatus::invalid;
         return status_;
@@ -168,25 +156,7 @@ public:
     LimitStatus report(bool over, double peak_rcl_db) {
         if (status_ != LimitStatus::running) return status_;
         const double speed = next_kmh_;
-        if (descending_ && !bisecting_) {
-            if (over) {
-                hi_kmh_ = speed;
-                if (index_ == first_) {
-                    lo_kmh_ = speed;
-                    lo_rcl_db_ = peak_rcl_db;
-                    return status_ = index_ == 0 ? LimitStatus::below_range : LimitStatus::over_band;
-                }
-                next_kmh_ = speed_at(--index_);
-                return status_;
-            }
-            lo_kmh_ = speed;
-            lo_rcl_db_ = peak_rcl_db;
-            if (index_ == last_) {  // comfortable at the top: the upward sweep's end too
-                hi_kmh_ = speed + config_.sweep_step_kmh;
-                return status_ = LimitStatus::above_range;
-            }
-            bisecting_ = true;  // between this speed and the one above it, over
-        } else if (!bisecting_) {
+        if (!bisecting_) {
             if (over && index_ == first_) {
                 lo_kmh_ = hi_kmh_ = speed;
                 lo_rcl_db_ = peak_rcl_db;
@@ -267,7 +237,6 @@ private:
     double lo_rcl_db_ = 0.0;
     int halvings_ = 0;
     bool bisecting_ = false;
-    bool descending_ = false;  // a from_top band
 };
 
 }  // namespace halftruck

@@ -75,6 +75,8 @@ public:
             return setup;
         }
         road_ = road;
+        front_cell_ = {};  // the cells were of the road before
+        rear_cell_ = {};
         dt_s_ = dt_s;
         if (!in_range<H>(dt_s)) {
             setup.status = SimStatus::step_not_positive;
@@ -166,8 +168,9 @@ private:
         as_position(x, p);
         return p;
     }
-    Wheels wheels_at(RoadPosition front) const {
-        return {road_.at(position(front)), road_.at(position(front - wheelbase_))};
+    // Each wheel keeps its cell of a route from one lookup to the next.
+    [[gnu::always_inline]] Wheels wheels_at(RoadPosition front) {
+        return {road_.at(position(front), front_cell_), road_.at(position(front - wheelbase_), rear_cell_)};
     }
     ModelEvaluation<S> evaluate(const VehicleState<S>& y, const Wheels& road) const {
         return model_.evaluate(y, road.front, road.rear, speed_mps_);
@@ -187,6 +190,8 @@ private:
     FineDistance half_step_m_{};        // and half of it (the Runge-Kutta midpoint)
     std::uint64_t dt_units_ = 0;  // the step in 2^-56 s (integer positions: their distance from a speed)
     RoadPosition wheelbase_{};
+    typename RoadSource<S>::WheelCache front_cell_{};  // the cell of a route each wheel was last in
+    typename RoadSource<S>::WheelCache rear_cell_{};
     double dt_s_ = 0.0;
     std::uint64_t steps_ = 0;
     bool ready_ = false;

@@ -255,6 +255,19 @@ public:
         return feature_at(x_m);
     }
 
+    // The same, for one wheel that keeps its last cell of a route (integer
+    // positions; route_lookup.hpp's RouteCellCache, caller-owned, empty at
+    // first and for each new road): the same values, and where the wheel is
+    // still in that cell a test, the fraction and the height instead of the
+    // window's bounds and the cell's search. Other roads and the double build
+    // ignore it.
+    using WheelCache = RouteCellCache<L, C>;
+    RoadPoint<S> at(P x_m, WheelCache& cache) const {
+        if (kind_ == RoadKind::flat) return {lit<L>(0.0), lit<C>(0.0)};
+        if (kind_ == RoadKind::route) return route_at(x_m, cache);
+        return feature_at(x_m);
+    }
+
     // Where the road's features begin and end: for an obstacle its extent, for a
     // profile its first and last sample, for a route its window, for a flat road zero.
     P begin_m() const {
@@ -433,6 +446,57 @@ private:
     RoadPoint<S> route_inside(RoadPosition x) const {
         const RouteCell cell = route_grid_.cell(x);
         return {route_heights_.elevation(*route_, cell), route_heights_.slope(*route_, cell)};
+    }
+    // A wheel with a cache (at(x, cache)): still in its cell, or looked up anew.
+    RoadPoint<S> route_at(double x_m, WheelCache&) const { return route_at(x_m); }
+    RoadPoint<S> route_at(RoadPosition x, WheelCache& cache) const {
+        const auto rem = static_cast<std::uint64_t>((x - cache.from).units());
+        if (rem < cache.width) {
+            const std::uint32_t f = route_grid_.fraction_inside(static_cast<std::uint32_t>(rem));
+            return {route_heights_.elevation(cache.cell, f), cache.slope};
+        }
+        return route_moved(x, cache);
+    }
+    // A wheel that left its cell: most often for the next one (or the one
+    // before, backwards), whose span says whether x lies in it; else looked up
+    // as route_at(x) does. Either way the same cell and fraction, kept when the
+    // cell lies inside the window whole. Out of line: once in a few steps.
+    [[gnu::noinline]] RoadPoint<S> route_moved(RoadPosition x, WheelCache& cache) const {
+        const RoadPosition end = start_m_ + length_m_;
+        RouteCell at{};
+        RouteGrid::CellSpan span{};
+        bool found = false;
+        if (cache.width != 0) {
+            // Below cell 0 or beyond the last the index wraps or passes the grid: no span.
+            const std::size_t k = x > cache.from ? cache.index + 1 : cache.index - 1;
+            span = route_grid_.span_of(k);
+            const auto rem = static_cast<std::uint64_t>((x - span.from).units());
+            found = rem < span.width && inside(span, end);
+            if (found) at = {k, route_grid_.fraction_inside(static_cast<std::uint32_t>(rem))};
+        }
+        if (!found) {
+            if (!(x > start_m_)) return {lit<L>(0.0), lit<C>(0.0)};
+            if (!(x < end)) return route_run_out(x - end);
+            at = route_grid_.cell(x);
+            span = route_grid_.span_of(at.index);
+            found = inside(span, end);
+        }
+        const auto cell = route_heights_.cell(*route_, at.index);
+        const L elevation = route_heights_.elevation(cell, at.fraction_q30);
+        const C slope = route_heights_.slope(cell);
+        cache.width = 0;
+        if (found && RouteHeights<L, C>::keeps(slope)) {
+            cache.from = span.from;
+            cache.width = span.width;
+            cache.index = at.index;
+            cache.cell = cell;
+            cache.slope = slope;
+        }
+        return {elevation, slope};
+    }
+    // Whether a cell's span lies inside the window (after its start, up to its end).
+    bool inside(const RouteGrid::CellSpan& span, RoadPosition end) const {
+        return span.from > start_m_ && !(span.from + RoadPosition::from_units(span.width) > end);
     }
     static constexpr P kRunOut = P(kRouteRunOutM);
 

@@ -58,9 +58,11 @@ public:
         const std::uint64_t index_recip = (std::uint64_t{1} << (32 + g.index_shift_)) / g.spacing_;
         if (index_recip > UINT32_MAX) return g;  // a spacing below 2^-16 m
         g.index_recip_ = static_cast<std::uint32_t>(index_recip);
-        while (g.spacing_bits_ < 32 && (std::uint64_t{1} << g.spacing_bits_) <= g.spacing_) ++g.spacing_bits_;
-        g.fraction_recip_ = static_cast<std::uint32_t>(
-            ((std::uint64_t{1} << (30 + g.spacing_bits_)) + g.spacing_ / 2) / g.spacing_);
+        int bits = 1;  // 2^(bits - 1) <= spacing < 2^bits
+        while (bits < 32 && (std::uint64_t{1} << bits) <= g.spacing_) ++bits;
+        g.fraction_shift_ = 32 - bits;
+        g.fraction_recip_ =
+            static_cast<std::uint32_t>(((std::uint64_t{1} << (30 + bits)) + g.spacing_ / 2) / g.spacing_);
         g.fast_ = g.unit_shift_ == 0 && g.index_shift_ == 16 && g.spacing_ < (std::uint32_t{1} << 30) &&
                   g.fine_recip_ != 0 && g.fine_recip_ <= UINT32_MAX;
         g.ok_ = true;
@@ -91,6 +93,38 @@ public:
         return finish(k, rem >> 16);  // < 2^30 units
     }
 
+    // Positions of cell k (k <= count - 2) on the fast path, for a cache: x
+    // with from <= x < from + width has cell(x) == {k, fraction_inside(x -
+    // from)}. Cell k holds the positions whose 2^-48 m distance from the first
+    // sample, rel 2^16, lies in [k spacing_fine, (k + 1) spacing_fine), that
+    // is rel in [ceil(k spacing_fine / 2^16), ceil((k + 1) spacing_fine /
+    // 2^16)); the remainder cell() finishes with, floor((rel 2^16 - k
+    // spacing_fine) / 2^16), is rel less the first ceiling. The span stops a
+    // spacing (in units, rounded) from its start, where finish() says 1 (at
+    // most a unit of the cell). A width of 0 (any other route): no position.
+    struct CellSpan {
+        RoadPosition from;
+        std::uint32_t width;
+    };
+    CellSpan span_of(std::size_t k) const {
+        if (!fast_ || k > last_cell_) return {begin_, 0};
+        // (k + 1) spacing_fine < 2^64: the route is shorter than 2^48 units (fast_).
+        const std::uint64_t lo = ceil_units(std::uint64_t{k} * spacing_fine_);
+        const std::uint64_t hi = ceil_units(std::uint64_t{k + 1} * spacing_fine_);
+        const std::uint64_t width = hi - lo < spacing_ ? hi - lo : spacing_;  // below 2^30
+        return {begin_ + RoadPosition::from_units(static_cast<std::int64_t>(lo)),
+                static_cast<std::uint32_t>(width)};
+    }
+
+    // finish()'s fraction for rem below the spacing on the fast path (span_of):
+    // without its bound, which it never reaches there. The reciprocal is at
+    // most 2^(30 + b) / spacing + 1/2 and rem at most spacing - 1, so the
+    // fraction is below 2^30 (spacing - 1) / spacing + 1/2 = 2^30 - (2^30 /
+    // spacing - 1/2), and spacing < 2^30.
+    std::uint32_t fraction_inside(std::uint32_t rem) const {
+        return static_cast<std::uint32_t>((std::uint64_t{rem << fraction_shift_} * fraction_recip_) >> 32);
+    }
+
 private:
     // The fraction: (rem << (32 - b)) * fraction_recip >> 32, with b the bits of the
     // spacing (so the shifted rem fits 32 bits) and the reciprocal 2^(30 + b) /
@@ -98,11 +132,14 @@ private:
     // rem in position units (2^(unit_shift - 32) m).
     RouteCell finish(std::uint64_t k, std::uint64_t rem) const {
         if (rem >= spacing_) return {static_cast<std::size_t>(k), std::uint32_t{1} << 30};
-        const std::uint32_t scaled = static_cast<std::uint32_t>(rem) << (32 - spacing_bits_);
+        const std::uint32_t scaled = static_cast<std::uint32_t>(rem) << fraction_shift_;
         std::uint32_t f = static_cast<std::uint32_t>((std::uint64_t{scaled} * fraction_recip_) >> 32);
         if (f > (std::uint32_t{1} << 30)) f = std::uint32_t{1} << 30;
         return {static_cast<std::size_t>(k), f};
     }
+
+    // ceil(v / 2^16), for any v.
+    static std::uint64_t ceil_units(std::uint64_t v) { return (v >> 16) + ((v & 0xFFFFu) != 0 ? 1 : 0); }
 
     // Any other route: coarser units for spacings of 0.5 m and more, a larger
     // index shift for longer routes, in 64 bits; there the spacing is rounded to
@@ -131,7 +168,7 @@ private:
     std::uint32_t fraction_recip_ = 0;
     int unit_shift_ = 0;
     int index_shift_ = 16;
-    int spacing_bits_ = 1;  // 2^(bits - 1) <= spacing < 2^bits
+    int fraction_shift_ = 31;  // 32 - b, 2^(b - 1) <= spacing < 2^b
     bool fast_ = false;
     bool ok_ = false;
 };
@@ -216,31 +253,49 @@ public:
         return h;
     }
 
-    // The height at a cell inside the window.
-    L elevation(const CompactRoute& r, RouteCell cell) const {
-        const RouteCounts c = counts_at(r, cell);
-        const L along =
-            static_cast<L>(cell.fraction_q30) * static_cast<L>(1.0 / 1073741824.0) * static_cast<L>(c.step);
-        const L rest = along - reference_fraction_;
-        if (rise_ == 0) return (static_cast<L>(c.first - reference_counts_) + rest) * quantum_;
+    // What a cell's heights need of its samples (a lookup's cache keeps it): the
+    // whole counts against the reference (or span times those against the line,
+    // held), and the step to the next sample, converted to L.
+    struct Cell {
+        L whole;
+        L step;
+    };
+    Cell cell(const CompactRoute& r, std::size_t index) const {
+        const RouteCounts c = counts_at(r, {index, 0});
+        if (rise_ == 0) return {static_cast<L>(c.first - reference_counts_), static_cast<L>(c.step)};
         // span times the whole counts against the line: |c0 - ref| < 2^16 and span
         // < 2^31, |rise| < 2^16 and i - i0 < 2^31, so below 2^48 in 64 bits; within
         // int32 (and so converted by one instruction) wherever the height is less
         // than 2^31 / span counts from the line (at 0.1 mm and 160 samples, 1.3 km);
         // beyond it is held at +-2^31.
-        const std::int32_t di = static_cast<std::int32_t>(cell.index) - start_index_;
+        const std::int32_t di = static_cast<std::int32_t>(index) - start_index_;
         const std::int64_t whole =
             std::int64_t{span_} * (c.first - reference_counts_) - std::int64_t{rise_} * di;
         const std::int32_t held = whole > INT32_MAX    ? INT32_MAX
                                   : whole < -INT32_MAX ? -INT32_MAX
                                                        : static_cast<std::int32_t>(whole);
-        const std::int32_t df = static_cast<std::int32_t>(cell.fraction_q30) - start_fraction_;
+        return {static_cast<L>(held), static_cast<L>(c.step)};
+    }
+
+    // The height at a fraction of a cell inside the window.
+    L elevation(const Cell& c, std::uint32_t fraction_q30) const {
+        // The fraction is at most 2^30: as a signed value, one conversion with its scale.
+        const L along = static_cast<L>(static_cast<std::int32_t>(fraction_q30)) *
+                        static_cast<L>(1.0 / 1073741824.0) * c.step;
+        const L rest = along - reference_fraction_;
+        if (rise_ == 0) return (c.whole + rest) * quantum_;
+        const std::int32_t df = static_cast<std::int32_t>(fraction_q30) - start_fraction_;
         const L line_rest = grade_counts_ * (static_cast<L>(df) * static_cast<L>(1.0 / 1073741824.0));
-        return (static_cast<L>(held) * inverse_span_ + (rest - line_rest)) * quantum_;
+        return (c.whole * inverse_span_ + (rest - line_rest)) * quantum_;
     }
-    C slope(const CompactRoute& r, RouteCell cell) const {
-        return static_cast<C>(counts_at(r, cell).step) * slope_per_count_ - grade_slope_;
+    L elevation(const CompactRoute& r, RouteCell cell) const {
+        return elevation(this->cell(r, cell.index), cell.fraction_q30);
     }
+    C slope(const Cell& c) const { return static_cast<C>(c.step) * slope_per_count_ - grade_slope_; }
+    C slope(const CompactRoute& r, RouteCell cell) const { return slope(this->cell(r, cell.index)); }
+    // Whether a cache may keep a slope for the cell's next lookups: always, in a
+    // floating-point scalar.
+    static constexpr bool keeps(C) { return true; }
 
     // The run-out, past (0 <= past < kRouteRunOutM) beyond the window's end.
     L run_out_height(PastSplit past) const {
@@ -376,20 +431,46 @@ public:
         return h;
     }
 
-    // The height at a cell inside the window.
-    L elevation(const CompactRoute& r, RouteCell cell) const {
-        const std::int64_t difference = difference_q20(r, cell);
+    // What a cell's heights need of its samples (a lookup's cache keeps it): its
+    // first sample's Q20 counts less the reference's and less the line's part
+    // that depends on the cell alone (G (i - i0) and the rest's), and the step
+    // to the next sample. The same integers as difference_q20() sums, in
+    // another order (no sum leaves 64 bits: the bounds above).
+    struct Cell {
+        std::int64_t base_q20;
+        std::int32_t step;
+    };
+    Cell cell(const CompactRoute& r, std::size_t index) const {
+        const RouteCounts c = counts_at(r, {index, 0});
+        const std::int64_t base = std::int64_t{c.first} * 1048576 - reference_q20_;
+        if (!line_) return {base, c.step};
+        const std::int32_t di = static_cast<std::int32_t>(index) - start_index_;
+        const std::int64_t line =
+            wide_product(grade_q20_, di) +
+            static_cast<std::int64_t>((std::uint64_t{grade_rest_} * static_cast<std::uint32_t>(di)) >> 32);
+        return {base - line, c.step};
+    }
+
+    // The height at a fraction of a cell inside the window.
+    L elevation(const Cell& c, std::uint32_t fraction_q30) const {
+        const std::int64_t difference = difference_q20(c, fraction_q30);
         if (difference > height_limit_q20_ || difference < -height_limit_q20_)
             return L::from_wide_raw(difference > 0 ? INT64_MAX : -INT64_MAX, 0, "route height");
         return L::from_raw(high_word_rounded(difference * quantum_));
     }
-    C slope(const CompactRoute& r, RouteCell cell) const {
-        const std::int32_t step = counts_at(r, cell).step;
-        if (step > step_limit_ || step < -step_limit_)
-            return C::from_wide_raw(step > 0 ? INT64_MAX : -INT64_MAX, 0, "route slope");
-        const C segment = C::from_raw(high_word_rounded(std::int64_t{step} * slope_per_count_));
+    L elevation(const CompactRoute& r, RouteCell cell) const {
+        return elevation(this->cell(r, cell.index), cell.fraction_q30);
+    }
+    C slope(const Cell& c) const {
+        if (c.step > step_limit_ || c.step < -step_limit_)
+            return C::from_wide_raw(c.step > 0 ? INT64_MAX : -INT64_MAX, 0, "route slope");
+        const C segment = C::from_raw(high_word_rounded(std::int64_t{c.step} * slope_per_count_));
         return line_ ? segment - grade_slope_ : segment;
     }
+    C slope(const CompactRoute& r, RouteCell cell) const { return slope(this->cell(r, cell.index)); }
+    // Whether a cache may keep a slope for the cell's next lookups: not one on a
+    // rail, which may have saturated (the policy then hears of each lookup's).
+    static constexpr bool keeps(C slope) { return !slope.saturated(); }
 
     // The run-out, past (0 <= past < kRouteRunOutM) beyond the window's end.
     L run_out_height(PastSplit past) const {
@@ -422,17 +503,19 @@ public:
     }
 
 private:
-    // The counts at a cell less the reference's and the line's, in Q20 (bounds above).
-    std::int64_t difference_q20(const CompactRoute& r, RouteCell cell) const {
-        const std::int64_t difference = counts_q20(counts_at(r, cell), cell) - reference_q20_;
+    // The counts at a cell less the reference's and the line's, in Q20 (bounds
+    // above): c0 2^20 + round(f step / 2^10) - ref - (G (i - i0) + floor(rest (i
+    // - i0) / 2^32) + floor(G (f - f0) / 2^30)).
+    std::int64_t difference_q20(const Cell& c, std::uint32_t fraction_q30) const {
+        // f step (below 2^46) rounded half up from Q30.
+        const std::int64_t along = wide_product(static_cast<std::int32_t>(fraction_q30), c.step);
+        const std::int64_t difference = c.base_q20 + floor_shift(along + (1 << 9), 10);
         if (!line_) return difference;  // a level run-up: no line to take out
-        const std::int32_t di = static_cast<std::int32_t>(cell.index) - start_index_;
-        const std::int32_t df = static_cast<std::int32_t>(cell.fraction_q30) - start_fraction_;
-        const std::int64_t line =
-            wide_product(grade_q20_, di) +
-            static_cast<std::int64_t>((std::uint64_t{grade_rest_} * static_cast<std::uint32_t>(di)) >> 32) +
-            floor_shift(wide_product(grade_q20_, df), 30);
-        return difference - line;
+        const std::int32_t df = static_cast<std::int32_t>(fraction_q30) - start_fraction_;
+        return difference - floor_shift(wide_product(grade_q20_, df), 30);
+    }
+    std::int64_t difference_q20(const CompactRoute& r, RouteCell cell) const {
+        return difference_q20(this->cell(r, cell.index), cell.fraction_q30);
     }
     // The height in Q(FL), in 64 bits (set-up: the run-out's end).
     std::int64_t wide_height(std::int64_t difference) const {
@@ -484,6 +567,24 @@ private:
     std::int64_t end_raw_ = 0;        // the height at the window's end, Q(FL), 64 bits
     std::int64_t far_raw_ = 0;        // and at kRouteRunOutM beyond it
     L far_height_ = L::from_raw(0);
+};
+
+// The cell of a route window that one wheel's last lookup found, kept across
+// lookups by whoever steps the wheel (RideSimulation, one per wheel): a wheel
+// moves a few millimetres a step and stays in a 5 cm cell for several, so its
+// next lookup only tests that it is still there and works out the fraction
+// and the height, with the same operations on the same values as a lookup
+// without it (RoadSource::at). Kept: a cell of the grid's fast path that lies
+// inside the window whole, whose slope is exact (RouteHeights::keeps). Any
+// position may come next (a standstill, a jump, backwards): one outside
+// [from, from + width) is looked up in full and its cell kept instead.
+template <typename L, typename C>
+struct RouteCellCache {
+    RoadPosition from{};      // the cell's first position
+    std::uint32_t width = 0;  // its positions from `from`; 0: none kept
+    std::size_t index = 0;    // the cell
+    typename RouteHeights<L, C>::Cell cell{};
+    C slope{};
 };
 
 }  // namespace halftruck

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <new>
+#include <type_traits>
 
 #include "halftruck/half_truck_model.hpp"
 #include "halftruck/road_source.hpp"
@@ -75,6 +77,8 @@ public:
             return setup;
         }
         road_ = road;
+        front_cell_ = {};  // the cells were of the road before
+        rear_cell_ = {};
         dt_s_ = dt_s;
         if (!in_range<H>(dt_s)) {
             setup.status = SimStatus::step_not_positive;
@@ -91,7 +95,7 @@ public:
         front_fraction_ = 0;
         state_ = VehicleState<S>{};
         steps_ = 0;
-        current_ = evaluate(state_, wheels_at(front_));
+        evaluate_current(wheels_at(front_));
         ready_ = true;
         return setup;
     }
@@ -102,7 +106,7 @@ public:
         if (speed_mps == speed_mps_) return;
         speed_mps_ = speed_mps;
         set_step_m(distance_in_step(speed_mps));
-        if (ready_) current_ = evaluate(state_, wheels_at(front_));
+        if (ready_) evaluate_current(wheels_at(front_));
     }
 
     void step() {
@@ -125,7 +129,7 @@ public:
         front_ = end_x;
         front_fraction_ = end_fraction;
         ++steps_;
-        current_ = evaluate(state_, end);
+        evaluate_current(end);
     }
 
     bool ready() const { return ready_; }
@@ -166,11 +170,19 @@ private:
         as_position(x, p);
         return p;
     }
-    Wheels wheels_at(RoadPosition front) const {
-        return {road_.at(position(front)), road_.at(position(front - wheelbase_))};
+    // Each wheel keeps its cell of a route from one lookup to the next.
+    [[gnu::always_inline]] Wheels wheels_at(RoadPosition front) {
+        return {road_.at(position(front), front_cell_), road_.at(position(front - wheelbase_), rear_cell_)};
     }
     ModelEvaluation<S> evaluate(const VehicleState<S>& y, const Wheels& road) const {
         return model_.evaluate(y, road.front, road.rear, speed_mps_);
+    }
+    // The evaluation at the state made in place (C++17's guaranteed elision: the
+    // model writes its result into current_), not on the stack and then copied
+    // (92 bytes, 70 instructions a step on either ECU).
+    void evaluate_current(const Wheels& road) {
+        static_assert(std::is_trivially_destructible<ModelEvaluation<S>>::value, "reused in place");
+        ::new (static_cast<void*>(&current_)) ModelEvaluation<S>(evaluate(state_, road));
     }
 
     HalfTruckModel<S> model_{};
@@ -187,6 +199,8 @@ private:
     FineDistance half_step_m_{};        // and half of it (the Runge-Kutta midpoint)
     std::uint64_t dt_units_ = 0;  // the step in 2^-56 s (integer positions: their distance from a speed)
     RoadPosition wheelbase_{};
+    typename RoadSource<S>::WheelCache front_cell_{};  // the cell of a route each wheel was last in
+    typename RoadSource<S>::WheelCache rear_cell_{};
     double dt_s_ = 0.0;
     std::uint64_t steps_ = 0;
     bool ready_ = false;

@@ -8,6 +8,7 @@
 
 #include "halftruck/quantities.hpp"
 #include "halftruck/ride_simulation.hpp"
+#include "halftruck/whole_body_vibration.hpp"
 
 namespace {
 
@@ -24,6 +25,27 @@ void run_steps(benchmark::State& state, const ModelFeatures& features, const Roa
         sim.initialize(halftruck::paper_truck(), features, road, speed_kmh / 3.6, 0.001, 0.0);
         for (int i = 0; i < kSteps; ++i) sim.step();
         benchmark::DoNotOptimize(sim.current().comfort_acc_mps2);
+    }
+    state.counters["steps_per_s"] = benchmark::Counter(
+        static_cast<double>(kSteps) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// The same steps with ISO 2631-1's Wk weighting and its measures fed every
+// step (what a run pays for iso2631; the bar: at most 15 % on a step).
+template <typename T = double>
+void run_weighted_steps(benchmark::State& state, const RoadSource<T>& road, double speed_kmh) {
+    constexpr int kSteps = 10000;
+    static halftruck::WholeBodyVibration<T, 1000> measures;
+    for (auto _ : state) {
+        RideSimulation<T> sim;
+        sim.initialize(halftruck::paper_truck(), ModelFeatures::nonlinear(), road, speed_kmh / 3.6, 0.001,
+                       0.0);
+        measures.initialize(halftruck::kWeightingWk, 0.001, 1000);
+        for (int i = 0; i < kSteps; ++i) {
+            sim.step();
+            measures.push(sim.current().comfort_acc_mps2);
+        }
+        benchmark::DoNotOptimize(measures.max_window_sum());
     }
     state.counters["steps_per_s"] = benchmark::Counter(
         static_cast<double>(kSteps) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -67,7 +89,23 @@ void BM_LinearHalfSineFixed(benchmark::State& state) {
         30.0);
 }
 
+void BM_NonlinearHalfSineWk(benchmark::State& state) {
+    run_weighted_steps(state, RoadSource<double>::half_sine(0.2, 1.0, 1.0), 30.0);
+}
+void BM_NonlinearHalfSineFloatWk(benchmark::State& state) {
+    run_weighted_steps<float>(state, RoadSource<float>::half_sine(0.2f, 1.0, 1.0), 30.0);
+}
+void BM_NonlinearHalfSineFixedWk(benchmark::State& state) {
+    run_weighted_steps<Fixed>(
+        state,
+        RoadSource<Fixed>::half_sine(halftruck::lit<halftruck::Quantities<Fixed>::length>(0.2), 1.0, 1.0),
+        30.0);
+}
+
 BENCHMARK(BM_NonlinearHalfSine)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NonlinearHalfSineWk)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NonlinearHalfSineFloatWk)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NonlinearHalfSineFixedWk)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NonlinearHalfSineFloat)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NonlinearHalfSineFixed)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LinearHalfSineFixed)->Unit(benchmark::kMillisecond);

@@ -12,8 +12,15 @@
 
 namespace halftruck::host {
 
-template <typename T>
+template <typename T, std::size_t IsoCapacity>
 LimitResult search_in(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep);
+
+// The RCL's searches run without the ISO 2631-1 measures (and their ring).
+template <typename T>
+LimitResult search_for_metric(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep) {
+    if (base.metric == ComfortMetric::iso2631) return search_in<T, kHostRmsCapacity>(road, base, sweep);
+    return search_in<T, 0>(road, base, sweep);
+}
 
 LimitResult find_comfort_limit(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep) {
     const auto fail = [](const std::string& option, double value, const std::string& why) {
@@ -48,25 +55,29 @@ LimitResult find_comfort_limit(const HostRoad& road, const RideRunConfig& base, 
     HostSaturations::reset();
     switch (base.scalar) {
         case Scalar::single_precision:
-            return search_in<float>(road, base, sweep);
+            return search_for_metric<float>(road, base, sweep);
         case Scalar::fixed_point:
             road.check_fits_fixed_point();
-            return search_in<HostFixed>(road, base, sweep);
+            return search_for_metric<HostFixed>(road, base, sweep);
         case Scalar::double_precision:
             break;
     }
-    return search_in<double>(road, base, sweep);
+    return search_for_metric<double>(road, base, sweep);
 }
 
-template <typename T>
+template <typename T, std::size_t IsoCapacity>
 LimitResult search_in(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep) {
     const auto started = std::chrono::steady_clock::now();
-    auto search = std::make_unique<ComfortLimitSearch<T, kHostRmsCapacity>>();
+    auto search = std::make_unique<ComfortLimitSearch<T, kHostRmsCapacity, IsoCapacity>>();
     LimitSearchConfig config;
     config.sweep = sweep;
     config.run.dt_s = base.dt_s;
     config.run.tau_s = base.tau_s;
-    search->start(base.params, base.features, road.source<T>(), config);
+    if constexpr (IsoCapacity > 0)
+        search->start(base.params, base.features, road.source<T>(), config,
+                      MetricConfig{base.metric, base.limit_mps2});
+    else
+        search->start(base.params, base.features, road.source<T>(), config);
     // Slices of a million steps: the same answer as one call, as the core promises.
     while (search->run(1000000) == LimitStatus::running) {
     }

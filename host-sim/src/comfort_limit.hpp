@@ -13,7 +13,7 @@ namespace halftruck::host {
 struct LimitResult {
     LimitStatus status = LimitStatus::invalid;
     double limit_kmh = 0.0;
-    double rcl_at_limit_db = 0.0;
+    double rcl_at_limit_db = 0.0;  // the level at the limit in the metric's unit (dB, or the MTVV in m/s^2)
     double first_over_kmh = 0.0;
     std::uint64_t runs = 0;
     std::uint64_t steps = 0;

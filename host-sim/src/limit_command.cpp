@@ -18,22 +18,51 @@ namespace {
 
 std::vector<OptionSpec> limit_options() {
     // No --duration: each run of the search lasts the spec's default.
-    return run_command_options(
-        {
-            {"from-kmh", true, false, "V", "lowest speed of the search, km/h (default 5)"},
-            {"to-kmh", true, false, "V", "highest speed of the search, km/h (default 150)"},
-            {"step-kmh", true, false, "S", "sweep step, km/h (default 1)"},
-            {"resolution-kmh", true, false, "S", "bisection resolution, km/h (default 0.1)"},
-            {"json", false, false, "", "print one JSON object"},
-            {"help", false, false, "", "show this help"},
-        },
-        false);
+    std::vector<OptionSpec> own = metric_options();
+    const std::vector<OptionSpec> rest = {
+        {"from-kmh", true, false, "V", "lowest speed of the search, km/h (default 5)"},
+        {"to-kmh", true, false, "V", "highest speed of the search, km/h (default 150)"},
+        {"step-kmh", true, false, "S", "sweep step, km/h (default 1)"},
+        {"resolution-kmh", true, false, "S", "bisection resolution, km/h (default 0.1)"},
+        {"json", false, false, "", "print one JSON object"},
+        {"help", false, false, "", "show this help"},
+    };
+    own.insert(own.end(), rest.begin(), rest.end());
+    return run_command_options(own, false);
 }
 
 // The decimals a resolution needs: 0.1 -> 1, 0.5 -> 1, 0.05 -> 2, 1 -> 0.
 int decimals_of(double resolution_kmh) {
     const double d = std::ceil(-std::log10(resolution_kmh) - 1e-9);
     return d < 0.0 ? 0 : d > 6.0 ? 6 : static_cast<int>(d);
+}
+
+// The limit by ISO 2631-1's MTVV, each figure on its true side as the RCL's.
+void print_iso_limit(const LimitResult& r, const RideRunConfig& config, const SweepConfig& sweep) {
+    switch (r.status) {
+        case LimitStatus::found:
+            std::printf(
+                "comfort speed limit %s km/h (ISO 2631-1 MTVV %.4f m/s^2 at %s km/h; %s km/h is over %g "
+                "m/s^2)\n",
+                text::format_rounded(r.limit_kmh, decimals_of(sweep.resolution_kmh), true).c_str(),
+                std::floor(r.rcl_at_limit_db * 1e4) / 1e4, text::format_rounded(r.limit_kmh, 6, true).c_str(),
+                text::format_rounded(r.first_over_kmh, 6, false).c_str(), config.limit_mps2);
+            break;
+        case LimitStatus::above_range:
+            std::printf(
+                "comfort speed limit above %g km/h: no speed up to there has an ISO 2631-1 MTVV over %g "
+                "m/s^2 "
+                "(%.4f m/s^2 at %g km/h)\n",
+                r.limit_kmh, config.limit_mps2, r.rcl_at_limit_db, r.limit_kmh);
+            break;
+        case LimitStatus::below_range:
+            std::printf(
+                "comfort speed limit below %g km/h: already there the ISO 2631-1 MTVV is over %g m/s^2\n",
+                r.limit_kmh, config.limit_mps2);
+            break;
+        default:
+            break;
+    }
 }
 
 }  // namespace
@@ -49,7 +78,9 @@ int limit_command(const std::vector<std::string>& args) {
             options_help(table).c_str());
         return 0;
     }
-    const RideRunConfig config = ride_config_from(options);
+    RideRunConfig config = ride_config_from(options);
+    metric_from(options, config);
+    const bool iso = config.metric == ComfortMetric::iso2631;
     const HostRoad road = road_from(options);
     SweepConfig sweep;
     sweep.v_lo_kmh = positive_or(options, "from-kmh", sweep.v_lo_kmh);
@@ -64,15 +95,20 @@ int limit_command(const std::vector<std::string>& args) {
         report.add("status", limit_status_name(r.status));
         // An exceeding run stops at its first sample over the limit, so below range
         // the level at v_lo is only "over"; above range no speed was found over.
+        report.add("metric", comfort_metric_name(config.metric));
+        const char* level_key = iso ? "mtvv_at_limit_mps2" : "rcl_at_limit_db";
         if (r.status == LimitStatus::below_range)
-            report.add_null("rcl_at_limit_db");
+            report.add_null(level_key);
         else
-            report.add("rcl_at_limit_db", r.rcl_at_limit_db);
+            report.add(level_key, r.rcl_at_limit_db);
         if (r.status == LimitStatus::above_range)
             report.add_null("first_over_kmh");
         else
             report.add("first_over_kmh", r.first_over_kmh);
-        report.add("limit_db", kComfortLimitDb);
+        if (iso)
+            report.add("limit_mps2", config.limit_mps2);
+        else
+            report.add("limit_db", kComfortLimitDb);
         report.add("runs", r.runs);
         report.add("steps", r.steps);
         report.add("elapsed_s", r.elapsed_s);
@@ -86,32 +122,37 @@ int limit_command(const std::vector<std::string>& args) {
         std::printf("%s\n", report.str().c_str());
         return 0;
     }
-    switch (r.status) {
-        case LimitStatus::found: {
-            // Each figure on its true side: the limit at the resolution's digits and
-            // its level rounded down, the speeds the bisection ended on as they were
-            // run (to 6 decimals, away from the limit).
-            const int digits = decimals_of(sweep.resolution_kmh);
-            std::printf("comfort speed limit %s km/h (peak RCL %.2f dB at %s km/h; %s km/h is over %g dB)\n",
-                        text::format_rounded(r.limit_kmh, digits, true).c_str(),
-                        std::floor(r.rcl_at_limit_db * 100.0) / 100.0,
-                        text::format_rounded(r.limit_kmh, 6, true).c_str(),
-                        text::format_rounded(r.first_over_kmh, 6, false).c_str(), kComfortLimitDb);
-            break;
+    if (iso) {
+        print_iso_limit(r, config, sweep);
+    } else
+        switch (r.status) {
+            case LimitStatus::found: {
+                // Each figure on its true side: the limit at the resolution's digits and
+                // its level rounded down, the speeds the bisection ended on as they were
+                // run (to 6 decimals, away from the limit).
+                const int digits = decimals_of(sweep.resolution_kmh);
+                std::printf(
+                    "comfort speed limit %s km/h (peak RCL %.2f dB at %s km/h; %s km/h is over %g dB)\n",
+                    text::format_rounded(r.limit_kmh, digits, true).c_str(),
+                    std::floor(r.rcl_at_limit_db * 100.0) / 100.0,
+                    text::format_rounded(r.limit_kmh, 6, true).c_str(),
+                    text::format_rounded(r.first_over_kmh, 6, false).c_str(), kComfortLimitDb);
+                break;
+            }
+            case LimitStatus::above_range:
+                std::printf(
+                    "comfort speed limit above %g km/h: no speed up to there exceeds %g dB (peak RCL %.2f dB "
+                    "at "
+                    "%g km/h)\n",
+                    r.limit_kmh, kComfortLimitDb, r.rcl_at_limit_db, r.limit_kmh);
+                break;
+            case LimitStatus::below_range:
+                std::printf("comfort speed limit below %g km/h: already there the peak RCL is over %g dB\n",
+                            r.limit_kmh, kComfortLimitDb);
+                break;
+            default:
+                break;
         }
-        case LimitStatus::above_range:
-            std::printf(
-                "comfort speed limit above %g km/h: no speed up to there exceeds %g dB (peak RCL %.2f dB at "
-                "%g km/h)\n",
-                r.limit_kmh, kComfortLimitDb, r.rcl_at_limit_db, r.limit_kmh);
-            break;
-        case LimitStatus::below_range:
-            std::printf("comfort speed limit below %g km/h: already there the peak RCL is over %g dB\n",
-                        r.limit_kmh, kComfortLimitDb);
-            break;
-        default:
-            break;
-    }
     std::printf("%s, %s model; %llu runs, %llu steps, %.3f s\n", road.description().c_str(),
                 model_name(config.features).c_str(), static_cast<unsigned long long>(r.runs),
                 static_cast<unsigned long long>(r.steps), r.elapsed_s);

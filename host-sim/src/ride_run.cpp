@@ -73,9 +73,24 @@ RideRunInfo plan_ride(const HostRoad& road, const RideRunConfig& config) {
         throw InputError("--tau " + text::format_number(config.tau_s) + ": the window must hold 1 to " +
                          std::to_string(kHostRmsCapacity) + " steps of --dt " +
                          text::format_number(config.dt_s));
+    if (config.metric == ComfortMetric::iso2631) {
+        const std::string reason = iso_unavailable_reason(config.dt_s);
+        if (!reason.empty()) throw InputError("--metric iso2631 with " + reason);
+        if (!std::isfinite(config.limit_mps2) || !(config.limit_mps2 > 0.0))
+            throw InputError("--limit-mps2 " + text::format_number(config.limit_mps2) +
+                             ": must be finite and greater than zero");
+    }
     info.steps = static_cast<std::uint64_t>(steps);
     info.duration_s = static_cast<double>(info.steps) * config.dt_s;
     return info;
+}
+
+std::string iso_unavailable_reason(double dt_s) {
+    const WeightingStatus status = design_weighting(kWeightingWk, dt_s).status;
+    if (status == WeightingStatus::ok) return "";
+    return "--dt " + text::format_number(dt_s) +
+           ": ISO 2631-1's Wk weighting needs a step below 0.005 s (its 100 Hz band limit under half the "
+           "rate)";
 }
 
 const char* scalar_name(Scalar s) {
@@ -118,7 +133,10 @@ AxleForces<double> widened(const AxleForces<T>& f) {
 }
 
 template <typename T>
-RideSample sample_of(const ComfortRun<T, kHostRmsCapacity>& run) {
+using HostRun = ComfortRun<T, kHostRmsCapacity, kHostRmsCapacity>;
+
+template <typename T>
+RideSample sample_of(const HostRun<T>& run) {
     const auto d = [](auto v) { return as_double(v); };
     const RideSimulation<T>& sim = run.simulation();
     const VehicleState<T>& y = sim.state();
@@ -135,6 +153,15 @@ RideSample sample_of(const ComfortRun<T, kHostRmsCapacity>& run) {
     s.running_rcl_db = run.running_rcl_db();
     s.peak_rcl_db = run.peak_rcl_db();
     s.overall_rcl_db = run.overall_rcl_db();
+    if (run.iso_status() == WeightingStatus::ok) {
+        const auto& m = run.iso();
+        s.iso.weighted_acc_mps2 = d(m.weighted());
+        s.iso.running_rms_mps2 = m.running_rms_mps2();
+        s.iso.aw_mps2 = m.aw_mps2();
+        s.iso.mtvv_mps2 = m.mtvv_mps2();
+        s.iso.vdv_mps175 = m.vdv_mps175();
+        s.iso.crest_factor = m.crest_factor();
+    }
     s.params = &sim.model().params();
     return s;
 }
@@ -143,15 +170,17 @@ template <typename T>
 void run_in(const HostRoad& road, const RideRunConfig& config, RideRunInfo& info,
             const SampleSink& on_sample) {
     // The running-RMS ring is 1 MiB: on the heap, not the stack.
-    auto run = std::make_unique<ComfortRun<T, kHostRmsCapacity>>();
+    auto run = std::make_unique<HostRun<T>>();
     ComfortRunConfig run_config;
     run_config.dt_s = config.dt_s;
     run_config.tau_s = config.tau_s;
     run_config.duration_s = info.duration_s;
     const ComfortRunStatus status =
-        run->start(config.params, config.features, road.source<T>(), config.speed_kmh, run_config);
+        run->start(config.params, config.features, road.source<T>(), config.speed_kmh, run_config,
+                   MetricConfig{config.metric, config.limit_mps2});
     if (status == ComfortRunStatus::invalid_setup) throw InputError(setup_message(run->sim_setup(), config));
     if (status != ComfortRunStatus::ok) throw InputError("the run could not start (internal check failed)");
+    info.iso_status = run->iso_status();
     on_sample(sample_of(*run));
     while (!run->finished()) {
         run->advance(1);

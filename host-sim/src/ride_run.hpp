@@ -32,6 +32,20 @@ struct RideRunConfig {
     double duration_s = -1.0;  // negative: the spec's default for the road
     double tau_s = 1.0;        // running-RMS window
     Scalar scalar = Scalar::double_precision;
+    ComfortMetric metric = ComfortMetric::rcl;  // what judges the run (a limit search, a sweep's class)
+    double limit_mps2 = kIsoComfortLimitMps2;   // the iso2631 metric's MTVV limit
+};
+
+// ISO 2631-1 on one sample: the Wk-weighted acceleration, its running RMS, and
+// the run's measures so far (whole_body_vibration.hpp). NaN where the step cannot
+// carry the weighting (a step of 5 ms or more: the 100 Hz band limit).
+struct IsoSample {
+    double weighted_acc_mps2 = __builtin_nan("");
+    double running_rms_mps2 = __builtin_nan("");
+    double aw_mps2 = __builtin_nan("");
+    double mtvv_mps2 = __builtin_nan("");
+    double vdv_mps175 = __builtin_nan("");
+    double crest_factor = __builtin_nan("");
 };
 
 // One sample of a run, whatever the scalar, in double.
@@ -45,6 +59,7 @@ struct RideSample {
     double running_rcl_db = 0.0;
     double peak_rcl_db = 0.0;     // so far
     double overall_rcl_db = 0.0;  // so far
+    IsoSample iso{};
     const VehicleParams* params = nullptr;
 };
 
@@ -53,7 +68,11 @@ struct RideRunInfo {
     double duration_s = 0.0;
     double start_m = 0.0;
     std::uint64_t saturations = 0;  // fixed point: results that hit a format's rail
+    WeightingStatus iso_status = WeightingStatus::ok;  // why the ISO 2631-1 measures are missing
 };
+
+// Why a step gives no ISO 2631-1 measures, for messages ("" where it gives them).
+std::string iso_unavailable_reason(double dt_s);
 
 constexpr double kmh_to_mps(double kmh) {
     return kmh / 3.6;

@@ -33,6 +33,7 @@ void RideSummary::add(const RideSample& s) {
     ++samples;
     peak_rcl_db = s.peak_rcl_db;
     overall_rcl_db = s.overall_rcl_db;
+    iso = s.iso;
 }
 
 }  // namespace halftruck::host

@@ -31,6 +31,7 @@ public:
     std::uint64_t samples = 0;
     double peak_rcl_db = 0.0;     // largest running-RMS level
     double overall_rcl_db = 0.0;  // level of the RMS over the whole run
+    IsoSample iso{};              // ISO 2631-1's measures over the whole run (NaN: none)
 
 private:
     static void add_axle(AxleSummary& s, const AxleForces<double>& f, double wheel_mass_kg, bool first);

@@ -1,5 +1,6 @@
 #include "run_options.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "halftruck/half_truck_model.hpp"
@@ -117,12 +118,42 @@ std::vector<OptionSpec> run_command_options(const std::vector<OptionSpec>& own, 
     for (auto& o : road_options()) table.push_back(o);
     for (auto& o : road_file_option_specs()) table.push_back(o);
     table.push_back({"dt", true, false, "S", "integration step, s (default 0.001)"});
-    table.push_back({"tau", true, false, "S", "running-RMS window for the RCL, s (default 1)"});
+    table.push_back(
+        {"tau", true, false, "S", "running-RMS window for the RCL and the ISO 2631-1 MTVV, s (default 1)"});
     if (with_duration)
         table.push_back({"duration", true, false, "S",
                          "run time, s (default: until the rear axle has left the road's feature, + 3 s)"});
     table.insert(table.end(), own.begin(), own.end());
     return table;
+}
+
+std::vector<OptionSpec> metric_options() {
+    return {
+        {"metric", true, false, "rcl|iso2631",
+         "judge by the peak RCL (113 dB) or by ISO 2631-1's MTVV of the Wk-weighted acceleration (default "
+         "rcl)"},
+        {"limit-mps2", true, false, "A", "with --metric iso2631: the MTVV limit, m/s^2 (default 0.315)"},
+    };
+}
+
+void metric_from(const ParsedOptions& options, RideRunConfig& config) {
+    if (const auto metric = options.value("metric")) {
+        if (*metric == "rcl")
+            config.metric = ComfortMetric::rcl;
+        else if (*metric == "iso2631")
+            config.metric = ComfortMetric::iso2631;
+        else
+            throw InputError(options.command + ": --metric " + text::quote(*metric) +
+                             ": expected 'rcl' or 'iso2631'");
+    }
+    if (const auto limit = options.number("limit-mps2")) {
+        if (config.metric != ComfortMetric::iso2631)
+            throw InputError(options.command + ": --limit-mps2 is the limit of --metric iso2631");
+        if (!std::isfinite(*limit) || !(*limit > 0.0))
+            throw InputError(options.command + ": --limit-mps2 " + *options.value("limit-mps2") +
+                             ": must be finite and greater than zero");
+        config.limit_mps2 = *limit;
+    }
 }
 
 RideRunConfig ride_config_from(const ParsedOptions& options) {

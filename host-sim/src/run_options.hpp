@@ -34,6 +34,12 @@ std::vector<OptionSpec> run_command_options(const std::vector<OptionSpec>& own, 
 // Truck, model, --dt, --tau, --duration; the speed is left at 0.
 RideRunConfig ride_config_from(const ParsedOptions& options);
 
+// --metric rcl|iso2631 and --limit-mps2 A (sweep, limit, map, replay).
+std::vector<OptionSpec> metric_options();
+// Sets config.metric and config.limit_mps2 from them; InputError on a bad value,
+// and on --limit-mps2 without --metric iso2631.
+void metric_from(const ParsedOptions& options, RideRunConfig& config);
+
 // InputError unless the model can hold the truck's data in `scalar` (fixed
 // point has a finite range per quantity): one line naming the parameter file,
 // the line and the value in it, and the coefficient that does not fit.

@@ -1,9 +1,11 @@
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "halftruck/ride_comfort.hpp"
+#include "halftruck/whole_body_vibration.hpp"
 #include "input_error.hpp"
 #include "input_files_json.hpp"
 #include "json_object.hpp"
@@ -62,6 +64,21 @@ JsonObject road_json(const HostRoad& road) {
     return o;
 }
 
+// ISO 2631-1's measures (null where the step cannot carry the weighting).
+JsonObject iso_json(const IsoSample& iso) {
+    JsonObject o;
+    o.add("weighting", "Wk");
+    o.add("aw_mps2", iso.aw_mps2);
+    o.add("mtvv_mps2", iso.mtvv_mps2);
+    o.add("vdv_mps175", iso.vdv_mps175);
+    o.add("crest_factor", iso.crest_factor);
+    if (std::isfinite(iso.aw_mps2))
+        o.add("comfort_reaction", comfort_reaction_name(comfort_reaction_of(iso.aw_mps2)));
+    else
+        o.add_null("comfort_reaction");
+    return o;
+}
+
 void print_text(const RideRunConfig& config, const HostRoad& road, const RideRunInfo& info,
                 const RideSummary& s) {
     std::printf("model      %s (%s)\n", model_name(config.features).c_str(), scalar_name(config.scalar));
@@ -73,6 +90,15 @@ void print_text(const RideRunConfig& config, const HostRoad& road, const RideRun
     std::printf("peak RCL (%g s running RMS)       %.2f dB: %s (limit %g dB)\n", config.tau_s, s.peak_rcl_db,
                 comfort_class_name(comfort_class_of_db(s.peak_rcl_db)), kComfortLimitDb);
     std::printf("overall RCL                      %.2f dB\n", s.overall_rcl_db);
+    if (std::isfinite(s.iso.aw_mps2)) {
+        std::printf("ISO 2631-1 Wk aw                 %.4f m/s^2: %s\n", s.iso.aw_mps2,
+                    comfort_reaction_name(comfort_reaction_of(s.iso.aw_mps2)));
+        std::printf("ISO 2631-1 MTVV / VDV            %.4f m/s^2 / %.4f m/s^1.75, crest factor %.2f\n",
+                    s.iso.mtvv_mps2, s.iso.vdv_mps175, s.iso.crest_factor);
+    } else {
+        std::printf("ISO 2631-1                       none: %s\n",
+                    iso_unavailable_reason(config.dt_s).c_str());
+    }
     std::printf("peak body bounce                 %.5f m\n", s.peak_z_m);
     std::printf("peak body pitch                  %.5f rad\n", s.peak_theta_rad);
     // The axles' own displacement (zf_m, zr_m), and apart from it the suspension's
@@ -143,6 +169,7 @@ int simulate_command(const std::vector<std::string>& args) {
         report.add("overall_rcl_db", summary.overall_rcl_db);
         report.add("comfort_class", comfort_class_name(comfort_class_of_db(summary.peak_rcl_db)));
         report.add("comfortable", summary.peak_rcl_db <= kComfortLimitDb);
+        report.add("iso2631", iso_json(summary.iso));
         report.add("front_axle", axle_json(summary.front, config.dt_s));
         report.add("rear_axle", axle_json(summary.rear, config.dt_s));
         if (const auto out = options.value("out")) report.add("out", *out);

@@ -49,6 +49,7 @@ std::vector<SweepPoint> run_sweep(const HostRoad& road, const RideRunConfig& bas
             point.peak_acc_mps2 = std::max(point.peak_acc_mps2, std::fabs(s.eval.comfort_acc_mps2));
             point.peak_rcl_db = s.peak_rcl_db;
             point.overall_rcl_db = s.overall_rcl_db;
+            point.iso = s.iso;
         });
         point.steps = info.steps;
         point.saturations = info.saturations;

@@ -7,6 +7,7 @@
 #include "gnuplot_plot.hpp"
 #include "halftruck/calibration_range.hpp"
 #include "halftruck/ride_comfort.hpp"
+#include "halftruck/whole_body_vibration.hpp"
 #include "host_fixed.hpp"
 #include "input_error.hpp"
 #include "input_files_json.hpp"
@@ -21,19 +22,33 @@ namespace halftruck::host {
 namespace {
 
 std::vector<OptionSpec> sweep_options() {
-    return run_command_options(
-        {
-            {"from-kmh", true, false, "A", "first speed, km/h (required)"},
-            {"to-kmh", true, false, "B", "last speed, km/h (required)"},
-            {"step-kmh", true, false, "S", "speed step, km/h (required)"},
-            {"out", true, false, "FILE.csv",
-             "write speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class"},
-            {"plot", true, false, "FILE.png|.svg",
-             "draw RCL against speed with the 113 dB limit (gnuplot; PNG or SVG by the name)"},
-            {"json", false, false, "", "print one JSON object instead of the table"},
-            {"help", false, false, "", "show this help"},
-        },
-        true);
+    std::vector<OptionSpec> own = metric_options();
+    const std::vector<OptionSpec> rest = {
+        {"from-kmh", true, false, "A", "first speed, km/h (required)"},
+        {"to-kmh", true, false, "B", "last speed, km/h (required)"},
+        {"step-kmh", true, false, "S", "speed step, km/h (required)"},
+        {"out", true, false, "FILE.csv",
+         "write speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class,mtvv_mps2,aw_mps2,"
+         "vdv_mps175,comfort_reaction"},
+        {"plot", true, false, "FILE.png|.svg",
+         "draw the RCL and ISO 2631-1's MTVV and aw (as levels) against speed with both limits (gnuplot; PNG "
+         "or SVG by the name)"},
+        {"json", false, false, "", "print one JSON object instead of the table"},
+        {"help", false, false, "", "show this help"},
+    };
+    own.insert(own.end(), rest.begin(), rest.end());
+    return run_command_options(own, true);
+}
+
+std::string reaction_of(double aw_mps2) {
+    return std::isfinite(aw_mps2) ? comfort_reaction_name(comfort_reaction_of(aw_mps2)) : "";
+}
+
+// A value to 6 decimals, or an empty cell where it does not exist.
+std::string cell(double v, const char* format) {
+    char text[32] = "";
+    if (std::isfinite(v)) std::snprintf(text, sizeof text, format, v);
+    return std::string(text);
 }
 
 double required(const ParsedOptions& options, const char* name) {
@@ -57,7 +72,9 @@ int sweep_command(const std::vector<std::string>& args) {
             options_help(table).c_str());
         return 0;
     }
-    const RideRunConfig config = ride_config_from(options);
+    RideRunConfig config = ride_config_from(options);
+    metric_from(options, config);
+    const bool iso = config.metric == ComfortMetric::iso2631;
     const HostRoad road = road_from(options);
     const auto speeds = sweep_speeds(required(options, "from-kmh"), required(options, "to-kmh"),
                                      required(options, "step-kmh"));
@@ -74,7 +91,9 @@ int sweep_command(const std::vector<std::string>& args) {
     const auto points = run_sweep(road, config, speeds, terminal_progress_bar("sweep"));
 
     if (csv) {
-        csv->print("speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class\n");
+        csv->print(
+            "speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class,mtvv_mps2,aw_mps2,vdv_mps175,"
+            "comfort_reaction\n");
         // No level (-inf dB on a road that never moves the body): an empty cell.
         const auto db = [](double v) {
             char text[32] = "";
@@ -82,28 +101,44 @@ int sweep_command(const std::vector<std::string>& args) {
             return std::string(text);
         };
         for (const auto& p : points)
-            csv->print("%.6g,%s,%s,%.8g,%s\n", p.speed_kmh, db(p.peak_rcl_db).c_str(),
-                       db(p.overall_rcl_db).c_str(), p.peak_acc_mps2, class_of(p.peak_rcl_db).c_str());
+            csv->print("%.6g,%s,%s,%.8g,%s,%s,%s,%s,%s\n", p.speed_kmh, db(p.peak_rcl_db).c_str(),
+                       db(p.overall_rcl_db).c_str(), p.peak_acc_mps2, class_of(p.peak_rcl_db).c_str(),
+                       cell(p.iso.mtvv_mps2, "%.8g").c_str(), cell(p.iso.aw_mps2, "%.8g").c_str(),
+                       cell(p.iso.vdv_mps175, "%.8g").c_str(), reaction_of(p.iso.aw_mps2).c_str());
         csv->close();
     }
     if (const auto png = options.value("plot")) {
         PlotSpec plot;
         const std::string& file = road.source_name();
         const std::string where = file.empty() ? road.description() : file.substr(file.find_last_of('/') + 1);
-        plot.title = "RCL against speed: " + where + ", " + model_name(config.features) + " model";
+        plot.title =
+            "RCL and ISO 2631-1 against speed: " + where + ", " + model_name(config.features) + " model";
         plot.x_label = "speed, km/h";
-        plot.y_label = "RCL, dB";
+        plot.y_label = "level, dB re 1e-6 m/s^2";
         PlotSeries peak{"peak RCL (running RMS)", {}, {}, "linespoints"};
         PlotSeries overall{"overall RCL", {}, {}, "linespoints"};
+        PlotSeries mtvv{"ISO 2631-1 MTVV (Wk, 1 s running RMS)", {}, {}, "linespoints"};
+        PlotSeries aw{"ISO 2631-1 aw (Wk, overall)", {}, {}, "linespoints"};
+        const auto level = [](double rms) { return 20.0 * std::log10(rms / kReferenceAccMps2); };
         for (const auto& p : points) {
             peak.x.push_back(p.speed_kmh);
             peak.y.push_back(p.peak_rcl_db);
             overall.x.push_back(p.speed_kmh);
             overall.y.push_back(p.overall_rcl_db);
+            if (std::isfinite(p.iso.mtvv_mps2) && p.iso.mtvv_mps2 > 0.0) {
+                mtvv.x.push_back(p.speed_kmh);
+                mtvv.y.push_back(level(p.iso.mtvv_mps2));
+                aw.x.push_back(p.speed_kmh);
+                aw.y.push_back(level(p.iso.aw_mps2));
+            }
         }
         plot.series = {peak, overall};
-        plot.horizontal_lines = {kComfortLimitDb};
-        plot.horizontal_label = "comfort limit 113 dB";
+        if (!mtvv.x.empty()) plot.series.push_back(mtvv), plot.series.push_back(aw);
+        plot.horizontal_lines = {kComfortLimitDb, level(config.limit_mps2)};
+        char label[96];
+        std::snprintf(label, sizeof label, "limits: RCL 113 dB; MTVV %g m/s^2 (%.1f dB)", config.limit_mps2,
+                      level(config.limit_mps2));
+        plot.horizontal_label = label;
         write_plot(plot, *png);
     }
     if (options.has("json")) {
@@ -115,6 +150,17 @@ int sweep_command(const std::vector<std::string>& args) {
                 .add("overall_rcl_db", p.overall_rcl_db)
                 .add("peak_acc_mps2", p.peak_acc_mps2)
                 .add("comfort_class", class_of(p.peak_rcl_db));
+            // ISO 2631-1's measures beside the RCL's, flat in the point as simulate's iso2631 object.
+            row.add("mtvv_mps2", p.iso.mtvv_mps2)
+                .add("aw_mps2", p.iso.aw_mps2)
+                .add("vdv_mps175", p.iso.vdv_mps175)
+                .add("crest_factor", p.iso.crest_factor);
+            if (std::isfinite(p.iso.aw_mps2))
+                row.add("comfort_reaction", reaction_of(p.iso.aw_mps2));
+            else
+                row.add_null("comfort_reaction");
+            row.add("comfortable",
+                    iso ? p.iso.mtvv_mps2 <= config.limit_mps2 : p.peak_rcl_db <= kComfortLimitDb);
             rows.push_back(row);
         }
         JsonObject report;
@@ -129,14 +175,22 @@ int sweep_command(const std::vector<std::string>& args) {
         add_input_files(report, options);
         report.add("tau_s", config.tau_s);
         report.add("dt_s", config.dt_s);
+        report.add("metric", comfort_metric_name(config.metric));
+        if (iso)
+            report.add("limit_mps2", config.limit_mps2);
+        else
+            report.add("limit_db", kComfortLimitDb);
         report.add("points", rows);
         std::printf("%s\n", report.str().c_str());
     } else {
-        std::printf("%10s %12s %15s %14s  %s\n", "speed_kmh", "peak_rcl_db", "overall_rcl_db",
-                    "peak_acc_mps2", "comfort_class");
+        // The metric's own verdict last: the RCL's class, or the ISO 2631-1 comfort reaction.
+        std::printf("%10s %12s %15s %14s %10s %8s  %s\n", "speed_kmh", "peak_rcl_db", "overall_rcl_db",
+                    "peak_acc_mps2", "mtvv_mps2", "aw_mps2", iso ? "comfort_reaction" : "comfort_class");
         for (const auto& p : points)
-            std::printf("%10.6g %12.2f %15.2f %14.4f  %s\n", p.speed_kmh, p.peak_rcl_db, p.overall_rcl_db,
-                        p.peak_acc_mps2, class_of(p.peak_rcl_db).c_str());
+            std::printf("%10.6g %12.2f %15.2f %14.4f %10s %8s  %s\n", p.speed_kmh, p.peak_rcl_db,
+                        p.overall_rcl_db, p.peak_acc_mps2, cell(p.iso.mtvv_mps2, "%.4f").c_str(),
+                        cell(p.iso.aw_mps2, "%.4f").c_str(),
+                        iso ? reaction_of(p.iso.aw_mps2).c_str() : class_of(p.peak_rcl_db).c_str());
     }
     return 0;
 }

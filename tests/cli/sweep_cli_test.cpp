@@ -102,7 +102,9 @@ SweepOutput* SweepCli::hump_ = nullptr;
 
 TEST_F(SweepCli, CsvHasTheDocumentedHeaderAndOneRowPerSpeed) {
     ASSERT_EQ(hump().result.exit_code, 0) << hump().result.err;
-    EXPECT_EQ(hump().header, "speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class");
+    EXPECT_EQ(hump().header,
+              "speed_kmh,peak_rcl_db,overall_rcl_db,peak_acc_mps2,comfort_class,mtvv_mps2,aw_mps2,vdv_mps175,"
+              "comfort_reaction");
     ASSERT_EQ(hump().rows.size(), 3u);
     EXPECT_EQ(hump().rows[0].speed_kmh, 10.0);
     EXPECT_EQ(hump().rows[1].speed_kmh, 20.0);

@@ -18,9 +18,28 @@ struct LimitSearchConfig {
     ComfortRunConfig run{};
 };
 
-template <typename S, std::size_t RmsCapacity>
-class ComfortLimitSearch {
+// The metric of a search whose runs measure ISO 2631-1 (IsoCapacity > 0); an
+// empty base (no memory) where they do not.
+template <std::size_t IsoCapacity>
+struct LimitSearchMetric {
+    MetricConfig judged_by{};
+};
+template <>
+struct LimitSearchMetric<0> {};
+
+// IsoCapacity > 0: runs that measure ISO 2631-1 and can be judged by its MTVV
+// (start with a MetricConfig; ComfortRun).
+template <typename S, std::size_t RmsCapacity, std::size_t IsoCapacity = 0>
+class ComfortLimitSearch : private LimitSearchMetric<IsoCapacity> {
 public:
+    // Judged by the metric (IsoCapacity > 0 only).
+    LimitStatus start(const VehicleParams& params, const ModelFeatures& features, const RoadSource<S>& road,
+                      const LimitSearchConfig& config, const MetricConfig& metric) {
+        static_assert(IsoCapacity > 0, "a search judged by ISO 2631-1 needs IsoCapacity > 0");
+        this->judged_by = metric;
+        return start(params, features, road, config, SpeedBand{});
+    }
+
     LimitStatus start(const VehicleParams& params, const ModelFeatures& features, const RoadSource<S>& road,
                       const LimitSearchConfig& config) {
         return start(params, features, road, config, SpeedBand{});
@@ -53,7 +72,7 @@ public:
             if (!run_.finished()) continue;
             ++runs_;
             if (run_.exceeded()) over_front_x_m_ = run_.simulation().front_x_m();
-            if (sweep_.report(run_.exceeded(), run_.peak_rcl_db()) == LimitStatus::running) start_run();
+            if (sweep_.report(run_.exceeded(), run_.peak_level()) == LimitStatus::running) start_run();
         }
         return sweep_.status();
     }
@@ -71,11 +90,15 @@ public:
     std::uint64_t runs() const { return runs_; }
     std::uint64_t steps() const { return steps_; }
     ComfortRunStatus run_status() const { return run_status_; }
-    const ComfortRun<S, RmsCapacity>& current_run() const { return run_; }
+    const ComfortRun<S, RmsCapacity, IsoCapacity>& current_run() const { return run_; }
 
 private:
     void start_run() {
-        run_status_ = run_.start(params_, features_, road_, sweep_.next_speed_kmh(), run_config_);
+        if constexpr (IsoCapacity > 0)
+            run_status_ =
+                run_.start(params_, features_, road_, sweep_.next_speed_kmh(), run_config_, this->judged_by);
+        else
+            run_status_ = run_.start(params_, features_, road_, sweep_.next_speed_kmh(), run_config_);
         if (run_status_ != ComfortRunStatus::ok) sweep_.fail();
     }
 
@@ -84,7 +107,7 @@ private:
     RoadSource<S> road_ = RoadSource<S>::flat();
     ComfortRunConfig run_config_{};
     SpeedLimitSweep sweep_{};
-    ComfortRun<S, RmsCapacity> run_{};
+    ComfortRun<S, RmsCapacity, IsoCapacity> run_{};
     ComfortRunStatus run_status_ = ComfortRunStatus::ok;
     std::uint64_t runs_ = 0;
     std::uint64_t steps_ = 0;

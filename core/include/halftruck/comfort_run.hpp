@@ -11,6 +11,7 @@
 #include "halftruck/run_length.hpp"
 #include "halftruck/run_sum.hpp"
 #include "halftruck/running_rms.hpp"
+#include "halftruck/whole_body_vibration.hpp"
 
 namespace halftruck {
 
@@ -23,22 +24,78 @@ struct ComfortRunConfig {
     double duration_s = -1.0;    // negative: the spec's default for the road
 };
 
+// What a run is judged by: the RCL's peak level against ComfortRunConfig's
+// limit_db, or ISO 2631-1's MTVV (the largest 1 s running RMS of the Wk-weighted
+// acceleration) against limit_mps2. Apart from ComfortRunConfig, which the ECU's
+// look-ahead keeps per search: there the RCL alone, with not a byte more.
+enum class ComfortMetric { rcl, iso2631 };
+
+constexpr const char* comfort_metric_name(ComfortMetric m) {
+    return m == ComfortMetric::iso2631 ? "iso2631" : "rcl";
+}
+
+struct MetricConfig {
+    ComfortMetric metric = ComfortMetric::rcl;
+    double limit_mps2 = kIsoComfortLimitMps2;  // the MTVV limit of the iso2631 metric
+};
+
 enum class ComfortRunStatus {
     ok,
     invalid_setup,       // see sim_setup
     window_not_fitting,  // tau / (dt * block) is below 1 or above the capacity
     never_ends,          // speed 0 over a road with an end, and no duration
     too_long,            // more than kMaxRunSteps steps
+    no_iso2631,          // the iso2631 metric asked of a run that cannot weight (see iso_status)
+};
+
+// The ISO 2631-1 measures of a run and its metric, where its IsoCapacity (the
+// window of their running RMS) is not zero; an empty base, no memory and no code,
+// where it is (the ECU's look-ahead).
+template <typename S, std::size_t IsoCapacity>
+struct ComfortRunIso {
+    static constexpr bool kEnabled = true;
+    WholeBodyVibration<S, IsoCapacity> measures{};
+    WeightingStatus weighting_status = WeightingStatus::bad_parameters;
+    MetricConfig judged_by{};
+    typename Quantities<S>::square mtvv_limit_sum = lit<typename Quantities<S>::square>(0.0);
+};
+template <typename S>
+struct ComfortRunIso<S, 0> {
+    static constexpr bool kEnabled = false;
 };
 
 inline constexpr double kMaxRunSteps = 2e9;  // a bound on one run's work
 
-template <typename S, std::size_t RmsCapacity>
-class ComfortRun {
+// With IsoCapacity > 0 every run also measures ISO 2631-1's weighted
+// acceleration (whole_body_vibration.hpp) beside the RCL, with the same window
+// and blocks, and can be judged by its MTVV (start with a MetricConfig).
+template <typename S, std::size_t RmsCapacity, std::size_t IsoCapacity = 0>
+class ComfortRun : private ComfortRunIso<S, IsoCapacity> {
+    using Iso = ComfortRunIso<S, IsoCapacity>;
+
 public:
     using G = typename Quantities<S>::accel;
     using Sq = typename Quantities<S>::square;
 
+    // Judged by the metric (IsoCapacity > 0 only).
+    ComfortRunStatus start(const VehicleParams& params, const ModelFeatures& features,
+                           const RoadSource<S>& road, double speed_kmh, const ComfortRunConfig& config,
+                           const MetricConfig& metric) {
+        static_assert(Iso::kEnabled, "a run judged by ISO 2631-1 needs IsoCapacity > 0");
+        this->judged_by = metric;
+        const ComfortRunStatus status = start(params, features, road, speed_kmh, config);
+        if (status != ComfortRunStatus::ok) return status;
+        if (metric.metric == ComfortMetric::iso2631 &&
+            (this->weighting_status != WeightingStatus::ok || !is_finite(metric.limit_mps2) ||
+             !(metric.limit_mps2 > 0.0))) {
+            finished_ = true;
+            return ComfortRunStatus::no_iso2631;
+        }
+        this->mtvv_limit_sum = lit<Sq>(metric.limit_mps2 * metric.limit_mps2 * window());
+        return status;
+    }
+
+    // Judged by the RCL (and with IsoCapacity > 0 by the metric last given).
     ComfortRunStatus start(const VehicleParams& params, const ModelFeatures& features,
                            const RoadSource<S>& road, double speed_kmh, const ComfortRunConfig& config) {
         finished_ = true;
@@ -52,6 +109,16 @@ public:
             !(entries < static_cast<double>(RmsCapacity) + 0.5))
             return ComfortRunStatus::window_not_fitting;
         rms_.initialize(static_cast<std::size_t>(entries + 0.5), config.block_samples);
+        if constexpr (Iso::kEnabled) {
+            const std::size_t window_entries = rms_.window_entries();
+            this->weighting_status = window_entries <= IsoCapacity
+                                         ? this->measures.initialize(kWeightingWk, config.dt_s,
+                                                                     window_entries, config.block_samples)
+                                         : WeightingStatus::bad_step;
+            if (this->judged_by.metric == ComfortMetric::iso2631 &&
+                this->weighting_status != WeightingStatus::ok)
+                return ComfortRunStatus::no_iso2631;
+        }
         double duration = config.duration_s;
         if (!(duration > 0.0)) {
             duration = default_duration_s(road, params.wheelbase_m(), speed_mps, start_m);
@@ -97,6 +164,28 @@ public:
     const RideSimulation<S>& simulation() const { return sim_; }
     const RunningRms<S, RmsCapacity>& running_rms() const { return rms_; }
 
+    // Whether the ISO 2631-1 measures run (ok), or why not; the measures.
+    WeightingStatus iso_status() const {
+        if constexpr (Iso::kEnabled)
+            return this->weighting_status;
+        else
+            return WeightingStatus::bad_parameters;
+    }
+    const WholeBodyVibration<S, IsoCapacity>& iso() const { return this->measures; }
+    ComfortMetric metric() const {
+        if constexpr (Iso::kEnabled)
+            return this->judged_by.metric;
+        else
+            return ComfortMetric::rcl;
+    }
+
+    // The run's peak in its metric's own unit: the peak RCL in dB, or the MTVV in m/s^2.
+    double peak_level() const {
+        if constexpr (Iso::kEnabled)
+            if (this->judged_by.metric == ComfortMetric::iso2631) return this->measures.mtvv_mps2();
+        return peak_rcl_db();
+    }
+
     // Largest running RMS so far, as a level. (An early-stopped run reports the
     // level where it stopped: at least the limit.)
     double peak_rcl_db() const { return db_of(as_double(peak_sum_) / window()); }
@@ -117,10 +206,18 @@ private:
         const G acc = sim_.current().comfort_acc_mps2;
         overall_sum_.add(square_of<Sq>(acc));
         ++samples_;
+        bool judged_by_rcl = true;
+        if constexpr (Iso::kEnabled) {
+            judged_by_rcl = this->judged_by.metric == ComfortMetric::rcl;
+            if (this->weighting_status == WeightingStatus::ok) {
+                this->measures.push(acc);
+                if (!judged_by_rcl && this->measures.window_sum() > this->mtvv_limit_sum) exceeded_ = true;
+            }
+        }
         if (!rms_.push(acc)) return;
         const Sq sum = rms_.sum_of_squares();
         if (sum > peak_sum_) peak_sum_ = sum;
-        if (sum > limit_sum_) exceeded_ = true;
+        if (judged_by_rcl && sum > limit_sum_) exceeded_ = true;
     }
 
     RideSimulation<S> sim_{};

@@ -67,7 +67,7 @@ struct RideRunInfo {
     std::uint64_t steps = 0;
     double duration_s = 0.0;
     double start_m = 0.0;
-    std::uint64_t saturations = 0;  // fixed point: results that hit a format's rail
+    std::uint64_t saturations = 0;                     // fixed point: results that hit a format's rail
     WeightingStatus iso_status = WeightingStatus::ok;  // why the ISO 2631-1 measures are missing
 };
 

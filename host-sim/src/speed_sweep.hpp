@@ -15,7 +15,7 @@ struct SweepPoint {
     double peak_rcl_db = 0.0;
     double overall_rcl_db = 0.0;
     double peak_acc_mps2 = 0.0;
-    IsoSample iso{};  // ISO 2631-1's measures of the run (NaN: the step cannot carry them)
+    IsoSample iso{};                // ISO 2631-1's measures of the run (NaN: the step cannot carry them)
     std::uint64_t saturations = 0;  // fixed point only
     std::uint64_t steps = 0;
 };

@@ -30,7 +30,7 @@ public:
     // The calibration is caller-owned (in flash) and must outlive this object.
     void reset(const MonitorCalibration& c) {
         cal_ = &c;
-        for (Latch& l : latch_) l = Latch{};
+        for (std::uint64_t& at_us : clear_at_us_) at_us = 0;
         have_frame_ = false;
         have_speed_ = false;
         speed_kmh_ = 0;
@@ -119,26 +119,20 @@ public:
     static constexpr std::uint32_t kAccBits = kAccFaultBits;
 
 private:
-    struct Latch {
-        bool active = false;
-        std::uint64_t clear_at_us = 0;
-    };
-
-    // The latch, and its bit in bits_ (kept so, not gathered from the latches each time they are read).
+    // A latch is its bit in bits_ (set while the fault is active) and the time it may clear.
     void set(FaultReason r, bool bad) {
-        Latch& l = latch_[static_cast<int>(r)];
+        const std::uint32_t bit = fault_bit(r);
+        std::uint64_t& clear_at_us = clear_at_us_[static_cast<int>(r)];
         if (bad) {
-            l.active = true;
-            l.clear_at_us = now_us_ + recovery_us_;
-            bits_ |= fault_bit(r);
-        } else if (l.active && !(now_us_ < l.clear_at_us)) {
-            l.active = false;
-            bits_ &= ~fault_bit(r);
+            clear_at_us = now_us_ + recovery_us_;
+            bits_ |= bit;
+        } else if ((bits_ & bit) != 0 && !(now_us_ < clear_at_us)) {
+            bits_ &= ~bit;
         }
     }
 
     const MonitorCalibration* cal_ = &kDefaultMonitorCalibration;
-    Latch latch_[kFaultReasonCount] = {};
+    std::uint64_t clear_at_us_[kFaultReasonCount] = {};
     std::uint32_t bits_ = 0;
     std::uint64_t now_us_ = 0;
     std::uint64_t stale_us_ = 0, recovery_us_ = 0;

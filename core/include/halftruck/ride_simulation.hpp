@@ -171,7 +171,7 @@ private:
         return p;
     }
     // Each wheel keeps its cell of a route from one lookup to the next.
-    [[gnu::always_inline]] Wheels wheels_at(RoadPosition front) {
+    Wheels wheels_at(RoadPosition front) {
         return {road_.at(position(front), front_cell_), road_.at(position(front - wheelbase_), rear_cell_)};
     }
     ModelEvaluation<S> evaluate(const VehicleState<S>& y, const Wheels& road) const {

@@ -321,8 +321,8 @@ private:
                 return trapezoid_at(x_m);
             case RoadKind::profile:
                 return profile_at(x_m);
-            case RoadKind::route:
-                return route_at(x_m);
+            case RoadKind::route:  // at() looks it up
+                break;
         }
         return {lit<L>(0.0), lit<C>(0.0)};
     }
@@ -410,14 +410,17 @@ private:
     }
 
     // Inside the window the route relative to the line of its run-up through
-    // its start; before it zero; beyond it the run-out (route()). Small for
-    // integer positions (no double, no division), so at() inlines into the
-    // step with it.
-    RoadPoint<S> route_at(P x_m) const {
+    // its start; before it zero; beyond it the run-out (route()). Integer
+    // positions: as a wheel's first lookup (route_moved), no cell kept.
+    RoadPoint<S> route_at(double x_m) const {
         if (!(x_m > start_m_)) return {lit<L>(0.0), lit<C>(0.0)};
         const P end = start_m_ + length_m_;
         if (!(x_m < end)) return route_run_out(x_m - end);
         return route_inside(x_m);
+    }
+    RoadPoint<S> route_at(RoadPosition x) const {
+        WheelCache none;
+        return route_moved(x, none);
     }
 
     // Whether the build's positions are integers (and need the route's grid).
@@ -443,10 +446,6 @@ private:
         if (!(past < kRunOut)) return {route_heights_.far_height(), lit<C>(0.0)};
         return {route_heights_.run_out_height(split_past(past)), route_heights_.run_out_slope()};
     }
-    RoadPoint<S> route_inside(RoadPosition x) const {
-        const RouteCell cell = route_grid_.cell(x);
-        return {route_heights_.elevation(*route_, cell), route_heights_.slope(*route_, cell)};
-    }
     // A wheel with a cache (at(x, cache)): still in its cell, or looked up anew.
     RoadPoint<S> route_at(double x_m, WheelCache&) const { return route_at(x_m); }
     RoadPoint<S> route_at(RoadPosition x, WheelCache& cache) const {
@@ -457,46 +456,27 @@ private:
         }
         return route_moved(x, cache);
     }
-    // A wheel that left its cell: most often for the next one (or the one
-    // before, backwards), whose span says whether x lies in it; else looked up
-    // as route_at(x) does. Either way the same cell and fraction, kept when the
-    // cell lies inside the window whole. Out of line: once in a few steps.
+    // A wheel that left its cell, or a lookup without a cache (route_at(x)):
+    // looked up in full, the cell kept when it lies inside the window whole and
+    // its slope is exact. Out of line: once in a few steps.
     [[gnu::noinline]] RoadPoint<S> route_moved(RoadPosition x, WheelCache& cache) const {
+        if (!(x > start_m_)) return {lit<L>(0.0), lit<C>(0.0)};
         const RoadPosition end = start_m_ + length_m_;
-        RouteCell at{};
-        RouteGrid::CellSpan span{};
-        bool found = false;
-        if (cache.width != 0) {
-            // Below cell 0 or beyond the last the index wraps or passes the grid: no span.
-            const std::size_t k = x > cache.from ? cache.index + 1 : cache.index - 1;
-            span = route_grid_.span_of(k);
-            const auto rem = static_cast<std::uint64_t>((x - span.from).units());
-            found = rem < span.width && inside(span, end);
-            if (found) at = {k, route_grid_.fraction_inside(static_cast<std::uint32_t>(rem))};
-        }
-        if (!found) {
-            if (!(x > start_m_)) return {lit<L>(0.0), lit<C>(0.0)};
-            if (!(x < end)) return route_run_out(x - end);
-            at = route_grid_.cell(x);
-            span = route_grid_.span_of(at.index);
-            found = inside(span, end);
-        }
+        if (!(x < end)) return route_run_out(x - end);
+        RouteGrid::CellSpan span;
+        const RouteCell at = route_grid_.cell(x, span);
         const auto cell = route_heights_.cell(*route_, at.index);
         const L elevation = route_heights_.elevation(cell, at.fraction_q30);
         const C slope = route_heights_.slope(cell);
+        const bool inside = span.from > start_m_ && !(span.from + RoadPosition::from_units(span.width) > end);
         cache.width = 0;
-        if (found && RouteHeights<L, C>::keeps(slope)) {
+        if (inside && RouteHeights<L, C>::keeps(slope)) {
             cache.from = span.from;
             cache.width = span.width;
-            cache.index = at.index;
             cache.cell = cell;
             cache.slope = slope;
         }
         return {elevation, slope};
-    }
-    // Whether a cell's span lies inside the window (after its start, up to its end).
-    bool inside(const RouteGrid::CellSpan& span, RoadPosition end) const {
-        return span.from > start_m_ && !(span.from + RoadPosition::from_units(span.width) > end);
     }
     static constexpr P kRunOut = P(kRouteRunOutM);
 

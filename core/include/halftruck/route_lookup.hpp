@@ -71,8 +71,28 @@ public:
 
     bool ok() const { return ok_; }
 
+    // The positions of one cell k, for a cache: x with from <= x < from +
+    // width has cell(x) == {k, fraction_inside(x - from)}. A width of 0: none.
+    struct CellSpan {
+        RoadPosition from{};
+        std::uint32_t width = 0;
+    };
+
     // Before the first sample: the first sample; after the last: the last, whole.
     RouteCell cell(RoadPosition x) const {
+        CellSpan span;
+        return cell(x, span);
+    }
+    // The same, and on the fast path the positions of the cell found (span,
+    // else none). Cell k holds the positions whose 2^-48 m distance from the
+    // first sample, rel 2^16, lies in [k spacing_fine, (k + 1) spacing_fine);
+    // with rel 2^16 = k spacing_fine + rem, the positions rel - floor(rem / 2^16)
+    // up to rel + ceil((spacing_fine - rem) / 2^16), exclusive; and for each
+    // the remainder finish() gets is its distance from the first, as units.
+    // The span stops a spacing (rounded to units) from its start, where
+    // finish() says 1 (the cell's last unit, if any): below it the fraction
+    // is fraction_inside()'s.
+    RouteCell cell(RoadPosition x, CellSpan& span) const {
         const std::int64_t rel = (x - begin_).units();
         if (rel <= 0) return {0, 0};
         if (!fast_) return cell_far(static_cast<std::uint64_t>(rel));
@@ -90,33 +110,13 @@ public:
             rem -= spacing_fine_;
         }
         if (rem >= spacing_fine_) return {k, std::uint32_t{1} << 30};
-        return finish(k, rem >> 16);  // < 2^30 units
+        const std::uint64_t before = rem >> 16, after = (spacing_fine_ - rem + 0xFFFFu) >> 16;  // < 2^30
+        span.from = x - RoadPosition::from_units(static_cast<std::int64_t>(before));
+        span.width = static_cast<std::uint32_t>(before + after < spacing_ ? before + after : spacing_);
+        return finish(k, before);
     }
 
-    // Positions of cell k (k <= count - 2) on the fast path, for a cache: x
-    // with from <= x < from + width has cell(x) == {k, fraction_inside(x -
-    // from)}. Cell k holds the positions whose 2^-48 m distance from the first
-    // sample, rel 2^16, lies in [k spacing_fine, (k + 1) spacing_fine), that
-    // is rel in [ceil(k spacing_fine / 2^16), ceil((k + 1) spacing_fine /
-    // 2^16)); the remainder cell() finishes with, floor((rel 2^16 - k
-    // spacing_fine) / 2^16), is rel less the first ceiling. The span stops a
-    // spacing (in units, rounded) from its start, where finish() says 1 (at
-    // most a unit of the cell). A width of 0 (any other route): no position.
-    struct CellSpan {
-        RoadPosition from;
-        std::uint32_t width;
-    };
-    CellSpan span_of(std::size_t k) const {
-        if (!fast_ || k > last_cell_) return {begin_, 0};
-        // (k + 1) spacing_fine < 2^64: the route is shorter than 2^48 units (fast_).
-        const std::uint64_t lo = ceil_units(std::uint64_t{k} * spacing_fine_);
-        const std::uint64_t hi = ceil_units(std::uint64_t{k + 1} * spacing_fine_);
-        const std::uint64_t width = hi - lo < spacing_ ? hi - lo : spacing_;  // below 2^30
-        return {begin_ + RoadPosition::from_units(static_cast<std::int64_t>(lo)),
-                static_cast<std::uint32_t>(width)};
-    }
-
-    // finish()'s fraction for rem below the spacing on the fast path (span_of):
+    // finish()'s fraction for rem below the spacing on the fast path (span):
     // without its bound, which it never reaches there. The reciprocal is at
     // most 2^(30 + b) / spacing + 1/2 and rem at most spacing - 1, so the
     // fraction is below 2^30 (spacing - 1) / spacing + 1/2 = 2^30 - (2^30 /
@@ -137,9 +137,6 @@ private:
         if (f > (std::uint32_t{1} << 30)) f = std::uint32_t{1} << 30;
         return {static_cast<std::size_t>(k), f};
     }
-
-    // ceil(v / 2^16), for any v.
-    static std::uint64_t ceil_units(std::uint64_t v) { return (v >> 16) + ((v & 0xFFFFu) != 0 ? 1 : 0); }
 
     // Any other route: coarser units for spacings of 0.5 m and more, a larger
     // index shift for longer routes, in 64 bits; there the spacing is rounded to
@@ -582,9 +579,8 @@ template <typename L, typename C>
 struct RouteCellCache {
     RoadPosition from{};      // the cell's first position
     std::uint32_t width = 0;  // its positions from `from`; 0: none kept
-    std::size_t index = 0;    // the cell
-    typename RouteHeights<L, C>::Cell cell{};
     C slope{};
+    typename RouteHeights<L, C>::Cell cell{};
 };
 
 }  // namespace halftruck

@@ -66,8 +66,10 @@ halftruck_target_image(monitor_firmware monitor_firmware.cpp ${platform_dir}/sys
 # The firmware's code must fit 64 KiB of flash. The M4F at -Os: 56 KiB, for 0.3 %
 # (with a map) to 3 % (searching) more instructions a tick than -O2 with little
 # inlining (68 KiB once the speed band and the map came in). The M3 stays at -O2
-# with little inlining (67 KiB, over): at -Os its fixed-point step is not inlined
-# and a tick costs 1.6 times as much (docs/ecu.md, "The budget").
+# with little inlining (at -Os its fixed-point step is not inlined and a tick
+# costs 1.6 times as much), its set-up compiled for size function by function
+# (core/include/halftruck/setup_code.hpp): 62 KiB, 65 with all of it at -O2
+# (docs/ecu.md, "The budget").
 if(HALFTRUCK_CPU STREQUAL "cortex-m3")
   set(firmware_options -O2 -finline-limit=30)
 else()

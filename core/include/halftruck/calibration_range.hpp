@@ -8,6 +8,7 @@
 
 #include "halftruck/monitor_calibration.hpp"
 #include "halftruck/quantities.hpp"
+#include "halftruck/setup_code.hpp"
 
 namespace halftruck {
 
@@ -26,7 +27,7 @@ constexpr bool sweep_fits(const SweepConfig& sweep) {
 
 // check_calibration(), then the speeds the scalar family T must hold.
 template <typename T>
-constexpr CalibrationCheck check_calibration_for(const MonitorCalibration& c) {
+HALFTRUCK_SETUP constexpr CalibrationCheck check_calibration_for(const MonitorCalibration& c) {
     const CalibrationCheck base = check_calibration(c);
     if (!base.ok()) return base;
     if (!sweep_fits<T>(c.sweep)) return {"sweep.v_hi_kmh"};

@@ -128,7 +128,7 @@ constexpr std::uint64_t u64_at(const std::uint8_t* p) {
 // quantum and base elevation (IEEE 754, little endian), then every count as
 // i16. A map built from other heights, another grid or another quantum does
 // not match. O(samples): once, at start-up.
-inline std::uint32_t route_checksum(const CompactRoute& r) {
+[[gnu::cold]] inline std::uint32_t route_checksum(const CompactRoute& r) {
     Crc32 c;
     c.add_u32(static_cast<std::uint32_t>(r.count));
     c.add_u64(map_detail::bits_of(r.begin_m)).add_u64(map_detail::bits_of(r.spacing_m));
@@ -220,7 +220,7 @@ class ComfortLimitMap {
 public:
     // The bytes (flash) and the route must outlive the map. Anything but ok
     // leaves the map closed: every lookup then answers not_open / invalid.
-    MapStatus open(const std::uint8_t* bytes, std::size_t n, const CompactRoute& route) {
+    [[gnu::cold]] MapStatus open(const std::uint8_t* bytes, std::size_t n, const CompactRoute& route) {
         using namespace map_detail;
         *this = ComfortLimitMap{};
         if (bytes == nullptr) return MapStatus::no_image;

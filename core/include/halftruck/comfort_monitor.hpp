@@ -92,8 +92,8 @@ public:
     // params are copied; route and calibration are caller-owned (flash) and
     // must outlive the monitor. A monitor that failed to initialise refuses to
     // step (its outputs stay at rest, warning off).
-    MonitorSetup initialize(const VehicleParams& params, const ModelFeatures& features,
-                            const CompactRoute& route, const MonitorCalibration& cal) {
+    [[gnu::cold]] MonitorSetup initialize(const VehicleParams& params, const ModelFeatures& features,
+                                          const CompactRoute& route, const MonitorCalibration& cal) {
         ready_ = false;
         setup_ = MonitorSetup{};
         const auto fail = [this](MonitorStatus s) {

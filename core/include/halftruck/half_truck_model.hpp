@@ -162,11 +162,12 @@ private:
         }
     };
 
-    static AxleCoefficients<S> axle(Folder& fold, const VehicleParams& p, const AxleEquilibrium& eq,
-                                    double x_m, double mount_z_m, double damping, double stiffness,
-                                    double bump_stiffness, double clearance, double tire_stiffness,
-                                    double tire_damping, double wheel_mass, bool nonlinear_damper,
-                                    bool front) {
+    [[gnu::cold]] static AxleCoefficients<S> axle(Folder& fold, const VehicleParams& p,
+                                                  const AxleEquilibrium& eq, double x_m, double mount_z_m,
+                                                  double damping, double stiffness, double bump_stiffness,
+                                                  double clearance, double tire_stiffness,
+                                                  double tire_damping, double wheel_mass,
+                                                  bool nonlinear_damper, bool front) {
         const double body = p.sprung_mass_kg;
         AxleCoefficients<S> a{};
         a.x_m = fold.template as<L>(x_m, front ? "front_axle_x_m" : "rear_axle_x_m");

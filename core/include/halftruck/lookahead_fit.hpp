@@ -8,13 +8,15 @@
 #include <cstddef>
 
 #include "halftruck/monitor_calibration.hpp"
+#include "halftruck/setup_code.hpp"
 
 namespace halftruck {
 
 // The hop here is the calibrated one; the ring's is rounded to the route's
 // sample grid, within half a sample spacing of it.
-constexpr CalibrationCheck check_lookahead_fits(const MonitorCalibration& c, std::size_t window_capacity,
-                                                double wheelbase_m) {
+HALFTRUCK_SETUP constexpr CalibrationCheck check_lookahead_fits(const MonitorCalibration& c,
+                                                                std::size_t window_capacity,
+                                                                double wheelbase_m) {
     if (window_capacity < 3) return {"min_lookahead_m"};  // no window ahead at all
     const double most_m = static_cast<double>(window_capacity - 2) * c.window_hop_m - wheelbase_m;
     if (!(c.min_lookahead_m <= most_m)) return {"min_lookahead_m"};

@@ -77,8 +77,8 @@ public:
 
     // The route, params and calibration are caller-owned and must outlive this.
     // False when a window's search cannot start (see search_status()).
-    bool initialize(const VehicleParams& params, const ModelFeatures& features, const CompactRoute& route,
-                    const MonitorCalibration& cal) {
+    [[gnu::cold]] bool initialize(const VehicleParams& params, const ModelFeatures& features,
+                                  const CompactRoute& route, const MonitorCalibration& cal) {
         params_ = &params;
         features_ = features;
         route_ = &route;

@@ -8,6 +8,7 @@
 
 #include "halftruck/ride_comfort.hpp"
 #include "halftruck/scalar_traits.hpp"
+#include "halftruck/setup_code.hpp"
 #include "halftruck/speed_limit_sweep.hpp"
 
 namespace halftruck {
@@ -106,7 +107,7 @@ struct CalibrationCheck {
 };
 
 // The first field out of its range, by name.
-constexpr CalibrationCheck check_calibration(const MonitorCalibration& c) {
+HALFTRUCK_SETUP constexpr CalibrationCheck check_calibration(const MonitorCalibration& c) {
     const auto positive = [](double v) { return is_finite(v) && v > 0.0; };
     const auto not_negative = [](double v) { return is_finite(v) && v >= 0.0; };
     if (!positive(c.tick_period_s) || c.tick_period_s > 1.0) return {"tick_period_s"};

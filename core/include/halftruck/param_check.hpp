@@ -3,6 +3,7 @@
 
 #include "halftruck/param_fields.hpp"
 #include "halftruck/scalar_traits.hpp"
+#include "halftruck/setup_code.hpp"
 #include "halftruck/vehicle_params.hpp"
 
 namespace halftruck {
@@ -43,7 +44,7 @@ constexpr const char* describe(ParamStatus s) {
     return "unknown";
 }
 
-constexpr ParamCheck check_params(const VehicleParams& p) {
+HALFTRUCK_SETUP constexpr ParamCheck check_params(const VehicleParams& p) {
     for (const ParamField& f : kParamFields) {
         const double v = p.*(f.member);
         if (!is_finite(v)) return {ParamStatus::not_finite, f.key, v};

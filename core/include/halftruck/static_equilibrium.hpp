@@ -33,7 +33,7 @@ inline double static_spring_compression(double stiffness, double beta, double lo
     return d;
 }
 
-inline StaticEquilibrium static_equilibrium(const VehicleParams& p, bool nonlinear_spring) {
+[[gnu::cold]] inline StaticEquilibrium static_equilibrium(const VehicleParams& p, bool nonlinear_spring) {
     const double b = p.wheelbase_m();
     const double body_weight = p.sprung_mass_kg * p.gravity_mps2;
     StaticEquilibrium eq{};

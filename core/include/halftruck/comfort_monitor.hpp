@@ -97,8 +97,8 @@ public:
     // params are copied; route and calibration are caller-owned (flash) and
     // must outlive the monitor. A monitor that failed to initialise refuses to
     // step (its outputs stay at rest, warning off).
-    MonitorSetup initialize(const VehicleParams& params, const ModelFeatures& features,
-                            const CompactRoute& route, const MonitorCalibration& cal) {
+    [[gnu::cold]] MonitorSetup initialize(const VehicleParams& params, const ModelFeatures& features,
+                                          const CompactRoute& route, const MonitorCalibration& cal) {
         ready_ = false;
         setup_ = MonitorSetup{};
         const auto fail = [this](MonitorStatus s) {
@@ -150,7 +150,6 @@ public:
         // Whole nanoseconds: model_dt_s is at most the tick (1 s at most, calibration_range.hpp).
         dt_ns_ = static_cast<std::uint64_t>(cal.model_dt_s * 1e9 + 0.5);
         if (dt_ns_ == 0) dt_ns_ = 1;
-        dt_ns32_ = static_cast<std::uint32_t>(dt_ns_);
         late_after_us_ = us_of(cal.tick_period_s + cal.late_tick_tolerance_s);
         dt_s_ = static_cast<R>(cal.model_dt_s);
         max_mps_ = static_cast<R>(cal.max_speed_kmh / 3.6);
@@ -233,7 +232,8 @@ public:
             twin_ns_ = now_ns - 1000u * dt_ns_;  // a long pause: let it go
         const std::uint64_t lag_ns = now_ns - twin_ns_;
         const std::uint64_t due =
-            lag_ns <= 0xffffffffu ? static_cast<std::uint32_t>(lag_ns) / dt_ns32_ : lag_ns / dt_ns_;
+            lag_ns <= 0xffffffffu ? static_cast<std::uint32_t>(lag_ns) / static_cast<std::uint32_t>(dt_ns_)
+                                  : lag_ns / dt_ns_;
         const std::uint32_t n = due < budget ? static_cast<std::uint32_t>(due) : budget;
         if (n > 0) {
             twin_ns_ += n * dt_ns_;
@@ -527,7 +527,6 @@ private:
     std::uint64_t twin_ns_ = 0;           // the time the twin has reached, in nanoseconds
     // The calibration in the tick's numbers (monitor_numbers.hpp), made once.
     std::uint64_t dt_ns_ = 1000000, late_after_us_ = 1500;
-    std::uint32_t dt_ns32_ = 1000000;
     R dt_s_ = R(0.001), max_mps_ = 0, lead_time_s_ = 0, min_lookahead_m_ = 0;
     R correction_share_ = 0, correction_mps_ = 0;
     float params_mass_kg_ = 0.0f;

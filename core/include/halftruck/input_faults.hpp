@@ -107,16 +107,13 @@ public:
     R speed_kmh() const { return speed_kmh_; }
     bool have_speed() const { return have_speed_; }
     // No speed fault active (none has happened within the recovery time).
-    bool speed_sound() const { return (bits_ & kSpeedBits) == 0 && have_speed_; }
+    bool speed_sound() const { return (bits_ & kSpeedFaultBits) == 0 && have_speed_; }
     // This tick's acceleration is good and no acceleration fault is active.
-    bool acc_sound() const { return acc_good_ && (bits_ & kAccBits) == 0; }
+    bool acc_sound() const { return acc_good_ && (bits_ & kAccFaultBits) == 0; }
     double acc_mps2() const { return acc_mps2_; }
 
     std::uint32_t bits() const { return bits_; }
     FaultReason first() const { return first_fault(bits_); }
-
-    static constexpr std::uint32_t kSpeedBits = kSpeedFaultBits;
-    static constexpr std::uint32_t kAccBits = kAccFaultBits;
 
 private:
     // A latch is its bit in bits_ (set while the fault is active) and the time it may clear.

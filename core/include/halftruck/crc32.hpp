@@ -2,7 +2,9 @@
 // 0xEDB88320, initial value and final xor 0xFFFFFFFF): the check an
 // integrator's tools (`crc32` from libarchive-zip-perl, Python's zlib.crc32)
 // reproduce, so an image in flash can be checked without our code.
-// Table-driven, the table built at compile time (1 KiB of flash, no state).
+// Table-driven a nibble at a time, the table built at compile time: 64 bytes
+// of flash where a byte-wide table is 1 KiB (the M3's image is held to 64 KiB),
+// for a check made once when a map is opened.
 #pragma once
 
 #include <cstddef>
@@ -13,14 +15,14 @@ namespace halftruck {
 namespace crc32_detail {
 
 struct Table {
-    std::uint32_t entry[256];
+    std::uint32_t entry[16];
 };
 
 constexpr Table make_table() {
     Table t{};
-    for (std::uint32_t i = 0; i < 256; ++i) {
+    for (std::uint32_t i = 0; i < 16; ++i) {
         std::uint32_t c = i;
-        for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+        for (int k = 0; k < 4; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
         t.entry[i] = c;
     }
     return t;
@@ -34,8 +36,10 @@ inline constexpr Table kTable = make_table();
 class Crc32 {
 public:
     constexpr Crc32& add(const std::uint8_t* bytes, std::size_t n) {
-        for (std::size_t i = 0; i < n; ++i)
-            state_ = crc32_detail::kTable.entry[(state_ ^ bytes[i]) & 0xFFu] ^ (state_ >> 8);
+        for (std::size_t i = 0; i < n; ++i) {
+            state_ = crc32_detail::kTable.entry[(state_ ^ bytes[i]) & 0xFu] ^ (state_ >> 4);
+            state_ = crc32_detail::kTable.entry[(state_ ^ (bytes[i] >> 4)) & 0xFu] ^ (state_ >> 4);
+        }
         return *this;
     }
     constexpr Crc32& add_byte(std::uint8_t b) { return add(&b, 1); }

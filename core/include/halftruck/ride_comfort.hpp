@@ -2,6 +2,7 @@
 // dB, A_ref = 1e-6 m/s^2, and the comfort classes of the paper's Table 1.
 #pragma once
 
+#include "halftruck/decibel_ratio.hpp"
 #include "halftruck/scalar_traits.hpp"
 
 namespace halftruck {
@@ -45,7 +46,7 @@ constexpr ComfortClass comfort_class_of_db(double rcl_db) {
 // The mean square of acceleration at a level: A_ref^2 10^(dB/10). Worked out
 // once, so a limit test compares a sum of squares with no sqrt or log per sample.
 inline double mean_square_at_db(double rcl_db) {
-    return kReferenceAccMps2 * kReferenceAccMps2 * __builtin_pow(10.0, rcl_db / 10.0);
+    return kReferenceAccMps2 * kReferenceAccMps2 * power_ratio_of_db(rcl_db);
 }
 
 // The class from a mean square, by the same boundaries, without a logarithm.

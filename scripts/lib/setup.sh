@@ -11,7 +11,8 @@ TARGET_PACKAGES=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-ea
 # The libFuzzer targets need clang and its runtime.
 FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 
-log() { printf '==> %s\n' "$*" >&2; }
+# Each step with the minutes and seconds since the script started, so a slow step shows.
+log() { printf '==> [%d:%02d] %s\n' $((SECONDS / 60)) $((SECONDS % 60)) "$*" >&2; }
 
 # Installs the named Debian packages that are not installed yet.
 ensure_packages() {

@@ -155,6 +155,8 @@ def ecu_figures(build, board, logs=None):
                                  int),
         "flat_linear": find(r"^model step, linear, flat road:\s+(\d+)", b, "core_bench", int),
         "scored_hump": find(r"^scored step \(model \+ running RMS\), hump:\s+(\d+)", b, "core_bench", int),
+        # The hump's step with ISO 2631-1's Wk and its measures fed (issue 12's bar: at most 15 % more).
+        "weighted_hump": find(r"^the same with ISO 2631-1's Wk and its measures:\s+(\d+)", b, "core_bench", int),
         # The step over the firmware's route in flash, level and on a 2 % grade (issue 11's goal).
         "route": find(r"^figure step_instructions\.route (\d+)$", b, "core_bench", int),
         "route_graded": find(r"^figure step_instructions\.route_graded (\d+)$", b, "core_bench", int),
@@ -470,10 +472,21 @@ def sections():
              ("flat_linear", "model step, linear, flat road"),
              ("hump", "model step, non-linear, 0.06 m × 10 m half-sine hump"),
              ("profile", "model step, non-linear, 100 m recorded profile at 5 cm"),
-             ("scored_hump", "scored step (model + running RMS), hump")]
+             ("scored_hump", "scored step (model + running RMS), hump"),
+             ("weighted_hump", "the hump's step with ISO 2631-1's Wk weighting and its measures")]
     s["perf-step-instructions"] = table(
         ["step, road", "Cortex-M4F (float, FPU)", "Cortex-M3 (fixed point)"],
         [(label, n(m4["step_instructions"][k]), n(m3["step_instructions"][k])) for k, label in kinds])
+    def wk_share(f, base):
+        i = f["step_instructions"]
+        return 100.0 * (i["weighted_hump"] - i["hump"]) / i[base]
+    i4, i3 = m4["step_instructions"], m3["step_instructions"]
+    s["perf-wk-cost"] = (
+        f"ISO 2631-1's Wk weighting and its measures (aw, the 1 s running RMS for MTVV, VDV, the peak) add "
+        f"{n(i4['weighted_hump'] - i4['hump'])} instructions to the hump's step on the M4F "
+        f"({wk_share(m4, 'hump'):.1f} %) and {n(i3['weighted_hump'] - i3['hump'])} on the M3 "
+        f"({wk_share(m3, 'hump'):.1f} %); against the step over the firmware's route, "
+        f"{wk_share(m4, 'route'):.1f} % and {wk_share(m3, 'route'):.1f} % (issue 12's bar: 15 %).")
     s["perf-monitor-tick"] = (
         f"Per monitor tick (`monitor_firmware`, 1 kHz, budget {fw4['budget_steps']} model steps a tick, "
         f"{n(fw4['ticks'])} ticks of the drive in `tests/target/monitor_app.hpp`): M4F mean {n(fw4['tick_mean'])}, "

@@ -7,6 +7,7 @@
 
 #include "golden_vectors.hpp"
 #include "halftruck/comfort_run.hpp"
+#include "halftruck/whole_body_vibration.hpp"
 #include "monitor_app.hpp"
 #include "semihosting.hpp"
 #include "stack_paint.hpp"
@@ -48,6 +49,9 @@ halftruck::RideSimulation<TargetScalar> g_sim;
 double g_distance_m[2001];
 halftruck::Quantities<TargetScalar>::length g_elevation_m[2001];
 halftruck::ComfortRun<TargetScalar, 1000> g_run;
+// ISO 2631-1's Wk weighting and its measures (aw, MTVV's 1 s running RMS, VDV,
+// the peak) fed every step, as a run measuring ISO 2631-1 feeds them.
+halftruck::WholeBodyVibration<TargetScalar, 1000> g_iso;
 // The firmware's route on a 2 % grade (10 counts a sample): a window on a grade
 // takes its run-up's line out in every lookup.
 std::int16_t g_graded_counts[halftruck::selftest::kRouteSamples];
@@ -59,6 +63,10 @@ std::int16_t g_graded_counts[halftruck::selftest::kRouteSamples];
 }
 [[gnu::noinline]] void scored_step() {
     g_run.advance(1);
+}
+[[gnu::noinline]] void weighted_step() {
+    g_sim.step();
+    g_iso.push(g_sim.current().comfort_acc_mps2);
 }
 
 template <typename Step>
@@ -109,8 +117,13 @@ int main() {
                        .text(selftest::kTargetScalarName)
                        .text(" core, damped truck at 30 km/h, instructions per step\n")
                        .c_str());
-    report("model step, nonlinear, over a 0.06 m x 10 m hump:  ",
-           model_step_cost(ModelFeatures::nonlinear(), hump, per_tick));
+    const double hump_step = model_step_cost(ModelFeatures::nonlinear(), hump, per_tick);
+    report("model step, nonlinear, over a 0.06 m x 10 m hump:  ", hump_step);
+    // The bar for the weighting: at most 15 % on a step.
+    g_sim.initialize(damped_example_truck(), ModelFeatures::nonlinear(), hump, 30.0 / 3.6, 0.001, 0.0);
+    g_iso.initialize(kWeightingWk, 0.001, 1000);
+    const double weighted = instructions_per_step(weighted_step, per_tick);
+    report("the same with ISO 2631-1's Wk and its measures:    ", weighted);
     report("model step, nonlinear, 100 m recorded profile:     ",
            model_step_cost(ModelFeatures::nonlinear(), profile, per_tick));
     const double flat_step = model_step_cost(ModelFeatures::nonlinear(), flat, per_tick);

@@ -202,24 +202,20 @@ struct WeightingArithmetic<FixedScalar<O>> {
     static state product(coefficient b, sample x) {
         return state::from_wide_raw(wide_product(b.raw(), x.raw()), state::kFracBits, "weighting b x");
     }
-    // a y in Q47: a (32 bits, Q30) times y (64 bits, Q47), on the magnitudes:
-    // |y| = hi 2^32 + lo, a y 2^-30 = 4 a hi + (a lo + 2^29) 2^-30, rounded to
-    // nearest (ties away from zero).
+    // a y in Q47: a (32 bits, Q30) times y (64 bits, Q47). With y = hi 2^32 + lo
+    // (hi signed, lo unsigned), a y 2^-30 = 4 a hi + (a lo + 2^29) 2^-30, rounded
+    // half up: a signed and a mixed 32 x 32 product, no magnitudes (cheaper on
+    // the M3 than the magnitudes' products and negations).
     static state feedback_product(feedback a, state y) {
-        const bool negative = (a.raw() < 0) != (y.raw() < 0);
-        const std::uint64_t ma = a.raw() < 0 ? static_cast<std::uint64_t>(-std::int64_t{a.raw()})
-                                             : static_cast<std::uint64_t>(a.raw());
-        const std::uint64_t my =
-            y.raw() < 0 ? 0 - static_cast<std::uint64_t>(y.raw()) : static_cast<std::uint64_t>(y.raw());
-        const std::uint64_t high = (my >> 32) * ma;         // < 2^31 2^31
-        const std::uint64_t low = (my & 0xffffffffu) * ma;  // < 2^32 2^31
-        const std::uint64_t limit = static_cast<std::uint64_t>(INT64_MAX) >> 3;
-        if (high > limit)  // |a y| beyond the state's range: saturate and count
-            return state::from_wide_raw(negative ? -INT64_MAX : INT64_MAX, state::kFracBits - 1,
+        const std::int64_t hi = static_cast<std::int32_t>(y.raw() >> 32);
+        const std::int64_t lo = static_cast<std::int64_t>(static_cast<std::uint32_t>(y.raw()));
+        const std::int64_t high = a.raw() * hi;  // |.| < 2^62
+        constexpr std::int64_t kLimit = INT64_MAX >> 3;
+        if (high > kLimit || high < -kLimit)  // |a y| beyond the state's range: saturate and count
+            return state::from_wide_raw(high < 0 ? -INT64_MAX : INT64_MAX, state::kFracBits - 1,
                                         "weighting a y");
-        const std::uint64_t m = (high << 2) + ((low + (std::uint64_t{1} << 29)) >> 30);  // < 2^63
-        const auto v = static_cast<std::int64_t>(m);
-        return state::from_wide_raw(negative ? -v : v, state::kFracBits, "weighting a y");
+        const std::int64_t low = (a.raw() * lo + (std::int64_t{1} << 29)) >> 30;  // |.| < 2^33
+        return state::from_wide_raw(high * 4 + low, state::kFracBits, "weighting a y");
     }
     static sample sample_of(state y) {
         return sample::from_wide_raw(y.raw(), state::kFracBits, "weighting y");
@@ -268,9 +264,13 @@ public:
         for (std::size_t i = 0; i < count_; ++i) {
             const Coefficients& c = coef_[i];
             History& h = hist_[i];
-            const State y = Arith::product(c.b0, x - h.x1) - Arith::product(c.b2, h.x1 - h.x2) +
-                            Arith::product(c.zs, h.x1) + h.y1 + Arith::feedback_product(c.a2, h.y1 - h.y2) -
-                            Arith::feedback_product(c.ps, h.y1);
+            // The history's part first, so that only b0 (x - x1) waits for this
+            // sample: the sections' chain is a subtraction, a product and a sum
+            // each (the host's step pays a third of what the sum in order cost).
+            const State past =
+                Arith::product(c.zs, h.x1) - Arith::product(c.b2, h.x1 - h.x2) + h.y1 +
+                (Arith::feedback_product(c.a2, h.y1 - h.y2) - Arith::feedback_product(c.ps, h.y1));
+            const State y = Arith::product(c.b0, x - h.x1) + past;
             h.x2 = h.x1;
             h.x1 = x;
             h.y2 = h.y1;

@@ -81,6 +81,15 @@ add_test(NAME target_monitor_firmware
   COMMAND ${qemu_firmware} -icount shift=0,sleep=off -kernel $<TARGET_FILE:monitor_firmware>)
 set_tests_properties(target_monitor_firmware PROPERTIES TIMEOUT 600)
 
+# The monitor soaked in the part's scalar (issue 16): 200 000 ticks here,
+# 20 million by ./scripts/soak (`-append ticks=N`), memory, RMS, position,
+# saturations, faults and warnings each against its bound.
+halftruck_target_image(monitor_soak monitor_soak.cpp)
+target_compile_options(monitor_soak PRIVATE ${firmware_options})
+qemu_run_logged(qemu_soak monitor_soak)
+add_test(NAME target_monitor_soak COMMAND ${qemu_soak} -kernel $<TARGET_FILE:monitor_soak>)
+set_tests_properties(target_monitor_soak PROPERTIES TIMEOUT 300)
+
 # Instructions per step (./scripts/bench runs it with -icount shift=0).
 halftruck_target_image(core_bench core_bench.cpp)
 

@@ -58,6 +58,7 @@ struct Series {
     std::vector<double> acc;
     double peak_acc = 0.0;
     double peak_rcl_db = 0.0;
+    double aw = 0.0, mtvv = 0.0, vdv = 0.0;  // ISO 2631-1's measures of the whole run
     bool contact_lost_or_bump = false;
     std::uint64_t saturations = 0;
 };
@@ -75,6 +76,9 @@ Series run(const HostRoad& road, const ModelFeatures& features, double speed_kmh
         s.acc.push_back(a);
         s.peak_acc = std::max(s.peak_acc, std::fabs(a));
         s.peak_rcl_db = sample.peak_rcl_db;
+        s.aw = sample.iso.aw_mps2;
+        s.mtvv = sample.iso.mtvv_mps2;
+        s.vdv = sample.iso.vdv_mps175;
         if (peaks) {
             widen(*peaks, sample);
             const double v = speed_kmh / 3.6;
@@ -104,6 +108,14 @@ ScalarError compare(const Series& d, const Series& other) {
     for (std::size_t i = 0; i < n; ++i)
         e.sample_acc = std::max(e.sample_acc, std::fabs(other.acc[i] - d.acc[i]) / d.peak_acc);
     if (d.acc.size() != other.acc.size()) e.sample_acc = HUGE_VAL;  // never expected: same steps
+    // A missing measure (NaN: never at the parity cases' 1 ms step) is the largest error, not none.
+    const auto relative = [](double want, double have) {
+        const double r = std::fabs(have - want) / want;
+        return r == r ? r : HUGE_VAL;
+    };
+    e.aw = relative(d.aw, other.aw);
+    e.mtvv = relative(d.mtvv, other.mtvv);
+    e.vdv = relative(d.vdv, other.vdv);
     e.saturations = other.saturations;
     return e;
 }
@@ -136,6 +148,7 @@ ParityReport run_parity(const std::vector<ParityRoad>& roads, bool with_limits) 
                 c.contact_lost_or_bump = d.contact_lost_or_bump;
                 c.peak_acc_mps2 = d.peak_acc;
                 c.peak_rcl_db = d.peak_rcl_db;
+                c.aw_mps2 = d.aw;
                 c.single = compare(d, run(*road.road, features, v, Scalar::single_precision));
                 c.fixed = compare(d, run(*road.road, features, v, Scalar::fixed_point));
                 report.cases.push_back(c);
@@ -165,6 +178,12 @@ ParitySummary summarize(const ParityReport& report) {
         double& xs = c.contact_lost_or_bump ? s.fixed_rough : s.fixed_smooth;
         xs = std::max(xs, c.fixed.sample_acc);
         s.fixed_saturations += c.fixed.saturations;
+        s.float_aw = std::max(s.float_aw, c.single.aw);
+        s.float_mtvv = std::max(s.float_mtvv, c.single.mtvv);
+        s.float_vdv = std::max(s.float_vdv, c.single.vdv);
+        s.fixed_aw = std::max(s.fixed_aw, c.fixed.aw);
+        s.fixed_mtvv = std::max(s.fixed_mtvv, c.fixed.mtvv);
+        s.fixed_vdv = std::max(s.fixed_vdv, c.fixed.vdv);
     }
     for (const ParityLimit& l : report.limits) {
         s.float_limit_kmh = std::max(s.float_limit_kmh, std::fabs(l.float_kmh - l.double_kmh));

@@ -36,6 +36,9 @@ struct ScalarError {
     double peak_acc = 0.0;          // |peak - peak_double| / peak_double
     double peak_rcl_db = 0.0;       // |peak RCL - double's|
     double sample_acc = 0.0;        // max |a - a_double| / peak_double over every sample
+    double aw = 0.0;                // ISO 2631-1 (Wk): |aw - aw_double| / aw_double
+    double mtvv = 0.0;              // the same of the MTVV
+    double vdv = 0.0;               // the same of the VDV
     std::uint64_t saturations = 0;  // fixed point only
 };
 
@@ -46,6 +49,7 @@ struct ParityCase {
     bool contact_lost_or_bump = false;  // in the double run: a wheel off the road or a bump stop
     double peak_acc_mps2 = 0.0;         // double's
     double peak_rcl_db = 0.0;           // double's
+    double aw_mps2 = 0.0;               // double's ISO 2631-1 weighted RMS
     ScalarError single{};
     ScalarError fixed{};
 };
@@ -87,6 +91,9 @@ struct ParitySummary {
     double float_peak = 0.0, float_rcl_db = 0.0, float_smooth = 0.0, float_rough = 0.0, float_limit_kmh = 0.0;
     double fixed_peak = 0.0, fixed_rcl_db = 0.0, fixed_smooth = 0.0, fixed_rough = 0.0, fixed_limit_kmh = 0.0;
     std::uint64_t fixed_saturations = 0;
+    // ISO 2631-1's measures (Wk), worst relative error over every case.
+    double float_aw = 0.0, float_mtvv = 0.0, float_vdv = 0.0;
+    double fixed_aw = 0.0, fixed_mtvv = 0.0, fixed_vdv = 0.0;
 };
 ParitySummary summarize(const ParityReport& report);
 
@@ -94,5 +101,9 @@ inline constexpr double kFloatPeakBar = 1e-3, kFloatRclBarDb = 0.01, kFloatSmoot
                         kFloatRoughBar = 0.02;
 inline constexpr double kFixedPeakBar = 1e-2, kFixedRclBarDb = 0.1, kFixedSmoothBar = 1e-2,
                         kFixedRoughBar = 0.05, kFixedLimitBarKmh = 0.5;
+// ISO 2631-1's issue: float and fixed point within 0.1 % of double's weighted
+// RMS; MTVV and VDV, a maximum and a fourth-power sum of the same weighted
+// signal, are held to the same bar.
+inline constexpr double kIsoMeasureBar = 1e-3;
 
 }  // namespace halftruck::host

@@ -26,7 +26,7 @@ std::vector<OptionSpec> parity_options() {
 }
 
 JsonObject scalar_json(double peak, double rcl, double smooth, double rough, double limit, bool with_limits,
-                       std::uint64_t saturations) {
+                       std::uint64_t saturations, double aw, double mtvv, double vdv) {
     JsonObject o;
     o.add("peak_acc_error", peak);
     o.add("peak_rcl_error_db", rcl);
@@ -38,6 +38,7 @@ JsonObject scalar_json(double peak, double rcl, double smooth, double rough, dou
     else
         o.add_null("limit_error_kmh");
     o.add("saturations", saturations);
+    o.add("iso2631", JsonObject().add("aw_error", aw).add("mtvv_error", mtvv).add("vdv_error", vdv));
     return o;
 }
 
@@ -46,6 +47,7 @@ JsonObject error_json(const ScalarError& e) {
     o.add("peak_acc_error", e.peak_acc)
         .add("peak_rcl_error_db", e.peak_rcl_db)
         .add("sample_acc_error", e.sample_acc);
+    o.add("iso2631", JsonObject().add("aw_error", e.aw).add("mtvv_error", e.mtvv).add("vdv_error", e.vdv));
     o.add("saturations", e.saturations);
     return o;
 }
@@ -78,9 +80,10 @@ int parity_command(const std::vector<std::string>& args) {
         o.add("truck", "damped");
         o.add("belgian_csv", belgian);
         o.add("float", scalar_json(s.float_peak, s.float_rcl_db, s.float_smooth, s.float_rough,
-                                   s.float_limit_kmh, with_limits, 0));
-        o.add("fixed", scalar_json(s.fixed_peak, s.fixed_rcl_db, s.fixed_smooth, s.fixed_rough,
-                                   s.fixed_limit_kmh, with_limits, s.fixed_saturations));
+                                   s.float_limit_kmh, with_limits, 0, s.float_aw, s.float_mtvv, s.float_vdv));
+        o.add("fixed",
+              scalar_json(s.fixed_peak, s.fixed_rcl_db, s.fixed_smooth, s.fixed_rough, s.fixed_limit_kmh,
+                          with_limits, s.fixed_saturations, s.fixed_aw, s.fixed_mtvv, s.fixed_vdv));
         o.add("ranges", quantity_ranges_json(report.peaks));
         if (options.has("cases")) {
             std::vector<JsonObject> rows;
@@ -90,6 +93,7 @@ int parity_command(const std::vector<std::string>& args) {
                     .add("speed_kmh", c.speed_kmh)
                     .add("model", c.linear ? "linear" : "nonlinear");
                 r.add("contact_lost_or_bump", c.contact_lost_or_bump).add("peak_acc_mps2", c.peak_acc_mps2);
+                r.add("aw_mps2", c.aw_mps2);
                 r.add("float", error_json(c.single)).add("fixed", error_json(c.fixed));
                 rows.push_back(r);
             }
@@ -131,6 +135,13 @@ int parity_command(const std::vector<std::string>& args) {
         s.float_rough, kFloatRoughBar, s.float_limit_kmh, 0.0, 0);
     row("fixed", s.fixed_peak, kFixedPeakBar, s.fixed_rcl_db, kFixedRclBarDb, s.fixed_smooth, kFixedSmoothBar,
         s.fixed_rough, kFixedRoughBar, s.fixed_limit_kmh, kFixedLimitBarKmh, s.fixed_saturations);
+    std::printf("\nISO 2631-1 (Wk) against double, worst relative error (bar %.1e each):\n", kIsoMeasureBar);
+    const auto iso_row = [](const char* name, double aw, double mtvv, double vdv) {
+        const bool ok = aw <= kIsoMeasureBar && mtvv <= kIsoMeasureBar && vdv <= kIsoMeasureBar;
+        std::printf("%-7s aw %9.2e  MTVV %9.2e  VDV %9.2e %s\n", name, aw, mtvv, vdv, ok ? "ok" : "OVER");
+    };
+    iso_row("float", s.float_aw, s.float_mtvv, s.float_vdv);
+    iso_row("fixed", s.fixed_aw, s.fixed_mtvv, s.fixed_vdv);
     std::printf(
         "\nlargest magnitude of each quantity over the double runs, against the fixed-point format:\n%s",
         quantity_ranges_text(report.peaks).c_str());

@@ -118,7 +118,8 @@ TEST(FixedPointCli, UnknownScalarIsNamed) {
 TEST(ParityCli, JsonHasEveryFigureForFloatAndFixed) {
     const CliResult r = run_halftruck("parity --no-limits --json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    for (const char* key : {"peak_acc_error", "peak_rcl_error_db", "sample_acc_error", "saturations"})
+    for (const char* key : {"peak_acc_error", "peak_rcl_error_db", "sample_acc_error", "saturations",
+                            "iso2631", "aw_error", "mtvv_error", "vdv_error"})
         EXPECT_THAT(r.out, HasSubstr(std::string("\"") + key + "\"")) << key;
     EXPECT_EQ(json_number(r.out, "cases"), 58.0);
     EXPECT_THAT(r.out, HasSubstr("\"limit_error_kmh\": null"));  // not run: said so, not zero

@@ -10,6 +10,7 @@
 //  * fixed: peak within 1 %, peak RCL within 0.1 dB, comfort limit within
 //    0.5 km/h; samples within 1 % (contact kept) and 5 % (otherwise); zero
 //    saturations.
+//  * both: ISO 2631-1's aw, MTVV and VDV (Wk) within 0.1 % of double's.
 // The truck is the damped example truck: with the paper's 0.4 %-damped truck
 // the non-linear model hops chaotically over rough roads at speed, and any
 // rounding, even another order of double operations, grows to the size of the
@@ -50,6 +51,13 @@ TEST(ScalarParity, FloatAndFixedMeetTheIssuesBarsOnEveryCase) {
         EXPECT_LE(c.fixed.sample_acc, c.contact_lost_or_bump ? kFixedRoughBar : kFixedSmoothBar)
             << "fixed, " << what(c);
         EXPECT_EQ(c.fixed.saturations, 0u) << "fixed, " << what(c);
+        // ISO 2631-1's measures of the same runs (issue 12: weighted RMS within 0.1 %).
+        for (const auto& [name, e] : {std::pair{"float", c.single}, std::pair{"fixed", c.fixed}}) {
+            EXPECT_LE(e.aw, kIsoMeasureBar) << name << " aw, " << what(c);
+            EXPECT_LE(e.mtvv, kIsoMeasureBar) << name << " MTVV, " << what(c);
+            EXPECT_LE(e.vdv, kIsoMeasureBar) << name << " VDV, " << what(c);
+        }
+        EXPECT_GT(c.aw_mps2, 0.0) << what(c);  // measured at all
     }
 
     ASSERT_FALSE(report.limits.empty());

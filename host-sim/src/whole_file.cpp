@@ -62,6 +62,26 @@ bool regular_or_absent(const std::string& path) {
     return true;
 }
 
+// The file a path names, through its symbolic links (dangling ones too): the
+// file written and renamed onto is the link's target, so the link stays a link,
+// as fopen(path, "w") would leave it. Links are followed as the kernel does,
+// at most 40 deep; a loop is left to open() to report (ELOOP).
+std::string through_links(const std::string& path) {
+    std::string p = path;
+    for (int depth = 0; depth < 40; ++depth) {
+        struct stat st {};
+        if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return p;
+        char target[4096];
+        const ssize_t n = ::readlink(p.c_str(), target, sizeof target - 1);
+        if (n <= 0) return p;
+        target[n] = '\0';
+        const std::string t(target, static_cast<std::size_t>(n));
+        const std::size_t slash = p.find_last_of('/');
+        p = (t[0] == '/' || slash == std::string::npos) ? t : p.substr(0, slash + 1) + t;
+    }
+    return path;
+}
+
 std::string partial_name(const std::string& path) {
     static std::atomic<unsigned> counter{0};
     const std::size_t slash = path.find_last_of('/');
@@ -73,14 +93,23 @@ std::string partial_name(const std::string& path) {
 
 }  // namespace
 
-WholeFile::WholeFile(const std::string& path) : path_(path) {
+WholeFile::WholeFile(const std::string& path, Probe probe) : path_(path) {
     if (path.empty()) throw InputError("cannot create '': an empty file name");
     if (!regular_or_absent(path)) {
+        // A FIFO or a device is written directly. Opened only to check it, a
+        // FIFO would wait for its reader and then hand it an end of file before
+        // the run's output: a check is the permission's alone.
+        if (probe == Probe::check_only) {
+            if (::access(path.c_str(), W_OK) != 0)
+                throw InputError("cannot create " + text::quote(path) + ": " + std::strerror(errno));
+            return;
+        }
         file_ = std::fopen(path.c_str(), "w");
         if (!file_) throw InputError("cannot create " + text::quote(path) + ": " + std::strerror(errno));
         return;
     }
-    partial_ = partial_name(path);
+    target_ = through_links(path);
+    partial_ = partial_name(target_);
     // As fopen(path, "w") would: 0666 less the umask; O_EXCL, since the name is ours alone.
     const int fd = ::open(partial_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0) {
@@ -127,7 +156,7 @@ void WholeFile::commit(bool failed, int failed_errno) {
                          (error ? std::string(": ") + std::strerror(error) : std::string()));
     }
     if (partial_.empty()) return;
-    if (std::rename(partial_.c_str(), path_.c_str()) != 0) {
+    if (std::rename(partial_.c_str(), target_.c_str()) != 0) {
         error = errno;
         discard();
         throw InputError("cannot create " + text::quote(path_) + ": " + std::strerror(error));
@@ -146,7 +175,7 @@ void write_whole_file(const std::string& path, const std::string& bytes) {
 }
 
 void check_writable(const std::string& path) {
-    WholeFile probe(path);  // created and, never committed, removed
+    WholeFile probe(path, WholeFile::Probe::check_only);  // created and, never committed, removed
 }
 
 void remove_partial_files_on_signals() {

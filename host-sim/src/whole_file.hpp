@@ -11,7 +11,9 @@
 // as 128 + its number (130 for Ctrl-C), so a script that runs it stops too.
 //
 // A path that is not a regular file (/dev/null, a FIFO, a terminal) is written
-// directly: it has no name to keep whole, and replacing it would be wrong.
+// directly: it has no name to keep whole, and replacing it would be wrong. A
+// symbolic link is followed: its target is written (under a temporary beside
+// the target) and the link stays a link.
 #pragma once
 
 #include <cstdio>
@@ -24,7 +26,10 @@ public:
     // InputError when the file cannot be created: a directory that does not
     // exist or cannot be written, a name that is a directory, a file that
     // exists and may not be written.
-    explicit WholeFile(const std::string& path);
+    // check_only: a check that the path could be written, never committed
+    // (check_writable); a FIFO or a device is then not opened at all.
+    enum class Probe { write, check_only };
+    explicit WholeFile(const std::string& path, Probe probe = Probe::write);
     ~WholeFile();  // not committed: the temporary is removed
     WholeFile(const WholeFile&) = delete;
     WholeFile& operator=(const WholeFile&) = delete;
@@ -42,6 +47,7 @@ private:
 
     std::FILE* file_ = nullptr;
     std::string path_;
+    std::string target_;   // the file renamed onto: the path through its links
     std::string partial_;  // empty when the path is written directly
     int slot_ = -1;        // in the signal handler's table
 };

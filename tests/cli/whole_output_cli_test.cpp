@@ -200,3 +200,53 @@ TEST(WholeOutput, CtrlCLeavesNoHalfWrittenFile) {
 
 }  // namespace
 }  // namespace halftruck::test
+
+namespace halftruck::test {
+namespace {
+
+TEST(WholeOutput, ASymbolicLinkIsWrittenThroughAndStaysALink) {
+    // As fopen would: the link's target gets the run, the link stays a link
+    // (once the rename replaced the link with a file of its own).
+    const std::string dir = fresh_dir("symlinks");
+    write_text(dir + "/target.csv", "the old run\n");
+    std::filesystem::create_symlink("target.csv", dir + "/out.csv");
+    std::filesystem::create_symlink("new.csv", dir + "/dangling.csv");  // creates its target, as fopen
+    for (const char* name : {"out.csv", "dangling.csv"}) {
+        const CliResult r =
+            run_halftruck("simulate --road flat --speed-kmh 30 --duration 0.1 --out " + dir + "/" + name);
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_TRUE(std::filesystem::is_symlink(dir + "/" + name)) << name;
+    }
+    EXPECT_THAT(read_text(dir + "/target.csv"), ::testing::StartsWith("t_s,"));
+    EXPECT_EQ(read_text(dir + "/new.csv"), read_text(dir + "/target.csv"));
+    EXPECT_EQ(names_in(dir), (std::vector<std::string>{"dangling.csv", "new.csv", "out.csv", "target.csv"}));
+}
+
+TEST(WholeOutput, AFifoGetsTheWholeRunAndAPlotIsNotProbedIntoIt) {
+    // A FIFO is written directly. The plot's early check must not open it: a
+    // reader would get an end of file before the plot, and the tool would wait
+    // for a second reader that never comes.
+    const std::string dir = fresh_dir("fifos");
+    ASSERT_EQ(::mkfifo((dir + "/run.csv").c_str(), 0600), 0);
+    ASSERT_EQ(::mkfifo((dir + "/plot.png").c_str(), 0600), 0);
+    const ShellResult csv =
+        shell("cat " + dir + "/run.csv > " + dir +
+              "/got.csv & timeout 60 $H simulate --road flat --speed-kmh 30 --duration 0.1 "
+              "--out " +
+              dir + "/run.csv >/dev/null; s=$?; wait; exit $s");
+    ASSERT_EQ(csv.exit_code, 0) << csv.err;
+    ASSERT_EQ(run_halftruck("simulate --road flat --speed-kmh 30 --duration 0.1 --out " + dir + "/file.csv")
+                  .exit_code,
+              0);
+    EXPECT_EQ(read_text(dir + "/got.csv"), read_text(dir + "/file.csv"));
+    const ShellResult plot = shell(
+        "cat " + dir + "/plot.png > " + dir +
+        "/got.png & timeout 60 $H sweep --road half-sine:height=0.05,length=1 --from-kmh 10 --to-kmh 30 "
+        "--step-kmh 10 --plot " +
+        dir + "/plot.png >/dev/null; s=$?; wait; exit $s");
+    ASSERT_EQ(plot.exit_code, 0) << plot.err;  // 124: timed out waiting for a reader
+    EXPECT_EQ(read_text(dir + "/got.png").substr(0, 4), "\x89PNG");
+}
+
+}  // namespace
+}  // namespace halftruck::test

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <memory>
+#include <vector>
 
 #include "input_error.hpp"
 #include "input_text.hpp"
@@ -31,15 +33,23 @@ std::string shown(const std::string& text) {
 
 // The temporary files of one plot, all named by us: the user's file names
 // never reach the script, only the titles shown, through shown().
+// In $TMPDIR (else /tmp); removed when the plot is done, and by the signal
+// handlers when the tool is interrupted (Ctrl-C while gnuplot draws).
 struct PlotFiles {
     std::string dir, data, script, image, log;
+    std::vector<std::unique_ptr<RemovedOnSignal>> on_signal;
     PlotFiles() {
-        char pattern[] = "/tmp/halftruck-plot-XXXXXX";
-        if (::mkdtemp(pattern)) dir = pattern;
+        const char* tmp = std::getenv("TMPDIR");
+        std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/halftruck-plot-XXXXXX";
+        if (::mkdtemp(pattern.data())) dir = pattern;
         data = dir + "/data.txt";
         script = dir + "/plot.gp";
         image = dir + "/plot.out";
         log = dir + "/gnuplot.log";
+        if (dir.empty()) return;
+        on_signal.push_back(std::make_unique<RemovedOnSignal>(dir, RemovedOnSignal::Kind::directory));
+        for (const std::string* f : {&data, &script, &image, &log})
+            on_signal.push_back(std::make_unique<RemovedOnSignal>(*f, RemovedOnSignal::Kind::file));
     }
     ~PlotFiles() {
         for (const std::string* f : {&data, &script, &image, &log}) std::remove(f->c_str());

@@ -35,9 +35,15 @@ void release(int slot) {
     if (slot >= 0) g_partial[slot].store(nullptr);
 }
 
+// Scratch directories (a plot's), removed after the files in them.
+constexpr int kDirSlots = 16;
+std::atomic<const char*> g_scratch_dir[kDirSlots];
+
 extern "C" void remove_partial_and_die(int signal_number) {
     for (auto& slot : g_partial)
         if (const char* name = slot.load()) ::unlink(name);  // async-signal-safe
+    for (auto& slot : g_scratch_dir)
+        if (const char* name = slot.load()) ::rmdir(name);
     std::signal(signal_number, SIG_DFL);
     std::raise(signal_number);
 }
@@ -176,6 +182,27 @@ void write_whole_file(const std::string& path, const std::string& bytes) {
 
 void check_writable(const std::string& path) {
     WholeFile probe(path, WholeFile::Probe::check_only);  // created and, never committed, removed
+}
+
+RemovedOnSignal::RemovedOnSignal(const std::string& path, Kind kind) {
+    if (kind == Kind::file) {
+        slot_ = hold(path.c_str());
+        return;
+    }
+    for (int i = 0; i < kDirSlots; ++i) {
+        const char* expected = nullptr;
+        if (g_scratch_dir[i].compare_exchange_strong(expected, path.c_str())) {
+            slot_ = kSlots + i;
+            return;
+        }
+    }
+}
+
+RemovedOnSignal::~RemovedOnSignal() {
+    if (slot_ >= kSlots)
+        g_scratch_dir[slot_ - kSlots].store(nullptr);
+    else
+        release(slot_);
 }
 
 void remove_partial_files_on_signals() {

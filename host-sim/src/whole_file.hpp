@@ -59,8 +59,24 @@ void write_whole_file(const std::string& path, const std::string& bytes);
 // without leaving anything behind: for outputs made later by another program.
 void check_writable(const std::string& path);
 
+// A scratch file or directory of the tool's own (a plot's script and data)
+// that the signal handlers remove while this object lives; directories after
+// the files. The path's string must outlive it unchanged.
+class RemovedOnSignal {
+public:
+    enum class Kind { file, directory };
+    RemovedOnSignal(const std::string& path, Kind kind);
+    ~RemovedOnSignal();
+    RemovedOnSignal(const RemovedOnSignal&) = delete;
+    RemovedOnSignal& operator=(const RemovedOnSignal&) = delete;
+
+private:
+    int slot_ = -1;
+};
+
 // Installs the handlers of SIGINT, SIGTERM and SIGHUP that remove every
-// temporary of a WholeFile still open before the tool dies of the signal.
+// temporary of a WholeFile still open, and every RemovedOnSignal, before the
+// tool dies of the signal.
 void remove_partial_files_on_signals();
 
 }  // namespace halftruck::host

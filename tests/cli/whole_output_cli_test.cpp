@@ -250,3 +250,47 @@ TEST(WholeOutput, AFifoGetsTheWholeRunAndAPlotIsNotProbedIntoIt) {
 
 }  // namespace
 }  // namespace halftruck::test
+
+namespace halftruck::test {
+namespace {
+
+TEST(WholeOutput, CtrlCWhileGnuplotDrawsLeavesNoScratchFiles) {
+    // A gnuplot that never finishes (a script first on PATH), so that the
+    // interrupt comes while the plot's scratch directory exists, every time.
+    const std::string dir = fresh_dir("plot_interrupted");
+    std::filesystem::create_directories(dir + "/bin");
+    std::filesystem::create_directories(dir + "/tmp");
+    write_text(dir + "/bin/gnuplot", "#!/bin/sh\nexec sleep 60\n");
+    std::filesystem::permissions(dir + "/bin/gnuplot", std::filesystem::perms::owner_all);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::setpgid(0, 0);  // the tool and its gnuplot in a group of their own, for the clean-up
+        ::signal(SIGINT, SIG_DFL);
+        ::setenv("PATH", (dir + "/bin:" + std::getenv("PATH")).c_str(), 1);
+        ::setenv("TMPDIR", (dir + "/tmp").c_str(), 1);
+        ::freopen("/dev/null", "w", stdout);
+        ::execl(HALFTRUCK_BIN, HALFTRUCK_BIN, "sweep", "--road", "half-sine:height=0.05,length=1",
+                "--from-kmh", "10", "--to-kmh", "30", "--step-kmh", "10", "--plot",
+                (dir + "/sweep.png").c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    bool drawing = false;
+    while (!drawing && std::chrono::steady_clock::now() < deadline) {
+        drawing = !names_in(dir + "/tmp").empty();
+        if (!drawing) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    EXPECT_TRUE(drawing) << "the plot's scratch directory never appeared in $TMPDIR";
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // its files written, gnuplot started
+    ::kill(pid, SIGINT);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ::kill(-pid, SIGKILL);  // the stand-in gnuplot
+    ASSERT_TRUE(WIFSIGNALED(status));
+    EXPECT_EQ(WTERMSIG(status), SIGINT);
+    EXPECT_EQ(names_in(dir + "/tmp"), std::vector<std::string>{});
+    EXPECT_FALSE(std::filesystem::exists(dir + "/sweep.png"));
+}
+
+}  // namespace
+}  // namespace halftruck::test

@@ -41,6 +41,9 @@ std::vector<OptionSpec> replay_options() {
                      "of those, the most a tick spends refining band answers into the whole sweep's "
                      "(default: all; an ECU's is 0)"});
     table.push_back(
+        {"run-start-steps", true, false, "N",
+         "of those, what the search charges for a run's start (default 0; the Cortex-M3's is 3)"});
+    table.push_back(
         {"late-tick", true, true, "T:MS", "inject a late tick: the tick due at T s comes MS ms late"});
     table.push_back({"out", true, false, "log.csv", "write one row per tick"});
     table.push_back(
@@ -207,6 +210,14 @@ int replay_command(const std::vector<std::string>& args) {
             throw InputError("replay: --refine-steps " + text::format_number(*refine) +
                              ": expected a whole number of steps from 0 to 1000000");
         config.calibration.refine_steps_per_tick = static_cast<std::uint32_t>(*refine);
+    }
+    if (const auto start = options.number("run-start-steps")) {
+        const double most = config.calibration.budget_steps_per_tick;
+        if (!(*start >= 0.0) || *start > most || *start != std::floor(*start))
+            throw InputError("replay: --run-start-steps " + text::format_number(*start) +
+                             ": expected a whole number of steps from 0 to the budget, " +
+                             text::format_number(most));
+        config.calibration.search_run_start_steps = static_cast<std::uint32_t>(*start);
     }
     for (const std::string& late : options.values("late-tick"))
         config.late_ticks.push_back(parse_late_tick(late));

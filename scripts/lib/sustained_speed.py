@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The highest cruise speed at which the on-board look-ahead keeps up on a route.
 
-usage: sustained_speed.py HALFTRUCK ROUTE --scalar S --budget-steps N [--refine-steps N]
+usage: sustained_speed.py HALFTRUCK ROUTE --scalar S --budget-steps N [--refine-steps N] [--run-start-steps N]
                           [--truck T] [--json OUT.json]
 
 The drive is the ECU benchmark's (tests/target/monitor_bench.cpp): 10 s standing,
@@ -43,6 +43,8 @@ def keeps_up(args, route_length_m, cruise_kmh, tmp):
            "--scalar", args.scalar, "--budget-steps", str(args.budget_steps), "--json"]
     if args.refine_steps is not None:
         cmd += ["--refine-steps", str(args.refine_steps)]
+    if args.run_start_steps:
+        cmd += ["--run-start-steps", str(args.run_start_steps)]
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     return json.loads(out)["seconds_limit_not_ready_moving"] == 0
 
@@ -54,6 +56,7 @@ def main():
     p.add_argument("--scalar", default="double")
     p.add_argument("--budget-steps", type=int, required=True)
     p.add_argument("--refine-steps", type=int)
+    p.add_argument("--run-start-steps", type=int, default=0)
     p.add_argument("--truck", default="damped")
     p.add_argument("--json")
     p.add_argument("--figure", action="store_true", help="also print 'figure search_sustained_kmh N'")

@@ -58,6 +58,38 @@ TEST(ComfortLimitSearch, NeverExceedsItsBudgetPerCall) {
     }
 }
 
+// A run's start charged as steps (an ECU's calibration): the same runs, steps
+// and answer in any slicing; what a call spends, steps and starts, stays within
+// its allowance; every start after the first costs its charge.
+TEST(ComfortLimitSearch, ChargedRunStartsKeepTheAnswerAndTheAllowance) {
+    const Result whole = find(damped_example_truck(), kHump, UINT64_MAX);
+    for (const std::uint32_t charge : {1u, 3u, 8u}) {
+        for (const std::uint64_t slice : {1ull, 2ull, 3ull, 8ull, 9ull, 250ull}) {
+            auto search = std::make_unique<Search>();
+            LimitSearchConfig config;
+            config.run_start_steps = charge;
+            search->start(damped_example_truck(), ModelFeatures::nonlinear(), kHump, config);
+            std::uint64_t spent = 0, calls = 0;
+            while (search->status() == LimitStatus::running && calls < 100000000) {
+                search->run(slice);
+                ++calls;
+                ASSERT_LE(search->spent() - spent, slice) << charge << " " << slice;
+                ASSERT_GT(search->spent(), spent) << "no progress: " << charge << " " << slice;
+                spent = search->spent();
+            }
+            EXPECT_EQ(search->status(), whole.status) << charge << " " << slice;
+            EXPECT_EQ(search->limit_kmh(), whole.limit_kmh) << charge << " " << slice;
+            EXPECT_EQ(search->steps(), whole.steps) << charge << " " << slice;
+            EXPECT_EQ(search->runs(), whole.runs) << charge << " " << slice;
+            // Each start after the first costs its charge, or all but a step of
+            // an allowance too small for it.
+            const std::uint64_t per_start = charge < slice ? charge : slice - 1;
+            EXPECT_EQ(search->spent() - search->steps(), (whole.runs - 1) * per_start)
+                << charge << " " << slice;
+        }
+    }
+}
+
 TEST(ComfortLimitSearch, LimitIsComfortableAndFirstOverIsNot) {
     const Result r = find(damped_example_truck(), kHump, UINT64_MAX);
     ASSERT_EQ(r.status, LimitStatus::found);

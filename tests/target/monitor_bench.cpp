@@ -201,6 +201,7 @@ int main() {
         run(g_monitor_search, false, "tick_instructions.search.mean", "tick_instructions.search.worst") && ok;
     figure("ram_bytes", static_cast<std::int64_t>(sizeof(Monitor)));
     figure("budget_steps_per_tick", kEcuCalibration.budget_steps_per_tick);
+    figure("run_start_steps", kEcuCalibration.search_run_start_steps);
     semihost_write(ok ? "PASS\n" : "FAILED\n");
     return ok ? 0 : 1;
 }

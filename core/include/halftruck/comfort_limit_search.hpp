@@ -16,6 +16,11 @@ namespace halftruck {
 struct LimitSearchConfig {
     SweepConfig sweep{};
     ComfortRunConfig run{};
+    // What a run's start (the model set up at its speed) is charged, in model
+    // steps of the allowance: an ECU bounds a tick's work by its budget only
+    // if set-up counts too (0: free, the host's searches). The answer, runs
+    // and steps do not depend on it; only how many go in a call.
+    std::uint32_t run_start_steps = 0;
 };
 
 // The metric of a search whose runs measure ISO 2631-1 (IsoCapacity > 0); an
@@ -58,21 +63,36 @@ public:
         steps_ = 0;
         over_front_x_m_ = Position<S>(0);
         run_status_ = ComfortRunStatus::ok;
+        start_charge_ = config.run_start_steps;
+        start_pending_ = false;
+        charged_ = 0;
         if (sweep_.start(config.sweep, band) == LimitStatus::running) start_run();
         return sweep_.status();
     }
 
-    // Advances the search by at most max_steps model steps.
+    // Advances the search by at most max_steps model steps, a run's start
+    // counted as run_start_steps of them (the next run starts in this call
+    // only while the allowance has room for it and a step of it).
     LimitStatus run(std::uint64_t max_steps) {
         std::uint64_t budget = max_steps;
         while (sweep_.status() == LimitStatus::running && budget > 0) {
+            if (start_pending_) {
+                if (budget <= start_charge_ && budget < max_steps) break;  // the next call's first work
+                const std::uint64_t charge = budget > start_charge_ ? start_charge_ : budget - 1;
+                budget -= charge;
+                charged_ += charge;
+                start_pending_ = false;
+                start_run();
+                continue;
+            }
             const std::uint64_t taken = run_.advance(budget);
             budget -= taken;
             steps_ += taken;
             if (!run_.finished()) continue;
             ++runs_;
             if (run_.exceeded()) over_front_x_m_ = run_.simulation().front_x_m();
-            if (sweep_.report(run_.exceeded(), run_.peak_level()) == LimitStatus::running) start_run();
+            if (sweep_.report(run_.exceeded(), run_.peak_level()) == LimitStatus::running)
+                start_pending_ = true;
         }
         return sweep_.status();
     }
@@ -89,6 +109,8 @@ public:
     Position<S> over_front_x_m() const { return over_front_x_m_; }
     std::uint64_t runs() const { return runs_; }
     std::uint64_t steps() const { return steps_; }
+    // The steps and what the runs' starts were charged: what run() spent of its allowances.
+    std::uint64_t spent() const { return steps_ + charged_; }
     ComfortRunStatus run_status() const { return run_status_; }
     const ComfortRun<S, RmsCapacity, IsoCapacity>& current_run() const { return run_; }
 
@@ -111,6 +133,9 @@ private:
     ComfortRunStatus run_status_ = ComfortRunStatus::ok;
     std::uint64_t runs_ = 0;
     std::uint64_t steps_ = 0;
+    std::uint64_t start_charge_ = 0;
+    std::uint64_t charged_ = 0;
+    bool start_pending_ = false;  // the sweep's next run, to start in the next allowance
     Position<S> over_front_x_m_ = Position<S>(0);
 };
 

@@ -87,6 +87,7 @@ public:
         config_.run.tau_s = cal.rms_tau_s;
         config_.run.block_samples = cal.rms_block_samples;
         config_.run.limit_db = cal.limit_db;
+        config_.run_start_steps = cal.search_run_start_steps;
         band_on_ = cal.search_speed_band;
         band_kmh_ = cal.search_band_kmh;
         band_accel_mps2_ = cal.search_accel_mps2;
@@ -134,6 +135,7 @@ public:
         completed_count_ = 0;
         std::uint64_t units = max_steps * kScanSamplesPerStep;
         const std::uint64_t given = units;
+        tick_units_ = given;
         std::uint64_t refine_left = refine_units_;
         while (units >= kScanSamplesPerStep && completed_count_ < kCompletedCapacity) {
             bool refine = false;
@@ -513,6 +515,12 @@ private:
                         // 8 m of straight run-up checked (the route's first 8 m cannot be).
                         j.clean = j.first >= kRunUpSamples;
                     }
+                    // The first run's start is charged as the search's others are
+                    // (LimitSearchConfig::run_start_steps): in a later tick when this
+                    // one has no room for it, after work, and a step.
+                    const std::uint64_t charge = config.run_start_steps * kScanSamplesPerStep;
+                    if (charge > 0 && units <= charge && units < tick_units_) return false;
+                    units -= units > charge ? charge : units - 1;
                     const RoadSource<T> road =
                         RoadSource<T>::route(route_, P(sample_m(j.first)), P(window_to_m(j.k)));
                     search.start(*params_, features_, road, config, j.band);
@@ -523,9 +531,9 @@ private:
                 case Phase::searching: {
                     const std::uint64_t steps = units / kScanSamplesPerStep;
                     if (steps == 0) return false;
-                    const std::uint64_t before = search.steps();
+                    const std::uint64_t before = search.spent();
                     j.status = search.run(steps);
-                    units -= (search.steps() - before) * kScanSamplesPerStep;
+                    units -= (search.spent() - before) * kScanSamplesPerStep;
                     if (j.status == LimitStatus::running) return false;
                     if (j.status != LimitStatus::found && j.status != LimitStatus::below_range &&
                         j.status != LimitStatus::over_band) {
@@ -675,6 +683,7 @@ private:
     double front_x_m_ = 0.0;          // and its front axle's position
     double band_accel_mps2_ = 0.0;    // the acceleration a band plans for
     std::uint64_t refine_units_ = 0;  // refinement's share of a tick, scan units
+    std::uint64_t tick_units_ = 0;    // this tick's allowance, scan units (work())
     std::size_t speed_resets_ = 0;
     // A work() finishes at most this many windows (level ones are quick): the rest next tick.
     static constexpr std::size_t kCompletedCapacity = 8;

@@ -73,6 +73,11 @@ struct MonitorCalibration {
     // Model steps a tick may do in all: the digital twin's first, the look-ahead
     // search gets the rest.
     std::uint32_t budget_steps_per_tick = 200;
+    // What the search charges the budget for a run's start (the model set up
+    // at the run's speed), in model steps: on a part where a start costs
+    // several steps' instructions, the worst tick is then the budget's, not
+    // the budget and a start (0: a start is free, the host).
+    std::uint32_t search_run_start_steps = 0;
 
     // Position: the speed integrated, corrected towards the odometer where the
     // truck has one. A new reading's difference from the integrated position is
@@ -152,6 +157,7 @@ HALFTRUCK_SETUP constexpr CalibrationCheck check_calibration(const MonitorCalibr
     // The twin needs its steps of a nominal tick, the search at least one more.
     if (static_cast<double>(c.budget_steps_per_tick) < c.tick_period_s / c.model_dt_s + 1.0)
         return {"budget_steps_per_tick"};
+    if (c.search_run_start_steps > c.budget_steps_per_tick) return {"search_run_start_steps"};
     if (!positive(c.odometer_jump_m) || c.odometer_jump_m > 1e6) return {"odometer_jump_m"};
     if (!not_negative(c.odometer_correction_share) || c.odometer_correction_share > 10.0)
         return {"odometer_correction_share"};

@@ -12,19 +12,38 @@
 
 namespace {
 
+// Every command, once: the dispatch, the help and the unknown command's list
+// all read this table, so none can leave one out.
+struct Command {
+    const char* name;
+    int (*run)(const std::vector<std::string>&);
+    const char* what;
+};
+
+const Command kCommands[] = {
+    {"simulate", halftruck::host::simulate_command, "run the half truck at constant speed over a road"},
+    {"sweep", halftruck::host::sweep_command, "peak and overall RCL at each speed of a range"},
+    {"limit", halftruck::host::limit_command, "the comfort speed limit of a road (peak RCL <= 113 dB)"},
+    {"paper", halftruck::host::paper_command, "the paper's cases, ours beside its: docs/paper.md and plots"},
+    {"road", halftruck::host::road_command,
+     "road files: info, export, compose a route, ISO 8608 random roads"},
+    {"replay", halftruck::host::replay_command,
+     "the comfort monitor over a recorded drive on a route, as the ECU runs it"},
+    {"map", halftruck::host::map_command,
+     "the comfort-limit map of a route, its flash image, and the image's check"},
+    {"parity", halftruck::host::parity_command, "float and fixed point against double on the parity cases"},
+};
+
 void usage(std::FILE* to) {
-    std::fprintf(to,
-                 "usage: halftruck COMMAND [options]\n\n"
-                 "commands:\n"
-                 "  simulate   run the half truck at constant speed over a road\n"
-                 "  sweep      peak and overall RCL at each speed of a range\n"
-                 "  limit      the comfort speed limit of a road (peak RCL <= 113 dB)\n"
-                 "  paper      the paper's cases, ours beside its: docs/paper.md and plots\n"
-                 "  road       road files: info, export, compose a route, ISO 8608 random roads\n"
-                 "  replay     the comfort monitor over a recorded drive on a route, as the ECU runs it\n"
-                 "  map        the comfort-limit map of a route, its flash image, and the image's check\n"
-                 "  parity     float and fixed point against double on the parity cases\n\n"
-                 "'halftruck COMMAND --help' lists a command's options.\n");
+    std::fprintf(to, "usage: halftruck COMMAND [options]\n\ncommands:\n");
+    for (const Command& c : kCommands) std::fprintf(to, "  %-10s %s\n", c.name, c.what);
+    std::fprintf(to, "\n'halftruck COMMAND --help' lists a command's options.\n");
+}
+
+std::string command_names() {
+    std::string names;
+    for (const Command& c : kCommands) names += std::string(names.empty() ? "" : ", ") + c.name;
+    return names;
 }
 
 // The command, and the standard output checked: a report that could not be
@@ -62,23 +81,15 @@ namespace {
 
 int run(const std::string& command, const std::vector<std::string>& args) {
     try {
-        if (command == "simulate") return halftruck::host::simulate_command(args);
-        if (command == "sweep") return halftruck::host::sweep_command(args);
-        if (command == "limit") return halftruck::host::limit_command(args);
-        if (command == "paper") return halftruck::host::paper_command(args);
-        if (command == "road") return halftruck::host::road_command(args);
-        if (command == "parity") return halftruck::host::parity_command(args);
-        if (command == "replay") return halftruck::host::replay_command(args);
-        if (command == "map") return halftruck::host::map_command(args);
+        for (const Command& c : kCommands)
+            if (command == c.name) return c.run(args);
         if (command == "--help" || command == "help") {
             usage(stdout);
             return 0;
         }
         std::fprintf(stderr,
-                     "halftruck: error: unknown command '%s' (commands: simulate, sweep, limit, paper, road, "
-                     "replay, map; "
-                     "see 'halftruck --help')\n",
-                     command.c_str());
+                     "halftruck: error: unknown command '%s' (commands: %s; see 'halftruck --help')\n",
+                     command.c_str(), command_names().c_str());
         return 2;
     } catch (const halftruck::host::InputError& e) {
         std::fprintf(stderr, "halftruck: error: %s\n", e.what());

@@ -50,7 +50,8 @@ double profile_height(const RoadProfile& p, double u) {
 
 class Composer {
 public:
-    Composer(const std::string& spec_path) : path_(spec_path) {}
+    Composer(const std::string& spec_path, std::size_t max_samples)
+        : path_(spec_path), max_samples_(max_samples) {}
 
     void line(std::string_view raw, std::size_t number) {
         at_ = path_ + ":" + std::to_string(number);
@@ -121,6 +122,7 @@ public:
             const unsigned long long seed = std::strtoull(w[3].c_str(), &end, 10);
             if (*end != '\0' || errno == ERANGE || w[3][0] == '-')
                 throw InputError(at_ + ": iso8608 seed " + text::quote(w[3]) + ": expected a whole number");
+            room_for(l);  // before the road is made, not after
             RoadProfile p;
             try {
                 p = iso8608_profile(c, l, route_.spacing_m, seed);
@@ -214,6 +216,15 @@ private:
         }
     }
 
+    // The route's samples with a segment of length_m more must stay within max_samples_.
+    void room_for(double length_m) const {
+        const double have =
+            route_.profile.distance_m.empty() ? 1.0 : static_cast<double>(route_.profile.distance_m.size());
+        if (have + length_m / route_.spacing_m > static_cast<double>(max_samples_) + 0.5)
+            throw InputError(at_ + ": the route would pass " +
+                             text::format_number(static_cast<double>(max_samples_)) + " samples");
+    }
+
     // Samples after the segment's start up to its end, continuing from the last height.
     void append(const std::string& kind, const std::string& text, double length_m,
                 const std::function<double(double)>& height) {
@@ -229,7 +240,9 @@ private:
         const std::size_t first = d.size() - 1;  // the index of the segment's start
         const double z0 = z.back();
         const auto n = static_cast<std::size_t>(std::llround(length_m / s));
-        if (first + n > 50000000) throw InputError(at_ + ": the route would pass 5e7 samples");
+        if (first + n > max_samples_)
+            throw InputError(at_ + ": the route would pass " +
+                             text::format_number(static_cast<double>(max_samples_)) + " samples");
         for (std::size_t i = 1; i <= n; ++i) {
             // The last sample is the segment's end: exactly there, and exactly
             // at the shape's end level (a half-sine's sin(pi) is not quite 0).
@@ -242,14 +255,16 @@ private:
     }
 
     std::string path_;
+    std::size_t max_samples_;
     std::string at_;
     ComposedRoute route_;
 };
 
 }  // namespace
 
-ComposedRoute compose_route(const std::string& spec_text, const std::string& spec_path) {
-    Composer composer(spec_path);
+ComposedRoute compose_route(const std::string& spec_text, const std::string& spec_path,
+                            std::size_t max_samples) {
+    Composer composer(spec_path, max_samples);
     text::LineReader lines(spec_text);
     std::string_view line;
     std::size_t number = 0;

@@ -16,6 +16,7 @@
 // least half a spacing (docs/replay.md says why).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,11 @@ struct ComposedRoute {
     double spacing_m = 0.05;
 };
 
-ComposedRoute compose_route(const std::string& spec_text, const std::string& spec_path);
+// max_samples: the longest route built, refused (InputError) before its
+// samples are made; the tool's 5e7 (2 500 km at 5 cm), a fuzzer's far fewer.
+inline constexpr std::size_t kMaxRouteSamples = 50000000;
+ComposedRoute compose_route(const std::string& spec_text, const std::string& spec_path,
+                            std::size_t max_samples = kMaxRouteSamples);
 ComposedRoute read_route_spec(const std::string& spec_path);
 
 }  // namespace halftruck::host

@@ -16,9 +16,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string text(reinterpret_cast<const char*>(data), size);
     if (text.find("file") != std::string::npos || size > 4096) return 0;
     try {
-        const auto route = halftruck::host::compose_route(text, "fuzz.spec");
+        // Routes up to 2 000 samples: the composer's checks are the same at any
+        // length, and a fuzzer that builds million-sample roads runs a few
+        // hundred inputs where it could run hundreds of thousands.
+        const auto route = halftruck::host::compose_route(text, "fuzz.spec", 2000);
         const auto& p = route.profile;
-        if (p.distance_m.size() > 2000000) return 0;  // long but valid: not this target's business
         const auto road = halftruck::RoadSource<double>::profile(
             {p.distance_m.data(), p.distance_m.size()}, {p.elevation_m.data(), p.elevation_m.size()});
         if (road.check() != halftruck::RoadStatus::ok) std::abort();

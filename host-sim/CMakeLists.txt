@@ -5,7 +5,10 @@ list(REMOVE_ITEM HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 file(GLOB HOST_PLATFORM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/platform/host/*.cpp)
 add_library(halftruck_host STATIC ${HOST_SOURCES} ${HOST_PLATFORM_SOURCES})
 target_include_directories(halftruck_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/platform/host)
-target_link_libraries(halftruck_host PUBLIC halftruck_core halftruck_platform)
+# FFTW (Debian's libfftw3-dev), found through pkg-config: ISO 8608 roads by one inverse FFT.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+target_link_libraries(halftruck_host PUBLIC halftruck_core halftruck_platform PRIVATE PkgConfig::FFTW3)
 # Where `halftruck parity` finds the bundled Belgian-block track by default.
 target_compile_definitions(halftruck_host PRIVATE HALFTRUCK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 

@@ -6,6 +6,7 @@
 
 #include "input_error.hpp"
 #include "input_text.hpp"
+#include "real_inverse_fft.hpp"
 
 namespace halftruck::host {
 
@@ -15,6 +16,8 @@ constexpr double kN0 = 0.1;      // cycle/m
 constexpr double kNMin = 0.011;  // cycle/m
 constexpr double kNMax = 2.83;   // cycle/m
 constexpr double kMaxSamples = 5e7;
+
+using Spectrum = RealInverseFft;
 
 // SplitMix64: a tiny, fully specified generator, so a seed means the same road
 // everywhere (std's distributions are not specified bit for bit).
@@ -51,47 +54,41 @@ RoadProfile iso8608_profile(char road_class, double length_m, double spacing_m, 
         throw InputError("--length-m " + text::format_number(length_m) + " at --spacing-m " +
                          text::format_number(spacing_m) + " makes " + text::format_number(samples) +
                          " samples (at most 5e7)");
-    // Frequency lines k / L inside the band; amplitude sqrt(2 G_d(n) dn) each, so
-    // the variance per line is G_d(n) dn.
-    const double dn = 1.0 / length_m;
+    // The profile is periodic over its M = samples - 1 spacings, its lines on
+    // the grid k / (M spacing): k / L itself when L is a whole number of
+    // spacings. Amplitude sqrt(2 G_d(n) dn) each, so the variance per line is
+    // G_d(n) dn.
+    const auto count = static_cast<std::size_t>(samples);
+    const std::size_t intervals = count - 1;
+    const double whole = std::round(length_m / spacing_m);
+    const double period_m = std::fabs(length_m / spacing_m - whole) <= 1e-9 * whole
+                                ? length_m
+                                : static_cast<double>(intervals) * spacing_m;
+    const double dn = 1.0 / period_m;
     const long first = static_cast<long>(std::ceil(kNMin / dn));
     // Only lines the spacing can carry: at or above its Nyquist frequency
-    // 1 / (2 spacing) a line's samples fold onto a line below and add to its
-    // variance (at 0.25 m by 30 to 90 % above 1.4 cycle/m).
-    const double nyquist = 0.5 / spacing_m;
+    // 1 / (2 spacing) (k >= M / 2) a line's samples fold onto a line below and
+    // add to its variance (at 0.25 m by 30 to 90 % above 1.4 cycle/m).
     long last = static_cast<long>(std::floor(kNMax / dn));
-    while (last >= first && static_cast<double>(last) * dn >= nyquist) --last;
-    std::vector<double> amplitude, omega, phase;
+    while (last >= first && 2 * static_cast<std::size_t>(last) >= intervals) --last;
+    // One inverse real FFT of the line spectrum, X_k = A_k e^(i phi_k) / 2, so
+    // that sample i is sum_k A_k cos(2 pi k i / M + phi_k): O(M log M) where
+    // one sinusoid per line over every sample was O(M^2). The phases come in
+    // line order from the seed, as before.
+    Spectrum spectrum(intervals);
     std::uint64_t state = seed;
     for (long k = first; k <= last; ++k) {
         const double n = static_cast<double>(k) * dn;
-        amplitude.push_back(std::sqrt(2.0 * iso8608_psd(road_class, n) * dn));
-        omega.push_back(2.0 * M_PI * n);
-        phase.push_back(2.0 * M_PI * static_cast<double>(next_random(state) >> 11) * 0x1.0p-53);
+        const double amplitude = std::sqrt(2.0 * iso8608_psd(road_class, n) * dn);
+        const double phase = 2.0 * M_PI * static_cast<double>(next_random(state) >> 11) * 0x1.0p-53;
+        spectrum.set(static_cast<std::size_t>(k), 0.5 * amplitude * std::cos(phase),
+                     0.5 * amplitude * std::sin(phase));
     }
     RoadProfile profile;
-    const auto count = static_cast<std::size_t>(samples);
     profile.distance_m.resize(count);
-    profile.elevation_m.resize(count);
     for (std::size_t i = 0; i < count; ++i) profile.distance_m[i] = static_cast<double>(i) * spacing_m;
-    // Each line's cosine by rotating a unit phasor one spacing per sample (a
-    // multiply-add instead of a cos), re-anchored exactly every 256 samples so
-    // rounding cannot build up.
-    for (std::size_t j = 0; j < amplitude.size(); ++j) {
-        const double step_cos = std::cos(omega[j] * spacing_m), step_sin = std::sin(omega[j] * spacing_m);
-        double re = 0.0, im = 0.0;
-        for (std::size_t i = 0; i < count; ++i) {
-            if (i % 256 == 0) {
-                const double angle = omega[j] * profile.distance_m[i] + phase[j];
-                re = std::cos(angle);
-                im = std::sin(angle);
-            }
-            profile.elevation_m[i] += amplitude[j] * re;
-            const double next_re = re * step_cos - im * step_sin;
-            im = re * step_sin + im * step_cos;
-            re = next_re;
-        }
-    }
+    profile.elevation_m = spectrum.inverse();
+    profile.elevation_m.push_back(profile.elevation_m.front());  // periodic: sample M is sample 0
     const double base = profile.elevation_m.front();
     for (double& z : profile.elevation_m) z -= base;
     return profile;

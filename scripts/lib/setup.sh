@@ -2,7 +2,7 @@
 # Sourced, not run. Every step is idempotent, so a second run costs seconds.
 
 # The Debian packages the host build and its tests need.
-HOST_PACKAGES=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox clang-format git time)
+HOST_PACKAGES=(cmake g++ make pkg-config libfftw3-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox clang-format git time)
 
 # The ECU images: the cross compiler with newlib, QEMU to run them, and Python
 # for the footprint and stack-usage reports (scripts/lib/*.py).

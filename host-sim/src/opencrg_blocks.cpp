@@ -12,7 +12,7 @@ constexpr std::size_t kHeaderColumns = 72;  // the format ignores what follows
 constexpr std::size_t kMaxKeyword = 31;
 
 constexpr const char* kKnownBlocks[] = {
-    "CT", "ROAD_CRG", "ROAD_CRG_MPRO", "KD_DEFINITION", "ROAD_CRG_OPTS", "ROAD_CRG_MODS"};
+    "CT", "ROAD_CRG", "ROAD_CRG_MPRO", "KD_DEFINITION", "ROAD_CRG_OPTS", "ROAD_CRG_MODS", "ROAD_CRG_FILE"};
 
 bool is_letter(char c) {
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
@@ -57,16 +57,13 @@ Block open_block(std::string_view line, std::size_t number, const HeaderBlocks& 
         fail_at(source, number,
                 text::quote(shown) + " is not a block keyword line ('$NAME', then only a '!' comment)");
     const std::string name = upper_case(key);
-    if (name == "ROAD_CRG_FILE")
-        fail_at(source, number,
-                "$ROAD_CRG_FILE: references to other files are not supported; give the file with the data");
     bool known = false;
     for (const char* k : kKnownBlocks) known = known || name == k;
     if (!known)
         fail_at(source, number,
                 "unknown block " + text::quote(shown) +
-                    " (expected $CT, $ROAD_CRG, $ROAD_CRG_MPRO, $KD_DEFINITION, $ROAD_CRG_OPTS or "
-                    "$ROAD_CRG_MODS)");
+                    " (expected $CT, $ROAD_CRG, $ROAD_CRG_MPRO, $KD_DEFINITION, $ROAD_CRG_OPTS, "
+                    "$ROAD_CRG_MODS or $ROAD_CRG_FILE)");
     if (const Block* earlier = seen.find(name))
         fail_at(source, number,
                 "a second $" + name + " block (the first is at line " + std::to_string(earlier->line) +
@@ -139,6 +136,10 @@ HeaderBlocks split_header(std::string_view bytes, const std::string& source) {
     }
     if (in_block)
         throw InputError(source + ": " + opened(out.blocks.back()) + " is never closed (no '$' line)");
+    if (out.find("ROAD_CRG_FILE")) {  // the data are in the file it names
+        out.data_offset = bytes.size();
+        return out;
+    }
     throw InputError(source + ": the header has no '$$$$' separator line, so the file has no road data");
 }
 

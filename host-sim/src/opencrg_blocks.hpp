@@ -25,14 +25,15 @@ struct Block {
 
 struct HeaderBlocks {
     std::vector<Block> blocks;       // in file order; $CT is the first
-    std::size_t separator_line = 0;  // the "$$$$" line
+    std::size_t separator_line = 0;  // the "$$$$" line; 0 in a file with only a $ROAD_CRG_FILE reference
     std::size_t data_offset = 0;     // first byte after it
     const Block* find(std::string_view name) const;
 };
 
 // InputError naming the file and line for a file that does not start with $CT,
 // unknown or repeated blocks, a block opened inside another or never closed,
-// text outside the blocks, and a missing separator.
+// text outside the blocks, and a missing separator (unless a $ROAD_CRG_FILE
+// block names the file with the data).
 HeaderBlocks split_header(std::string_view bytes, const std::string& source);
 
 // "KEY = VALUE" of a parameter line; InputError naming the line without '='.

@@ -23,7 +23,7 @@ std::string normalized(std::string_view s) {
 struct Parser {
     const std::string& source;
     ChannelDefs defs;
-    std::size_t phi_line = 0, slope_line = 0, bank_line = 0;
+    std::size_t phi_line = 0, slope_line = 0, bank_line = 0, x_line = 0, y_line = 0;
 
     [[noreturn]] void fail(std::size_t line, const std::string& what) const {
         fail_at(source, line, "$KD_DEFINITION: " + what);
@@ -50,9 +50,11 @@ struct Parser {
              rest.remove_prefix(comma + 1))
             f.push_back(text::trim(rest.substr(0, comma)));
         f.push_back(text::trim(rest));
-        if (normalized(f[0]) != "reference line u" || f.size() < 2 || lower_case(f[1]) != "m" || f.size() > 4)
+        const std::string name = normalized(f[0]);
+        if ((name != "reference line u" && name != "reference line x") || f.size() < 2 ||
+            lower_case(f[1]) != "m" || f.size() > 4)
             fail(l.number, text::quote(l.text) + ": expected 'U:reference line u,m[,START[,INCREMENT]]'");
-        UChannel u{l.number, std::nullopt, std::nullopt};
+        UChannel u{l.number, std::nullopt, std::nullopt, name == "reference line x"};
         for (std::size_t i = 2; i < f.size(); ++i) {
             if (f[i].empty()) continue;
             double v = 0.0;
@@ -76,7 +78,9 @@ struct Parser {
         static const Known kKnown[] = {
             {"reference line phi", "rad", &ChannelDefs::phi, &Parser::phi_line},
             {"reference line slope", "m/m", &ChannelDefs::slope, &Parser::slope_line},
-            {"reference line banking", "m/m", &ChannelDefs::bank, &Parser::bank_line}};
+            {"reference line banking", "m/m", &ChannelDefs::bank, &Parser::bank_line},
+            {"reference line x", "m", &ChannelDefs::x, &Parser::x_line},
+            {"reference line y", "m", &ChannelDefs::y, &Parser::y_line}};
         for (const Known& k : kKnown) {
             if (name != k.name) continue;
             if (lower_case(unit) != k.unit)
@@ -90,7 +94,7 @@ struct Parser {
         }
         fail(l.number,
              text::quote(l.text) +
-                 ": reference line channels other than phi, slope and banking (x, y, u) are not supported");
+                 ": reference line channels other than phi, slope, banking, x and y are not supported");
     }
 
     void long_section(const HeaderLine& l, const std::string& name, std::string_view unit) {
@@ -169,6 +173,14 @@ ChannelDefs parse_channels(const Block& block, const std::string& source) {
         p.fail(block.line, "needs at least two 'D:long section' channels, found " +
                                std::to_string(p.defs.sections.size()));
     if (!p.defs.by_position) p.check_numbers(block);
+    if (p.x_line && !p.y_line)
+        p.fail(p.x_line, "D:reference line x needs a 'D:reference line y' channel too");
+    if (p.y_line && !p.x_line)
+        p.fail(p.y_line, "D:reference line y needs a 'D:reference line x' channel too");
+    if (p.x_line && p.phi_line)
+        p.fail(p.phi_line,
+               "the reference line is given both by its heading (phi) and by its points (x, y, line " +
+                   std::to_string(p.x_line) + "); give one");
     return p.defs;
 }
 

@@ -18,10 +18,14 @@ struct LongSection {
     std::size_t line = 0;
 };
 
-// "U:reference line u,m,START,INCREMENT": both numbers optional.
+// "U:reference line u,m,START,INCREMENT": both numbers optional. The files of
+// OpenCRG's own distribution also write the virtual u channel as
+// "U:reference line x" (for viewing in IPLOS tools): its numbers are not u's,
+// and $ROAD_CRG alone defines u then.
 struct UChannel {
     std::size_t line = 0;
     std::optional<double> start, increment;
+    bool x_spelling = false;
 };
 
 struct ChannelDefs {
@@ -31,6 +35,7 @@ struct ChannelDefs {
     std::vector<LongSection> sections;  // in channel order
     bool by_position = false;
     std::optional<std::size_t> phi, slope, bank;  // channel indices
+    std::optional<std::size_t> x, y;              // a reference line given by its points (both or neither)
     std::optional<UChannel> u;
 
     bool binary() const { return format == "KRBI" || format == "KDBI"; }
@@ -40,7 +45,8 @@ struct ChannelDefs {
 // InputError naming the line for a missing or unknown format, a line that is
 // not "#:", "U:" or "D:", a wrong unit, repeated channels, long sections mixing
 // numbers and positions or numbered other than 1..N, fewer than two of them,
-// and "reference line" channels other than phi, slope and banking. Other data
+// "reference line" channels other than phi, slope, banking, x and y, and x
+// without y or either beside phi. Other data
 // channels (friction, ...) are counted and otherwise left alone.
 ChannelDefs parse_channels(const Block& block, const std::string& source);
 

@@ -24,7 +24,8 @@ bool same(double a, double b) {
 double u_value(const std::optional<Param>& header, const std::optional<UChannel>& u,
                std::optional<double> UChannel::*field, const char* what, double fallback,
                const std::string& source) {
-    const std::optional<double> from_u = u ? (*u).*field : std::nullopt;
+    // "U:reference line x" carries x for viewing, not u: $ROAD_CRG alone defines u.
+    const std::optional<double> from_u = u && !u->x_spelling ? (*u).*field : std::nullopt;
     if (header && from_u && !same(header->value, *from_u))
         fail_at(source, u->line,
                 "$KD_DEFINITION: U:reference line u: " + std::string(what) + " " + num(*from_u) +

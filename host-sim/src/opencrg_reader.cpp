@@ -3,6 +3,8 @@
 #include "opencrg_reader.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <limits>
 
 #include "input_error.hpp"
@@ -82,8 +84,86 @@ bool turns(const std::vector<double>& phi) {
     return false;
 }
 
+// Heading per segment from reference line points (x, y per row): the segment
+// lengths must be the u increment, or u would not be the distance along the line.
+std::vector<double> heading_from_points(const Payload& data, std::size_t xc, std::size_t yc,
+                                        double increment) {
+    const std::vector<double> x = reference_channel(data, xc, false, 1e7, "x");
+    const std::vector<double> y = reference_channel(data, yc, false, 1e7, "y");
+    std::vector<double> phi(data.rows, 0.0);
+    double extent = 0.0;
+    for (std::size_t r = 0; r < data.rows; ++r) extent = std::max({extent, std::fabs(x[r]), std::fabs(y[r])});
+    const double tolerance = 0.01 * increment + 1e-6 * extent;  // float32 points far from the origin
+    for (std::size_t r = 1; r < data.rows; ++r) {
+        const double dx = x[r] - x[r - 1], dy = y[r] - y[r - 1];
+        const double length = std::hypot(dx, dy);
+        if (!(std::fabs(length - increment) <= tolerance))
+            throw InputError(data.location(r, xc) + ": data row " + std::to_string(r + 1) +
+                             ": the reference line points (" + num(x[r - 1]) + ", " + num(y[r - 1]) +
+                             ") and (" + num(x[r]) + ", " + num(y[r]) + ") are " + num(length) +
+                             " m apart, but REFERENCE_LINE_INCREMENT is " + num(increment) + " m");
+        phi[r] = std::atan2(dy, dx);
+    }
+    phi[0] = phi[1];
+    return phi;
+}
+
+// The modifiers of $ROAD_CRG_MODS, applied as the OpenCRG APIs apply them on
+// loading: scaling, then the vertical placing (by reference point, or by offset).
+void apply_modifiers(CrgSurface& s, const crg::Evaluation& e, const std::string& source) {
+    s.modifiers = e.applied;
+    for (double& z : s.elevation_m) z *= e.scale_z_grid;
+    const auto scaled = [&](std::vector<double>& channel, double& constant, double scale, const char* what) {
+        constant *= scale;
+        for (double& v : channel) v *= scale;
+        for (std::size_t r = 0; r < channel.size(); ++r)
+            if (!(std::fabs(channel[r]) <= 1.0))
+                throw InputError(source + ": $ROAD_CRG_MODS: SCALE_" + what + " makes the " + what +
+                                 " of data row " + std::to_string(r + 1) + " " + num(channel[r]) +
+                                 ", beyond +-1 m/m");
+        if (!(std::fabs(constant) <= 1.0))
+            throw InputError(source + ": $ROAD_CRG_MODS: SCALE_" + what + " makes the constant " + what +
+                             " " + num(constant) + ", beyond +-1 m/m");
+    };
+    scaled(s.slope, s.constant_slope, e.scale_slope, "SLOPE");
+    scaled(s.bank, s.constant_bank, e.scale_banking, "BANKING");
+    s.u_start_m *= e.scale_length;
+    s.u_end_m *= e.scale_length;
+    s.u_increment_m *= e.scale_length;
+    for (double& v : s.v_m) v *= e.scale_width;
+    s.grid_nan_mode = e.grid_nan_mode;
+    s.grid_nan_offset_m = e.grid_nan_offset_m;
+    double shift = e.refline_offset_z_m;
+    if (e.by_refpoint) {
+        const double u = e.refpoint_u.value_or(s.u_start_m + e.refpoint_u_fraction.value_or(0.0) *
+                                                                 (s.u_end_m - s.u_start_m)) +
+                         e.refpoint_u_offset_m;
+        const double v =
+            (e.refpoint_v_fraction ? s.v_m.front() + *e.refpoint_v_fraction * (s.v_m.back() - s.v_m.front())
+                                   : e.refpoint_v.value_or(0.0)) +
+            e.refpoint_v_offset_m;
+        const std::string at = e.refpoint_source + ":" + std::to_string(e.refpoint_line) +
+                               ": $ROAD_CRG_MODS: the reference point u = " + num(u) + " m, v = " + num(v) +
+                               " m";
+        if (!(u >= s.u_start_m - 1e-9 && u <= s.u_end_m + 1e-9 && v >= s.v_m.front() - 1e-9 &&
+              v <= s.v_m.back() + 1e-9))
+            throw InputError(at + " lies outside the surface (u " + num(s.u_start_m) + " to " +
+                             num(s.u_end_m) + " m, v " + num(s.v_m.front()) + " to " + num(s.v_m.back()) +
+                             " m)");
+        double z = 0.0;
+        try {
+            z = crg_elevation_at(s, u, v);
+        } catch (const InputError& error) {
+            throw InputError(at + ": " + error.what());
+        }
+        shift = e.refpoint_z_m - z;  // by reference point: REFLINE_OFFSET_Z does not apply
+    }
+    s.z_start_m += shift;
+    s.z_end_m += shift;
+}
+
 CrgSurface assemble(const std::string& source, const crg::ChannelDefs& defs, const crg::RoadParams& params,
-                    const crg::GridLayout& layout, const crg::BorderV& border, const Payload& data) {
+                    const crg::GridLayout& layout, const crg::Evaluation& evaluation, const Payload& data) {
     CrgSurface s;
     s.source_name = source;
     s.format = defs.format;
@@ -99,6 +179,10 @@ CrgSurface assemble(const std::string& source, const crg::ChannelDefs& defs, con
         s.phi_rad[0] = params.phi_start ? params.phi_start->value : 0.0;  // as the C API does
         s.curved = turns(s.phi_rad);
     }
+    if (defs.x && defs.y) {
+        s.phi_rad = heading_from_points(data, *defs.x, *defs.y, s.u_increment_m);
+        s.curved = turns(s.phi_rad);
+    }
     if (defs.slope) s.slope = reference_channel(data, *defs.slope, true, 1.0, "slope");
     if (defs.bank) s.bank = reference_channel(data, *defs.bank, false, 1.0, "banking");
     s.constant_slope =
@@ -108,37 +192,145 @@ CrgSurface assemble(const std::string& source, const crg::ChannelDefs& defs, con
     s.z_start_m = params.z_start ? params.z_start->value : 0.0;
     s.has_z_end = params.z_end.has_value();
     s.z_end_m = params.z_end ? params.z_end->value : 0.0;
-    s.border_mode_v = border.mode;
-    s.border_offset_v_m = border.offset_m;
+    s.border_mode_v = evaluation.border_mode_v;
+    s.border_offset_v_m = evaluation.border_offset_v_m;
+    apply_modifiers(s, evaluation, source);
     return s;
+}
+
+constexpr std::size_t kMaxReferenceDepth = 16;
+
+// Where a referencing file's own $ROAD_CRG_OPTS / $ROAD_CRG_MODS came from:
+// they replace the referenced file's, outermost first.
+struct Replacing {
+    const crg::Block* opts = nullptr;
+    std::string opts_source;
+    bool has_opts = false;
+    const crg::Block* mods = nullptr;
+    std::string mods_source;
+    bool has_mods = false;
+};
+
+struct Visit {
+    std::string name, identity;
+};
+
+// The path a $ROAD_CRG_FILE block names: its lines joined; a leading "$NAME"
+// (up to the first '/') replaced by that environment variable; relative to
+// the referencing file's folder.
+std::string reference_path(const crg::Block& file, const std::string& source) {
+    std::string path;
+    for (const crg::HeaderLine& l : file.lines) path += std::string(l.text);
+    if (path.empty())
+        crg::fail_at(source, file.line, "$ROAD_CRG_FILE names no file (the block has no file name line)");
+    if (path.front() == '$') {
+        const std::size_t slash = path.find('/');
+        const std::string name = path.substr(1, slash == std::string::npos ? std::string::npos : slash - 1);
+        const char* value = name.empty() ? nullptr : std::getenv(name.c_str());
+        if (!value)
+            crg::fail_at(source, file.lines.front().number,
+                         "$ROAD_CRG_FILE " + text::quote(path) + ": the environment variable " +
+                             text::quote(name) + " is not set");
+        path = std::string(value) + (slash == std::string::npos ? "" : path.substr(slash));
+    }
+    const std::size_t folder = source.find_last_of('/');
+    if (path.front() != '/' && folder != std::string::npos) path = source.substr(0, folder + 1) + path;
+    return path;
+}
+
+CrgSurface parse_level(const std::string& bytes, const std::string& source, std::vector<Visit>& chain,
+                       const CrgFileLoader& loader, const Replacing& outer) {
+    const crg::HeaderBlocks blocks = crg::split_header(bytes, source);
+    Replacing replacing = outer;
+    if (!replacing.has_opts && blocks.find("ROAD_CRG_OPTS")) {
+        replacing.opts = blocks.find("ROAD_CRG_OPTS");
+        replacing.opts_source = source;
+    }
+    if (!replacing.has_mods && blocks.find("ROAD_CRG_MODS")) {
+        replacing.mods = blocks.find("ROAD_CRG_MODS");
+        replacing.mods_source = source;
+    }
+    if (const crg::Block* file = blocks.find("ROAD_CRG_FILE")) {
+        for (const char* own : {"ROAD_CRG", "KD_DEFINITION"})
+            if (const crg::Block* b = blocks.find(own))
+                crg::fail_at(source, b->line,
+                             "$" + std::string(own) + " beside $ROAD_CRG_FILE (line " +
+                                 std::to_string(file->line) +
+                                 "): a file that references another holds no data of its own");
+        if (blocks.separator_line)
+            crg::fail_at(source, blocks.separator_line,
+                         "data after a $ROAD_CRG_FILE reference (line " + std::to_string(file->line) +
+                             "): a file that references another holds no data of its own");
+        const std::string path = reference_path(*file, source);
+        const std::size_t at_line = file->lines.front().number;
+        if (!loader)
+            crg::fail_at(source, at_line,
+                         "$ROAD_CRG_FILE " + text::quote(path) + ": references are read from files only");
+        if (chain.size() >= kMaxReferenceDepth)
+            crg::fail_at(
+                source, at_line,
+                "$ROAD_CRG_FILE: more than " + std::to_string(kMaxReferenceDepth) + " references deep");
+        CrgFile next;
+        try {
+            next = loader(path);
+        } catch (const InputError& error) {
+            crg::fail_at(source, at_line, "$ROAD_CRG_FILE: " + std::string(error.what()));
+        }
+        for (std::size_t i = 0; i < chain.size(); ++i) {
+            if (chain[i].identity != next.identity) continue;
+            std::string loop;
+            for (std::size_t j = i; j < chain.size(); ++j) loop += text::quote(chain[j].name) + " -> ";
+            crg::fail_at(source, at_line,
+                         "$ROAD_CRG_FILE: the file references form a loop: " + loop + text::quote(path));
+        }
+        replacing.has_opts = replacing.has_opts || blocks.find("ROAD_CRG_OPTS");
+        replacing.has_mods = replacing.has_mods || blocks.find("ROAD_CRG_MODS");
+        chain.push_back({path, next.identity});
+        CrgSurface s = parse_level(next.bytes, path, chain, loader, replacing);
+        s.referenced_by.insert(s.referenced_by.begin(), source);
+        return s;
+    }
+    const crg::Block* road = blocks.find("ROAD_CRG");
+    const crg::Block* kd = blocks.find("KD_DEFINITION");
+    if (!road)
+        throw InputError(source + ": no $ROAD_CRG block (it must give at least REFERENCE_LINE_INCREMENT)");
+    if (!kd) throw InputError(source + ": no $KD_DEFINITION block (the data format and channels)");
+    const crg::RoadParams params = crg::parse_road_params(*road, source);
+    const crg::ChannelDefs defs = crg::parse_channels(*kd, source);
+    const crg::Evaluation evaluation =
+        crg::parse_options(replacing.opts, replacing.opts_source, replacing.mods, replacing.mods_source);
+    const crg::GridLayout layout = crg::grid_layout(params, defs, source);
+    const Payload data = defs.binary() ? crg::read_binary_payload(bytes, blocks, defs, layout, source)
+                                       : crg::read_ascii_payload(bytes, blocks, defs, layout, source);
+    if (data.rows < 2)
+        throw InputError(source + ": " + std::to_string(data.rows) + " data row(s) after the header (line " +
+                         std::to_string(blocks.separator_line) + "); an OpenCRG surface needs at least two");
+    return assemble(source, defs, params, layout, evaluation, data);
+}
+
+CrgSurface parse_root(const std::string& bytes, const std::string& source, const std::string& identity,
+                      const CrgFileLoader& loader) {
+    std::vector<Visit> chain{{source, identity}};
+    return parse_level(bytes, source, chain, loader, Replacing{});
+}
+
+std::string identity_of(const std::string& path) {
+    std::error_code error;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, error);
+    return error ? path : canonical.string();
 }
 
 }  // namespace
 
-CrgSurface parse_crg(const std::string& bytes, const std::string& source_name) {
-    const crg::HeaderBlocks blocks = crg::split_header(bytes, source_name);
-    const crg::Block* road = blocks.find("ROAD_CRG");
-    const crg::Block* kd = blocks.find("KD_DEFINITION");
-    if (!road)
-        throw InputError(source_name +
-                         ": no $ROAD_CRG block (it must give at least REFERENCE_LINE_INCREMENT)");
-    if (!kd) throw InputError(source_name + ": no $KD_DEFINITION block (the data format and channels)");
-    const crg::RoadParams params = crg::parse_road_params(*road, source_name);
-    const crg::ChannelDefs defs = crg::parse_channels(*kd, source_name);
-    const crg::BorderV border =
-        crg::parse_options(blocks.find("ROAD_CRG_OPTS"), blocks.find("ROAD_CRG_MODS"), source_name);
-    const crg::GridLayout layout = crg::grid_layout(params, defs, source_name);
-    const Payload data = defs.binary() ? crg::read_binary_payload(bytes, blocks, defs, layout, source_name)
-                                       : crg::read_ascii_payload(bytes, blocks, defs, layout, source_name);
-    if (data.rows < 2)
-        throw InputError(source_name + ": " + std::to_string(data.rows) +
-                         " data row(s) after the header (line " + std::to_string(blocks.separator_line) +
-                         "); an OpenCRG surface needs at least two");
-    return assemble(source_name, defs, params, layout, border, data);
+CrgSurface parse_crg(const std::string& bytes, const std::string& source_name, const CrgFileLoader& loader) {
+    return parse_root(bytes, source_name, source_name, loader);
 }
 
 CrgSurface read_crg(const std::string& path) {
-    return parse_crg(text::read_file(path), path);
+    const CrgFileLoader from_disk = [](const std::string& p) {
+        return CrgFile{text::read_file(p), identity_of(p)};
+    };
+    return parse_root(text::read_file(path), path, identity_of(path), from_disk);
 }
 
 }  // namespace halftruck::host

@@ -371,8 +371,13 @@ TEST(OpenCrgOptions, BorderModeVActsBeyondTheOuterSections) {
     EXPECT_THAT(input_error_message([&] { track("BORDER_MODE_V = 0\n", 1.5); }),
                 HasSubstr("t.crg: track v = 1.5 m is beyond the long sections (v = -1 to 1 m), where "
                           "$ROAD_CRG_OPTS BORDER_MODE_V = 0 gives no value"));
-    EXPECT_THAT(input_error_message([&] { track("BORDER_MODE_V = 3\n", 1.5); }),
-                HasSubstr("BORDER_MODE_V = 3 gives values this reader does not support"));
+    // Repeat: the surface again from its right edge (1.5 is -0.5 of the next copy);
+    // reflect: mirrored at its left edge (1.5 is 0.5).
+    EXPECT_EQ(track("BORDER_MODE_V = 3\n", 1.5), track("", -0.5));
+    EXPECT_EQ(track("BORDER_MODE_V = 4\n", 1.5), track("", 0.5));
+    EXPECT_EQ(track("BORDER_MODE_V = 4\n", -2.25), track("", 0.25));
+    EXPECT_THAT(input_error_message([&] { track("BORDER_MODE_V = 3\nBORDER_OFFSET_V = 1\n", 1.5); }),
+                HasSubstr("BORDER_OFFSET_V = 1 with BORDER_MODE_V = 3 (repeat or reflect) is not supported"));
 }
 
 TEST(OpenCrgTrack, BankingAddsBankTimesV) {
@@ -501,7 +506,8 @@ const std::map<std::string, std::string> kBroken = {
      ":12: $ROAD_CRG: REFERENCE_LINE_END_S: '0.02' differs from the start value"},
     {"extra_value.crg", ":19: data row 1: ' 0.0300000' after the last value; a row has 3 values"},
     {"fewer_rows.crg", ": the data end after 4 rows (line 22), but the header declares 5 rows"},
-    {"file_reference.crg", ":18: $ROAD_CRG_FILE: references to other files are not supported"},
+    {"file_reference.crg",
+     ":4: $ROAD_CRG beside $ROAD_CRG_FILE (line 18): a file that references another holds no"},
     {"huge_declared.crg", ":6: $ROAD_CRG: u 0 to 1e6 by 1e-12 declares 1e+18 rows of 3 channels, more than"},
     {"increment_huge.crg", ":7: $ROAD_CRG: REFERENCE_LINE_INCREMENT: '1e300' is more than 1000 m"},
     {"increment_overflow.crg", ":6: $ROAD_CRG: REFERENCE_LINE_INCREMENT: '1e308' is more than 1000 m"},
@@ -521,12 +527,12 @@ const std::map<std::string, std::string> kBroken = {
     {"missing_section_number.crg", ":12: $KD_DEFINITION: long sections are numbered 1 to 3, but number 3 is"},
     {"mixed_sections.crg",
      ":16: $KD_DEFINITION: 'D:long section at v = 0.5,m': long sections must be given all"},
-    {"mods_grid_nan_mode.crg", ":19: $ROAD_CRG_MODS: GRID_NAN_MODE = '1' replaces missing values"},
-    {"mods_refline_offset_z.crg", ":19: $ROAD_CRG_MODS: REFLINE_OFFSET_Z = '10.0' shifts every elevation"},
-    {"mods_refpoint.crg", ":19: $ROAD_CRG_MODS: REFPOINT_X = '100.0' shifts every elevation"},
-    {"mods_scale_slope.crg", ":19: $ROAD_CRG_MODS: scale_slope = '10' scales the slope"},
-    {"mods_scale_z.crg",
-     ":19: $ROAD_CRG_MODS: SCALE_Z_GRID = '2.0' scales the elevation grid, which changes"},
+    {"mods_grid_nan_mode.crg", ":19: $ROAD_CRG_MODS: GRID_NAN_MODE: '3' is not one of 0 to 2"},
+    {"mods_refline_offset_z.crg", ":19: $ROAD_CRG_MODS: REFLINE_OFFSET_Z: '1e6' is beyond +-100 km"},
+    {"mods_refpoint.crg",
+     ":19: $ROAD_CRG_MODS: the reference point u = 100 m, v = 0 m lies outside the surface"},
+    {"mods_scale_slope.crg", ":19: $ROAD_CRG_MODS: scale_slope: '1000' is beyond +-100"},
+    {"mods_scale_z.crg", ":19: $ROAD_CRG_MODS: SCALE_Z_GRID: '2e9' is beyond +-100"},
     {"mods_unknown.crg", ":19: $ROAD_CRG_MODS: unknown entry 'SCALE_HEIGHT'"},
     {"more_rows.crg", ":24: more data than the header declares: this would be row 6 of 5 rows"},
     {"never_closed.crg", ": the $ROAD_CRG block opened at line 4 is never closed"},
@@ -540,7 +546,7 @@ const std::map<std::string, std::string> kBroken = {
     {"opts_smoothing.crg", ":19: $ROAD_CRG_OPTS: BORDER_SMOOTH_UBEG = '5.0' fades the elevation in"},
     {"phi_unit.crg", ":14: $KD_DEFINITION: D:reference line phi: unit 'deg', expected 'rad'"},
     {"record_too_long.crg", ":19: data row 1: a record of 90 characters; LRFI records hold at most 80"},
-    {"refline_x_channel.crg", ":14: $KD_DEFINITION: 'D:reference line x,m': reference line channels other"},
+    {"refline_x_channel.crg", ":14: $KD_DEFINITION: D:reference line x needs a 'D:reference line y' channel"},
     {"row_cut_short.crg", ": the file ends inside data row 5 (after line 34); a row of 10 values takes 2"},
     {"section_unit.crg",
      ":16: $KD_DEFINITION: 'D:long section 3,mm': the unit of a long section must be 'm'"},

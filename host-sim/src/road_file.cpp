@@ -1,5 +1,6 @@
 #include "road_file.hpp"
 
+#include "erd_profile.hpp"
 #include "input_error.hpp"
 #include "input_text.hpp"
 #include "opencrg_reader.hpp"
@@ -25,6 +26,10 @@ bool is_opencrg_file(const std::string& path) {
     return ending_of(path) == ".crg";
 }
 
+bool is_erd_file(const std::string& path) {
+    return ending_of(path) == ".erd";
+}
+
 std::pair<double, double> parse_band(const std::string& text) {
     const auto colon = text.find(':');
     double v1 = 0.0, v2 = 0.0;
@@ -38,9 +43,17 @@ std::pair<double, double> parse_band(const std::string& text) {
 RoadFile read_road_file(const std::string& path, const RoadFileOptions& options) {
     const std::string ending = ending_of(path);
     RoadFile road;
-    if (ending == ".csv") {
-        if (options.track_v_m || options.band_v_m)
-            throw InputError(text::quote(path) + ": --track-v and --band apply to OpenCRG (.crg) files only");
+    if (ending != ".crg" && (options.track_v_m || options.band_v_m))
+        throw InputError(text::quote(path) + ": --track-v and --band apply to OpenCRG (.crg) files only");
+    if (ending != ".erd" && options.channel)
+        throw InputError(text::quote(path) + ": --channel applies to ERD profilometer files (.erd) only");
+    if (ending == ".erd") {
+        const ErdFile erd = read_erd(path);
+        const std::size_t c = erd_channel_index(erd, options.channel);
+        road.profile = erd_profile(erd, options.channel);
+        road.description = "ERD " + text::quote_name(path) + " channel " + std::to_string(c + 1) + " " +
+                           text::quote(erd.names[c]) + (erd.binary ? " (binary data)" : "");
+    } else if (ending == ".csv") {
         road.profile = read_road_csv(path);
         road.description = "profile " + text::quote_name(path);
     } else if (ending == ".crg") {
@@ -74,7 +87,7 @@ RoadFile read_road_file(const std::string& path, const RoadFileOptions& options)
         }
     } else {
         throw InputError(text::quote(path) + ": unknown road file type " + text::quote(ending) +
-                         " (expected .csv or .crg)");
+                         " (expected .csv, .crg or .erd)");
     }
     if (options.detrend) {
         detrend(road.profile);

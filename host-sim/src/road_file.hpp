@@ -13,6 +13,7 @@ namespace halftruck::host {
 struct RoadFileOptions {
     std::optional<double> track_v_m;                    // OpenCRG: lateral offset of the wheel track
     std::optional<std::pair<double, double>> band_v_m;  // OpenCRG: mean over v1..v2 instead
+    std::optional<std::string> channel;                 // ERD: the profile channel, by name or number
     bool detrend = false;
     std::optional<double> envelope_m;  // contact-patch length for enveloping
     bool follow_grade = false;         // on its run-up grade, its run-out continued (follow_grade())
@@ -24,12 +25,15 @@ struct RoadFile {
     double run_out_grade = 0.0;  // --follow-grade: the grade beyond its last sample (m/m)
 };
 
-// By the file's ending: .csv or .crg. InputError for any other ending, for
-// OpenCRG options given with a CSV file, and for both --track-v and --band.
+// By the file's ending: .csv, .crg or .erd (a profilometer file, its data as
+// text or in a .bin beside it). InputError for any other ending, for OpenCRG
+// options given with another kind, --channel with a file that has no
+// channels, and for both --track-v and --band.
 RoadFile read_road_file(const std::string& path, const RoadFileOptions& options);
 
 // By the file's ending, in any letter case, as read_road_file decides.
 bool is_opencrg_file(const std::string& path);
+bool is_erd_file(const std::string& path);
 
 // "V1:V2" as given to --band.
 std::pair<double, double> parse_band(const std::string& text);

@@ -131,7 +131,8 @@ public:
         } else if (kind == "file") {
             if (w.size() < 2)
                 throw InputError(at_ +
-                                 ": expected 'file PATH [track-v=V] [band=V1:V2] [detrend] [envelope-m=L]'");
+                                 ": expected 'file PATH [track-v=V] [band=V1:V2] [channel=NAME|N] [detrend] "
+                                 "[envelope-m=L]'");
             RoadFileOptions options;
             for (std::size_t i = 2; i < w.size(); ++i) option(w[i], options);
             const std::string file = w[1][0] == '/' ? w[1] : directory_of(path_) + w[1];
@@ -208,9 +209,11 @@ private:
             (key == "track-v" ? o.track_v_m : o.envelope_m) = v;
         } else if (key == "band" && eq != std::string::npos) {
             o.band_v_m = parse_band(value);
+        } else if (key == "channel" && eq != std::string::npos && !value.empty()) {
+            o.channel = value;
         } else {
             throw InputError(at_ + ": file option " + text::quote(word) +
-                             ": expected track-v=V, band=V1:V2, detrend or envelope-m=L");
+                             ": expected track-v=V, band=V1:V2, channel=NAME|N, detrend or envelope-m=L");
         }
     }
 

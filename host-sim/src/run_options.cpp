@@ -40,6 +40,7 @@ std::vector<OptionSpec> road_file_option_specs() {
         {"track-v", true, false, "V",
          "OpenCRG: lateral offset of the wheel track, m (default 0: the reference line)"},
         {"band", true, false, "V1:V2", "OpenCRG: take the mean of the long sections from V1 to V2 m instead"},
+        {"channel", true, false, "NAME|N", "ERD profilometer file: the profile channel, by name or number"},
         {"detrend", false, false, "", "remove the recorded profile's grade (least-squares line)"},
         {"envelope-m", true, false, "L", "average the recorded profile over a tire contact patch of L m"},
     };
@@ -96,9 +97,10 @@ HostRoad road_from(const ParsedOptions& options) {
     RoadFileOptions file_options = road_file_options_from(options);
     file_options.follow_grade = options.has("follow-grade");
     if (!file && (file_options.track_v_m || file_options.band_v_m || file_options.detrend ||
-                  file_options.envelope_m || file_options.follow_grade))
-        throw InputError(options.command +
-                         ": --track-v, --band, --detrend, --envelope-m and --follow-grade need --road-file");
+                  file_options.envelope_m || file_options.follow_grade || file_options.channel))
+        throw InputError(
+            options.command +
+            ": --track-v, --band, --channel, --detrend, --envelope-m and --follow-grade need --road-file");
     if (spec) return HostRoad::from_spec(parse_road_spec(*spec));
     if (file) return HostRoad::from_file(*file, file_options);
     throw InputError(options.command + ": no road: give --road SPEC or --road-file FILE.csv");
@@ -108,6 +110,7 @@ RoadFileOptions road_file_options_from(const ParsedOptions& options) {
     RoadFileOptions file_options;
     file_options.track_v_m = options.number("track-v");
     if (const auto band = options.value("band")) file_options.band_v_m = parse_band(*band);
+    file_options.channel = options.value("channel");
     file_options.detrend = options.has("detrend");
     file_options.envelope_m = options.number("envelope-m");
     return file_options;

@@ -170,10 +170,11 @@ IriResult road_iri(const RoadProfile& profile, const std::string& source, double
         }
     }
     r.iri_m_per_km = 1000.0 * total / static_cast<double>(steps);
+    const double x0 = profile.distance_m.front();
     for (std::size_t k = 0; k < segment_count; ++k) {
         IriSegment seg;
-        seg.from_m = static_cast<double>(k) * segment_m;
-        seg.to_m = std::min(length, static_cast<double>(k + 1) * segment_m);
+        seg.from_m = x0 + static_cast<double>(k) * segment_m;
+        seg.to_m = x0 + std::min(length, static_cast<double>(k + 1) * segment_m);
         if (seg_steps[k] == 0 && k + 1 == segment_count && k > 0) {
             // A remainder past the last smoothed slope: part of the segment before.
             r.segments.back().to_m = seg.to_m;

@@ -25,7 +25,7 @@ struct GoldenCar {
 };
 
 struct IriSegment {
-    double from_m = 0.0, to_m = 0.0;  // distance from the profile's first sample
+    double from_m = 0.0, to_m = 0.0;  // along the profile's distance (its first sample's and on)
     double iri_m_per_km = 0.0;
 };
 
@@ -40,7 +40,7 @@ struct IriResult {
 // InputError (naming `source`) for a profile that is shorter than its moving
 // average plus one spacing, coarser than 0.3 m, or that would need more than
 // 5e7 samples to be made uniform. `segment_m` > 0 also gives the IRI of each
-// segment of that length from the first sample (the last one may be shorter):
+// segment of that length from the first sample on (the last one may be shorter):
 // the car runs on over the whole profile, each step counted in the segment
 // where its smoothed slope lies.
 IriResult road_iri(const RoadProfile& profile, const std::string& source, double segment_m = 0.0);

@@ -7,12 +7,14 @@
 #include <string>
 
 #include "iri.hpp"
+#include "limit_segments_csv.hpp"
 #include "road_csv.hpp"
 
 namespace halftruck::host {
 
-// InputError when gnuplot fails or wrote no plot.
+// With `limits` (the map's segments) a third panel: the comfort limit along
+// the same distance. InputError when gnuplot fails or wrote no plot.
 void write_iri_plot(const RoadProfile& profile, const IriResult& iri, const std::string& road_name,
-                    const std::string& plot_path);
+                    const std::vector<LimitSegment>& limits, const std::string& plot_path);
 
 }  // namespace halftruck::host

@@ -16,6 +16,7 @@
 #include "iri_plot.hpp"
 #include "iso8608_road.hpp"
 #include "json_object.hpp"
+#include "limit_segments_csv.hpp"
 #include "opencrg_reader.hpp"
 #include "output_file.hpp"
 #include "road_file.hpp"
@@ -266,6 +267,10 @@ int road_iri_command(const std::vector<std::string>& args) {
     table.push_back({"json", false, false, "", "print one JSON object instead of the table"});
     table.push_back(
         {"plot", true, false, "FILE.png|.svg", "draw the profile and the IRI per segment below it"});
+    table.push_back(
+        {"limits", true, false, "MAP.csv",
+         "the route's comfort-limit segments ('halftruck map --csv'): each segment's lowest limit "
+         "beside its IRI"});
     table.push_back({"help", false, false, "", "show this help"});
     if (!args.empty() && args.front() == "--help") {
         std::printf(
@@ -287,21 +292,30 @@ int road_iri_command(const std::vector<std::string>& args) {
                          ": must be greater than zero");
     const auto plot = options.value("plot");
     if (plot) check_plot_target(*plot);
+    std::vector<LimitSegment> limits;
+    if (const auto map_csv = options.value("limits")) limits = read_limit_segments(*map_csv);
     const RoadFile f = read_road_file(path, road_file_options_from(options));
     const IriResult r = road_iri(f.profile, path, *segment);
+    const auto limit_of = [&](const IriSegment& s) { return lowest_limit_kmh(limits, s.from_m, s.to_m); };
     if (const auto out = options.value("out")) {
         OutputFile csv(*out);
         csv.print("# IRI (ASTM E1926, golden quarter car at 80 km/h, 250 mm moving average) of %s\n",
                   text::printable_line(f.description).c_str());
-        csv.print("# overall %s m/km; distances from the first sample\n",
+        csv.print("# overall %s m/km; distances along the file's own\n",
                   text::format_number(r.iri_m_per_km).c_str());
-        csv.print("from_m,to_m,iri_m_per_km\n");
-        for (const IriSegment& s : r.segments)
-            csv.print("%s,%s,%s\n", text::format_label(s.from_m).c_str(), text::format_label(s.to_m).c_str(),
+        csv.print("from_m,to_m,iri_m_per_km%s\n", limits.empty() ? "" : ",limit_kmh");
+        for (const IriSegment& s : r.segments) {
+            csv.print("%s,%s,%s", text::format_label(s.from_m).c_str(), text::format_label(s.to_m).c_str(),
                       text::format_number(s.iri_m_per_km).c_str());
+            if (!limits.empty()) {
+                const double l = limit_of(s);
+                csv.print(",%s", std::isnan(l) ? "" : text::format_label(l).c_str());
+            }
+            csv.print("\n");
+        }
         csv.close();
     }
-    if (plot) write_iri_plot(f.profile, r, path, *plot);
+    if (plot) write_iri_plot(f.profile, r, path, limits, *plot);
     if (options.has("json")) {
         JsonObject report;
         report.add("file", path).add("road", f.description);
@@ -312,6 +326,7 @@ int road_iri_command(const std::vector<std::string>& args) {
         for (const IriSegment& s : r.segments) {
             JsonObject o;
             o.add("from_m", s.from_m).add("to_m", s.to_m).add("iri_m_per_km", s.iri_m_per_km);
+            if (!limits.empty()) o.add("limit_kmh", limit_of(s));  // null where the map has no segment
             segments.push_back(o);
         }
         report.add("segments", segments);
@@ -322,9 +337,12 @@ int road_iri_command(const std::vector<std::string>& args) {
     std::printf("IRI       %.3f m/km overall (ASTM E1926, 80 km/h, 250 mm moving average%s)\n",
                 r.iri_m_per_km,
                 r.resampled ? (", resampled at " + text::format_label(r.spacing_m) + " m").c_str() : "");
-    std::printf("    from_m      to_m  iri_m_per_km\n");
-    for (const IriSegment& s : r.segments)
-        std::printf("%10.1f %9.1f  %12.3f\n", s.from_m, s.to_m, s.iri_m_per_km);
+    std::printf("    from_m      to_m  iri_m_per_km%s\n", limits.empty() ? "" : "  limit_kmh");
+    for (const IriSegment& s : r.segments) {
+        std::printf("%10.1f %9.1f  %12.3f", s.from_m, s.to_m, s.iri_m_per_km);
+        if (!limits.empty()) std::printf("  %9.1f", limit_of(s));
+        std::printf("\n");
+    }
     if (const auto out = options.value("out")) std::printf("wrote %s\n", text::printable_line(*out).c_str());
     if (plot) std::printf("wrote %s\n", text::printable_line(*plot).c_str());
     return 0;

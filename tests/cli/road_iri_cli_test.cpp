@@ -81,6 +81,27 @@ TEST(RoadIriCli, SegmentsAsTableCsvJsonAndPlot) {
     EXPECT_GT(iri[2], iri[3]);
 }
 
+TEST(RoadIriCli, TheMapsLimitsSitBesideTheIriOfEachSegment) {
+    const std::string dir = scratch_dir();
+    // A map's segments as 'halftruck map --csv' writes them (from_m,to_m,limit_kmh,status).
+    write_text(dir + "/map.csv",
+               "from_m,to_m,limit_kmh,status\n0.000000,150.000000,150.0,above_range\n150.000000,230.000000,"
+               "32.4,found\n230.000000,400.000000,61.0,found\n");
+    const CliResult r = run_halftruck("road iri " + kErd + " --channel Left --segment-m 100 --limits " + dir +
+                                      "/map.csv --out " + dir + "/both.csv --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string csv = read_text(dir + "/both.csv");
+    EXPECT_THAT(csv, HasSubstr("from_m,to_m,iri_m_per_km,limit_kmh\n"));
+    EXPECT_THAT(csv, HasSubstr(",150\n"));   // 0 to 100 m: the first segment only
+    EXPECT_THAT(csv, HasSubstr(",32.4\n"));  // 100 to 200 m: the lowest of 150 and 32.4
+    EXPECT_THAT(r.out, HasSubstr("\"limit_kmh\": 61"));
+    write_text(dir + "/bad_map.csv", "from_m,to_m,limit_kmh\n0,10,fast\n");
+    const CliResult bad =
+        run_halftruck("road iri " + kErd + " --channel 1 --segment-m 100 --limits " + dir + "/bad_map.csv");
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_THAT(bad.err, HasSubstr("bad_map.csv:2: limit_kmh 'fast' is not a number"));
+}
+
 TEST(RoadIriCli, BadInputStopsWithExitTwoAndOneLine) {
     const std::string road = scratch_dir() + "/iri_bad.csv";
     ASSERT_EQ(run_halftruck("road iso8608 --class A --length-m 50 --seed 2 --out " + road).exit_code, 0);

@@ -204,7 +204,9 @@ ErdFile parse_erd(const std::string& bytes, const std::string& source, const Erd
     erd.names = names;
     erd.units = units;
     erd.elevation_m.assign(n, std::vector<double>());
-    for (auto& ch : erd.elevation_m) ch.reserve(erd.samples);
+    const auto reserve = [&] {
+        for (auto& ch : erd.elevation_m) ch.reserve(erd.samples);
+    };
     const auto store = [&](std::size_t index, double v, const std::string& where) {
         const std::size_t c = index % n;
         const double z = v * scale[c];
@@ -218,6 +220,16 @@ ErdFile parse_erd(const std::string& bytes, const std::string& source, const Erd
     const std::size_t total = erd.samples * n;
     if (!erd.binary) {
         erd.data_name = source;
+        // Each value takes at least two characters: a header that declares
+        // more than the rest of the file can hold is refused before allocating.
+        const auto consumed = static_cast<std::size_t>(line.data() + line.size() - bytes.data());
+        const std::size_t rest_bytes = bytes.size() - std::min(bytes.size(), consumed);
+        if (static_cast<double>(total) * 2.0 > static_cast<double>(rest_bytes) + 1.0)
+            throw InputError(source + ":" + std::to_string(data_line) + ": the header declares " +
+                             std::to_string(erd.samples) + " samples of " + std::to_string(n) +
+                             " channels (" + std::to_string(total) + " values), more than the " +
+                             std::to_string(rest_bytes) + " bytes after END can hold");
+        reserve();
         std::size_t index = 0;
         while (reader.next(line, number)) {
             for (std::string_view token : fields_of(line)) {
@@ -251,6 +263,7 @@ ErdFile parse_erd(const std::string& bytes, const std::string& source, const Erd
                          source + " declares " + std::to_string(erd.samples) + " samples of " +
                          std::to_string(n) + " channels of " + std::to_string(width) + " bytes (" +
                          std::to_string(total * width) + ")");
+    reserve();
     const auto* p = reinterpret_cast<const unsigned char*>(data.data());
     for (std::size_t i = 0; i < total; ++i)
         store(i, decode(p + i * width, width), erd.data_name + ": byte " + std::to_string(i * width));

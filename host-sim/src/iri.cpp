@@ -96,10 +96,12 @@ Uniform uniform_of(const RoadProfile& p, const std::string& source) {
     std::nth_element(dx.begin(), dx.begin() + static_cast<long>(dx.size() / 2), dx.end());
     const double spacing = dx[dx.size() / 2];
     const double samples = std::floor(length / spacing + 1e-9) + 1.0;
-    if (!(samples <= kMaxSamples))
+    // Four times its own samples at most: a spacing that varies that much is
+    // not a profile's (a gap, or samples bunched together).
+    if (!(samples <= kMaxSamples) || !(samples <= 4.0 * static_cast<double>(n) + 1000.0))
         throw InputError(source + ": its spacing varies, and made uniform at its median spacing " +
                          text::format_number(spacing) + " m it would need " + text::format_number(samples) +
-                         " samples (at most 5e7)");
+                         " samples (at most 5e7, and at most four times its own)");
     u.spacing_m = spacing;
     u.resampled = true;
     u.z.resize(static_cast<std::size_t>(samples));

@@ -58,7 +58,8 @@ run_fuzzers() {
         case "$name" in
             fuzz_road_csv) seeds=(tests/data/roads data/roads) ;;
             fuzz_param_file) seeds=(tests/data/params data/params) ;;
-            fuzz_opencrg) seeds=(tests/data/opencrg tests/data/opencrg/broken) ;;
+            fuzz_opencrg) seeds=(tests/data/opencrg tests/data/opencrg/broken tests/data/opencrg/crg-txt) ;;
+            fuzz_erd) seeds=(tests/data/erd) ;;
             fuzz_drive_file | fuzz_route_spec) seeds=(data/routes) ;;
             fuzz_map_image) seeds=(tests/data/maps) ;;
         esac

@@ -141,10 +141,13 @@ TEST(ErdProfile, EachMalformedFileIsRefusedByName) {
         {header(ok, "UNITSNAMmm      furlong \n") + rows,
          "e.erd:5: UNITSNAM: channel 2 (Right): unknown unit 'furlong' (m, mm, in, ...)"},
         {header(ok, "") + rows, "e.erd: channel 1 (Left) has no unit (UNITSNAM)"},
-        {header(ok) + "1 2\n3 x\n", "e.erd:11: sample 2, channel 2: 'x' is not a number"},
-        {header(ok) + "1 2\n3 4\n5 6\n",
+        {header(ok) + "1.0 2.0\n3.0 x\n5.0 6.0\n", "e.erd:11: sample 2, channel 2: 'x' is not a number"},
+        {header(ok) + "1.0 2.0\n3.0 4.0\n5.0 6.0\n",
          "e.erd:10: the data hold 6 values, the header declares 4 samples of 2 channels (8)"},
         {header(ok) + rows + "9\n", "e.erd:14: more values than the header's 4 samples of 2 channels"},
+        {header("      2, 100000,     -1,      1,      5,       0.0250,     -1,") + rows,
+         "e.erd:10: the header declares 100000 samples of 2 channels (200000 values), more than the 17 "
+         "bytes after END can hold"},
         {header(ok) + "1 2\n3 1e300\n5 6\n7 8\n",
          "e.erd:11: sample 2, channel 2 (Right): 1e+300 in is beyond +-100 km"},
     };

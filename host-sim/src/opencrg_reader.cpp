@@ -15,6 +15,7 @@
 #include "opencrg_options.hpp"
 #include "opencrg_payload.hpp"
 #include "opencrg_road_params.hpp"
+#include "utf8_text.hpp"
 
 namespace halftruck::host {
 namespace {
@@ -327,8 +328,16 @@ CrgSurface parse_crg(const std::string& bytes, const std::string& source_name, c
 }
 
 CrgSurface read_crg(const std::string& path) {
+    // A referenced file is named in full (text::read_file shortens long names).
     const CrgFileLoader from_disk = [](const std::string& p) {
-        return CrgFile{text::read_file(p), identity_of(p)};
+        try {
+            return CrgFile{text::read_file(p), identity_of(p)};
+        } catch (const InputError& error) {
+            const std::string what = error.what();
+            const std::size_t reason = what.rfind("': ");
+            throw InputError("cannot read " + text::quote_name(p) + ": " +
+                             (reason == std::string::npos ? what : what.substr(reason + 3)));
+        }
     };
     return parse_root(text::read_file(path), path, identity_of(path), from_disk);
 }

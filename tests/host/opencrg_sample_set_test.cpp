@@ -181,8 +181,8 @@ TEST(OpenCrgSampleSet, TheOneInvalidFileNamesTheFileItReferencesThatIsMissing) {
     // which the set does not have (its file is handmade_sloped_opts.crg).
     const std::string path = kSet + "testOptionBorderMode.crg";
     const std::string message = input_error_message([&] { read_crg(path); });
-    EXPECT_THAT(message, HasSubstr(path + ":36: $ROAD_CRG_FILE: cannot open '"));
-    EXPECT_THAT(message, HasSubstr("': No such file or directory"));
+    EXPECT_THAT(message, HasSubstr(path + ":36: $ROAD_CRG_FILE: cannot read '" + kSet +
+                                   "../../../crg-txt/handmade_sloped_opt.crg': No such file or directory"));
 }
 
 TEST(OpenCrgSampleSet, TheSetHasEveryFileOfTheDistribution) {
@@ -267,8 +267,9 @@ TEST(OpenCrgFileReference, BadReferencesAreRefusedByName) {
     const Scratch t;
     EXPECT_THAT(input_error_message([&] { read_crg(t.write("none.crg", reference("* only a comment\n"))); }),
                 HasSubstr("none.crg:4: $ROAD_CRG_FILE names no file"));
-    EXPECT_THAT(input_error_message([&] { read_crg(t.write("missing.crg", reference("nowhere.crg\n"))); }),
-                HasSubstr("missing.crg:5: $ROAD_CRG_FILE: cannot open '" + t.dir + "/nowhere.crg'"));
+    EXPECT_THAT(
+        input_error_message([&] { read_crg(t.write("missing.crg", reference("nowhere.crg\n"))); }),
+        HasSubstr("missing.crg:5: $ROAD_CRG_FILE: cannot read '" + t.dir + "/nowhere.crg': No such file"));
     EXPECT_THAT(input_error_message([&] { parse_crg(reference("x.crg\n"), "mem.crg"); }),
                 HasSubstr("mem.crg:5: $ROAD_CRG_FILE 'x.crg': references are read from files only"));
 }

@@ -129,7 +129,10 @@ IriResult road_iri(const RoadProfile& profile, const std::string& source, double
                          " m is coarser than the 0.3 m the IRI needs (ASTM E1926: the golden car's "
                          "wheel responds to wavelengths down to about 1.3 m)");
     const std::size_t n = u.z.size();
-    const std::size_t base = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(G::base_m / dx)));
+    // In doubles first: a spacing of 1e-300 m must not overflow the count.
+    const double base_samples = std::max(1.0, std::round(G::base_m / dx));
+    const std::size_t base =
+        base_samples + 2.0 <= static_cast<double>(n) ? static_cast<std::size_t>(base_samples) : n;
     if (n < base + 2)
         throw InputError(source + ": " + std::to_string(n) + " samples at " + text::format_label(dx) +
                          " m are too few for the IRI's 250 mm moving average and one step");
@@ -141,7 +144,8 @@ IriResult road_iri(const RoadProfile& profile, const std::string& source, double
     const double base_len = static_cast<double>(base) * dx;
     // The car starts at rest on the initial slope, taken over the first 11 m
     // (or the whole profile if shorter).
-    const std::size_t lead = std::min(n - 1, static_cast<std::size_t>(std::lround(G::lead_in_m / dx)));
+    const std::size_t lead =
+        static_cast<std::size_t>(std::min(static_cast<double>(n - 1), std::round(G::lead_in_m / dx)));
     const double start_slope = (u.z[lead] - u.z[0]) / (static_cast<double>(lead) * dx);
     std::array<double, 4> s{start_slope, 0.0, start_slope, 0.0};
     const Matrix5 t = transition(dx / G::speed_mps);

@@ -138,8 +138,9 @@ void apply_block(const Block& block, const Entry (&table)[N], Evaluation& out, c
                 break;
             case Range::scale:
                 if (!(std::fabs(v) <= 100.0)) bad("is beyond +-100");
-                if ((a.name == "scale_length" || a.name == "scale_width") && !(v > 0.0))
-                    bad("must be greater than zero");
+                // u and v scaled to nothing would merge rows or long sections.
+                if ((a.name == "scale_length" || a.name == "scale_width") && !(v >= 1e-3))
+                    bad("must be at least 0.001");
                 break;
             case Range::offset:
                 if (!(std::fabs(v) <= 1e5)) bad("is beyond +-100 km");

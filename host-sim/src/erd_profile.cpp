@@ -6,6 +6,7 @@
 
 #include "input_error.hpp"
 #include "input_text.hpp"
+#include "length_units.hpp"
 
 namespace halftruck::host {
 
@@ -14,30 +15,6 @@ namespace {
 constexpr double kMaxValues = 5e7;
 constexpr std::size_t kMaxChannels = 1000;
 constexpr double kMaxElevation = 1e5;  // m; beyond this a value is not a road elevation
-
-struct Unit {
-    const char* name;
-    double metres;
-};
-
-// Lengths as profilers write them.
-constexpr Unit kUnits[] = {{"m", 1.0},        {"meter", 1.0},     {"meters", 1.0},    {"metre", 1.0},
-                           {"metres", 1.0},   {"cm", 0.01},       {"mm", 1e-3},       {"um", 1e-6},
-                           {"micron", 1e-6},  {"microns", 1e-6},  {"km", 1e3},        {"in", 0.0254},
-                           {"inch", 0.0254},  {"inches", 0.0254}, {"ft", 0.3048},     {"feet", 0.3048},
-                           {"foot", 0.3048},  {"mi", 1609.344},   {"mile", 1609.344}, {"miles", 1609.344},
-                           {"mils", 2.54e-5}, {"mil", 2.54e-5}};
-
-std::optional<double> metres_per(std::string_view unit) {
-    const std::string u = [&] {
-        std::string l(text::trim(unit));
-        for (char& c : l) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-        return l;
-    }();
-    for (const Unit& k : kUnits)
-        if (u == k.name) return k.metres;
-    return std::nullopt;
-}
 
 [[noreturn]] void fail(const std::string& source, std::size_t line, const std::string& what) {
     throw InputError(source + ":" + std::to_string(line) + ": " + what);
@@ -181,7 +158,7 @@ ErdFile parse_erd(const std::string& bytes, const std::string& source, const Erd
     const std::size_t data_line = number + 1;
     double x_scale = 1.0;
     if (!x_unit.empty()) {
-        const auto s = metres_per(x_unit);
+        const auto s = metres_per_unit(x_unit);
         if (!s)
             fail(source, x_unit_line,
                  "unknown unit of distance " + text::quote(x_unit) + " (m, ft, km, mi, ...)");
@@ -194,7 +171,7 @@ ErdFile parse_erd(const std::string& bytes, const std::string& source, const Erd
         if (units[c].empty())
             throw InputError(source + ": channel " + std::to_string(c + 1) + " (" + names[c] +
                              ") has no unit (UNITSNAM), so its elevations cannot be converted to metres");
-        const auto s = metres_per(units[c]);
+        const auto s = metres_per_unit(units[c]);
         if (!s)
             fail(source, units_line,
                  "UNITSNAM: channel " + std::to_string(c + 1) + " (" + names[c] + "): unknown unit " +

@@ -19,6 +19,7 @@
 #include "limit_segments_csv.hpp"
 #include "opencrg_reader.hpp"
 #include "output_file.hpp"
+#include "profile_text.hpp"
 #include "road_file.hpp"
 #include "route_compose.hpp"
 #include "run_options.hpp"
@@ -123,8 +124,9 @@ int road_info(const std::vector<std::string>& args) {
     const ParsedOptions options = parse_options("road info", table, {args.begin() + 1, args.end()});
     if (options.has("track-v") && !is_opencrg_file(path))
         throw InputError(text::quote(path) + ": --track-v applies to OpenCRG (.crg) files only");
-    if (options.has("channel") && !is_erd_file(path))
-        throw InputError(text::quote(path) + ": --channel applies to ERD profilometer files (.erd) only");
+    if (options.has("channel") && !is_erd_file(path) && !is_profile_text_file(path))
+        throw InputError(text::quote(path) +
+                         ": --channel applies to profilometer files (.erd, and .txt exports) only");
     JsonObject report;
     report.add("file", path);
     std::string text;
@@ -226,6 +228,46 @@ int road_info(const std::vector<std::string>& args) {
         }
         report.add("channels", channels);
         report.add("iri_channel", erd.names[chosen]);
+        add_iri(report, chosen_iri);
+        text += iri_text(chosen_iri);
+    } else if (is_profile_text_file(path)) {
+        const ProfileText t = read_profile_text(path);
+        std::size_t chosen = 0;
+        if (options.has("channel")) profile_text_channel(t, options.value("channel"), &chosen);
+        const auto& x = t.distance_m;
+        report.add("format", "text export");
+        report.add("samples", static_cast<std::uint64_t>(x.size()));
+        report.add("start_m", x.front()).add("end_m", x.back()).add("length_m", x.back() - x.front());
+        std::snprintf(
+            line, sizeof line,
+            "format        text export (distance in %s)\nlength        %g m (%g to %g m), %zu samples\n"
+            "channels      %zu\n",
+            text::printable_line(t.distance_unit).c_str(), x.back() - x.front(), x.front(), x.back(),
+            x.size(), t.names.size());
+        text = line;
+        std::vector<JsonObject> channels;
+        IriLine chosen_iri;
+        for (std::size_t c = 0; c < t.names.size(); ++c) {
+            const RoadProfile p = profile_text_channel(t, std::to_string(c + 1));
+            const ElevationStats e = stats_of(p.elevation_m);
+            const IriLine iri = iri_line(p, path, "channel " + std::to_string(c + 1));
+            if (c == chosen) chosen_iri = iri;
+            JsonObject ch;
+            ch.add("number", static_cast<std::uint64_t>(c + 1))
+                .add("name", t.names[c])
+                .add("unit", t.units[c]);
+            ch.add("elevation", stats_json(e));
+            add_iri(ch, iri);
+            channels.push_back(ch);
+            std::snprintf(line, sizeof line, "  %zu %-10s (%s) min %.4f, max %.4f, mean %.4f, std %.3g m; ",
+                          c + 1, text::printable_line(t.names[c]).c_str(),
+                          text::printable_line(t.units[c]).c_str(), e.min, e.max, e.mean, e.rms);
+            text += line;
+            text += iri.iri_m_per_km ? "IRI " + text::format_rounded(*iri.iri_m_per_km, 3, false) + " m/km\n"
+                                     : "IRI " + iri.note + "\n";
+        }
+        report.add("channels", channels);
+        report.add("iri_channel", t.names[chosen]);
         add_iri(report, chosen_iri);
         text += iri_text(chosen_iri);
     } else {

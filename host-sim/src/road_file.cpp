@@ -5,6 +5,7 @@
 #include "input_text.hpp"
 #include "opencrg_reader.hpp"
 #include "profile_preparation.hpp"
+#include "profile_text.hpp"
 #include "utf8_text.hpp"
 
 namespace halftruck::host {
@@ -30,6 +31,10 @@ bool is_erd_file(const std::string& path) {
     return ending_of(path) == ".erd";
 }
 
+bool is_profile_text_file(const std::string& path) {
+    return ending_of(path) == ".txt";
+}
+
 std::pair<double, double> parse_band(const std::string& text) {
     const auto colon = text.find(':');
     double v1 = 0.0, v2 = 0.0;
@@ -45,14 +50,21 @@ RoadFile read_road_file(const std::string& path, const RoadFileOptions& options)
     RoadFile road;
     if (ending != ".crg" && (options.track_v_m || options.band_v_m))
         throw InputError(text::quote(path) + ": --track-v and --band apply to OpenCRG (.crg) files only");
-    if (ending != ".erd" && options.channel)
-        throw InputError(text::quote(path) + ": --channel applies to ERD profilometer files (.erd) only");
+    if (ending != ".erd" && ending != ".txt" && options.channel)
+        throw InputError(text::quote(path) +
+                         ": --channel applies to profilometer files (.erd, and .txt exports) only");
     if (ending == ".erd") {
         const ErdFile erd = read_erd(path);
         const std::size_t c = erd_channel_index(erd, options.channel);
         road.profile = erd_profile(erd, options.channel);
         road.description = "ERD " + text::quote_name(path) + " channel " + std::to_string(c + 1) + " " +
                            text::quote(erd.names[c]) + (erd.binary ? " (binary data)" : "");
+    } else if (ending == ".txt") {
+        const ProfileText t = read_profile_text(path);
+        std::size_t c = 0;
+        road.profile = profile_text_channel(t, options.channel, &c);
+        road.description = "text export " + text::quote_name(path) + " column " + std::to_string(c + 2) +
+                           " " + text::quote(t.names[c]);
     } else if (ending == ".csv") {
         road.profile = read_road_csv(path);
         road.description = "profile " + text::quote_name(path);
@@ -87,7 +99,7 @@ RoadFile read_road_file(const std::string& path, const RoadFileOptions& options)
         }
     } else {
         throw InputError(text::quote(path) + ": unknown road file type " + text::quote(ending) +
-                         " (expected .csv, .crg or .erd)");
+                         " (expected .csv, .crg, .erd or .txt)");
     }
     if (options.detrend) {
         detrend(road.profile);

@@ -25,8 +25,9 @@ struct RoadFile {
     double run_out_grade = 0.0;  // --follow-grade: the grade beyond its last sample (m/m)
 };
 
-// By the file's ending: .csv, .crg or .erd (a profilometer file, its data as
-// text or in a .bin beside it). InputError for any other ending, for OpenCRG
+// By the file's ending: .csv, .crg, .erd (a profilometer file, its data as
+// text or in a .bin beside it) or .txt (a profiler's plain text export, its
+// columns named with their units: profile_text.hpp). InputError for any other ending, for OpenCRG
 // options given with another kind, --channel with a file that has no
 // channels, and for both --track-v and --band.
 RoadFile read_road_file(const std::string& path, const RoadFileOptions& options);
@@ -34,6 +35,7 @@ RoadFile read_road_file(const std::string& path, const RoadFileOptions& options)
 // By the file's ending, in any letter case, as read_road_file decides.
 bool is_opencrg_file(const std::string& path);
 bool is_erd_file(const std::string& path);
+bool is_profile_text_file(const std::string& path);
 
 // "V1:V2" as given to --band.
 std::pair<double, double> parse_band(const std::string& text);

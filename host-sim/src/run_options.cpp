@@ -40,7 +40,8 @@ std::vector<OptionSpec> road_file_option_specs() {
         {"track-v", true, false, "V",
          "OpenCRG: lateral offset of the wheel track, m (default 0: the reference line)"},
         {"band", true, false, "V1:V2", "OpenCRG: take the mean of the long sections from V1 to V2 m instead"},
-        {"channel", true, false, "NAME|N", "ERD profilometer file: the profile channel, by name or number"},
+        {"channel", true, false, "NAME|N",
+         "profilometer file (.erd, .txt export): the profile channel, by name or number"},
         {"detrend", false, false, "", "remove the recorded profile's grade (least-squares line)"},
         {"envelope-m", true, false, "L", "average the recorded profile over a tire contact patch of L m"},
     };

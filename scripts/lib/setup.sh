@@ -60,6 +60,7 @@ run_fuzzers() {
             fuzz_param_file) seeds=(tests/data/params data/params) ;;
             fuzz_opencrg) seeds=(tests/data/opencrg tests/data/opencrg/broken tests/data/opencrg/crg-txt) ;;
             fuzz_erd) seeds=(tests/data/erd) ;;
+            fuzz_profile_text) seeds=(tests/data/profile_text) ;;
             fuzz_drive_file | fuzz_route_spec) seeds=(data/routes) ;;
             fuzz_map_image) seeds=(tests/data/maps) ;;
         esac

@@ -56,6 +56,18 @@ TEST(RoadIriCli, AProfilometerFileShowsEveryChannelTextAndBinaryAlike) {
     EXPECT_THAT(plain.out, HasSubstr("  2 Right      (mm) "));
 }
 
+TEST(RoadIriCli, APlainTextExportIsARoadFileWithChannels) {
+    const std::string txt = kData + "/profile_text/two_tracks_ft_in.txt";
+    CliResult r = run_halftruck("road info " + txt + " --channel Right --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("\"format\": \"text export\""));
+    EXPECT_THAT(r.out, HasSubstr("\"iri_channel\": \"Right\""));
+    const std::string out = scratch_dir() + "/from_txt.csv";
+    r = run_halftruck("road export " + txt + " --channel 2 --out " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_THAT(read_text(out), HasSubstr("\n0.1524,0.002794\n"));  // 0.5 ft, 0.11 in
+}
+
 TEST(RoadIriCli, SegmentsAsTableCsvJsonAndPlot) {
     const std::string dir = scratch_dir();
     const CliResult r = run_halftruck("road iri " + kErd + " --channel Left --segment-m 100 --out " + dir +
@@ -109,12 +121,13 @@ TEST(RoadIriCli, BadInputStopsWithExitTwoAndOneLine) {
         {"road iri " + road, "road iri: --segment-m L is required"},
         {"road iri " + road + " --segment-m -5", "--segment-m -5: must be greater than zero"},
         {"road iri " + road + " --segment-m 10 --channel 1",
-         "--channel applies to ERD profilometer files (.erd) only"},
+         "--channel applies to profilometer files (.erd, and .txt exports) only"},
         {"road iri " + kErd + " --segment-m 10", "pick one with --channel NAME|N"},
         {"road iri " + kErd + " --segment-m 10 --channel Middle",
          "--channel 'Middle' is none of its channels"},
         {"road iri " + road + " --segment-m 10 --plot " + scratch_dir() + "/x.gif", "x.gif"},
-        {"road info " + road + " --channel 1", "--channel applies to ERD profilometer files (.erd) only"},
+        {"road info " + road + " --channel 1",
+         "--channel applies to profilometer files (.erd, and .txt exports) only"},
         {"simulate --road flat --channel 1 --speed-kmh 10", "need --road-file"},
     };
     for (const auto& [args, message] : cases) {

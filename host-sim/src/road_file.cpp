@@ -1,9 +1,11 @@
 #include "road_file.hpp"
 
+#include "erd_profile.hpp"
 #include "input_error.hpp"
 #include "input_text.hpp"
 #include "opencrg_reader.hpp"
 #include "profile_preparation.hpp"
+#include "profile_text.hpp"
 #include "utf8_text.hpp"
 
 namespace halftruck::host {
@@ -25,6 +27,14 @@ bool is_opencrg_file(const std::string& path) {
     return ending_of(path) == ".crg";
 }
 
+bool is_erd_file(const std::string& path) {
+    return ending_of(path) == ".erd";
+}
+
+bool is_profile_text_file(const std::string& path) {
+    return ending_of(path) == ".txt";
+}
+
 std::pair<double, double> parse_band(const std::string& text) {
     const auto colon = text.find(':');
     double v1 = 0.0, v2 = 0.0;
@@ -38,9 +48,24 @@ std::pair<double, double> parse_band(const std::string& text) {
 RoadFile read_road_file(const std::string& path, const RoadFileOptions& options) {
     const std::string ending = ending_of(path);
     RoadFile road;
-    if (ending == ".csv") {
-        if (options.track_v_m || options.band_v_m)
-            throw InputError(text::quote(path) + ": --track-v and --band apply to OpenCRG (.crg) files only");
+    if (ending != ".crg" && (options.track_v_m || options.band_v_m))
+        throw InputError(text::quote(path) + ": --track-v and --band apply to OpenCRG (.crg) files only");
+    if (ending != ".erd" && ending != ".txt" && options.channel)
+        throw InputError(text::quote(path) +
+                         ": --channel applies to profilometer files (.erd, and .txt exports) only");
+    if (ending == ".erd") {
+        const ErdFile erd = read_erd(path);
+        const std::size_t c = erd_channel_index(erd, options.channel);
+        road.profile = erd_profile(erd, options.channel);
+        road.description = "ERD " + text::quote_name(path) + " channel " + std::to_string(c + 1) + " " +
+                           text::quote(erd.names[c]) + (erd.binary ? " (binary data)" : "");
+    } else if (ending == ".txt") {
+        const ProfileText t = read_profile_text(path);
+        std::size_t c = 0;
+        road.profile = profile_text_channel(t, options.channel, &c);
+        road.description = "text export " + text::quote_name(path) + " column " + std::to_string(c + 2) +
+                           " " + text::quote(t.names[c]);
+    } else if (ending == ".csv") {
         road.profile = read_road_csv(path);
         road.description = "profile " + text::quote_name(path);
     } else if (ending == ".crg") {
@@ -74,7 +99,7 @@ RoadFile read_road_file(const std::string& path, const RoadFileOptions& options)
         }
     } else {
         throw InputError(text::quote(path) + ": unknown road file type " + text::quote(ending) +
-                         " (expected .csv or .crg)");
+                         " (expected .csv, .crg, .erd or .txt)");
     }
     if (options.detrend) {
         detrend(road.profile);

@@ -2,7 +2,7 @@
 # Sourced, not run. Every step is idempotent, so a second run costs seconds.
 
 # The Debian packages the host build and its tests need.
-HOST_PACKAGES=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox clang-format git time)
+HOST_PACKAGES=(cmake g++ make pkg-config libfftw3-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox clang-format git time)
 
 # The ECU images: the cross compiler with newlib, QEMU to run them, and Python
 # for the footprint and stack-usage reports (scripts/lib/*.py).
@@ -59,7 +59,9 @@ run_fuzzers() {
         case "$name" in
             fuzz_road_csv) seeds=(tests/data/roads data/roads) ;;
             fuzz_param_file) seeds=(tests/data/params data/params) ;;
-            fuzz_opencrg) seeds=(tests/data/opencrg tests/data/opencrg/broken) ;;
+            fuzz_opencrg) seeds=(tests/data/opencrg tests/data/opencrg/broken tests/data/opencrg/crg-txt) ;;
+            fuzz_erd) seeds=(tests/data/erd) ;;
+            fuzz_profile_text) seeds=(tests/data/profile_text) ;;
             fuzz_drive_file | fuzz_route_spec) seeds=(data/routes) ;;
             fuzz_map_image) seeds=(tests/data/maps) ;;
         esac

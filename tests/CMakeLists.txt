@@ -2,10 +2,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Under ThreadSanitizer (preset host-tsan) only the tests of the code that runs
-# on threads: the map builder's window searches (host/map_builder_test.cpp) and
+# on threads: the map builder's window searches (host/map_builder_test.cpp),
+# the limit search's lanes on 1 to 3 threads (host/batched_limit_test.cpp) and
 # `halftruck map` run as a user runs it, on 1 to 3 threads (cli/map_cli_test.cpp).
 if(HALFTRUCK_TSAN)
   add_executable(thread_tests ${CMAKE_CURRENT_SOURCE_DIR}/host/map_builder_test.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/host/batched_limit_test.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_cli_test.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_runner.cpp)
   target_link_libraries(thread_tests PRIVATE halftruck_host GTest::gtest_main)

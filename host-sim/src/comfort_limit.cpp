@@ -1,9 +1,13 @@
 #include "comfort_limit.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <thread>
+#include <type_traits>
 
+#include "batched_limit.hpp"
 #include "halftruck/calibration_range.hpp"
 #include "halftruck/comfort_limit_search.hpp"
 #include "host_fixed.hpp"
@@ -15,14 +19,53 @@ namespace halftruck::host {
 template <typename T, std::size_t IsoCapacity>
 LimitResult search_in(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep);
 
+LimitSearchConfig search_config(const RideRunConfig& base, const SweepConfig& sweep) {
+    LimitSearchConfig config;
+    config.sweep = sweep;
+    config.run.dt_s = base.dt_s;
+    config.run.tau_s = base.tau_s;
+    return config;
+}
+
+// The search with its runs in lanes; false where they do not go in lanes.
+template <typename T>
+bool search_in_lanes(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep,
+                     unsigned threads, LimitResult& r) {
+    const auto started = std::chrono::steady_clock::now();
+    BatchedLimit b;
+    if (!batched_limit_search<T>(base.params, base.features, road.source<T>(), search_config(base, sweep),
+                                 SpeedBand{}, threads, b))
+        return false;
+    if (b.status == LimitStatus::invalid)
+        throw InputError("the comfort-limit search could not run a speed (internal check failed)");
+    r.status = b.status;
+    r.limit_kmh = b.limit_kmh;
+    r.rcl_at_limit_db = b.rcl_at_limit_db;
+    r.first_over_kmh = b.first_over_kmh;
+    r.runs = b.runs;
+    r.steps = b.steps;
+    r.lane_steps = b.lane_steps;
+    r.threads = threads;
+    r.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return true;
+}
+
 // The RCL's searches run without the ISO 2631-1 measures (and their ring).
 template <typename T>
-LimitResult search_for_metric(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep) {
+LimitResult search_for_metric(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep,
+                              const LimitSearchRun& how) {
     if (base.metric == ComfortMetric::iso2631) return search_in<T, kHostRmsCapacity>(road, base, sweep);
+    if constexpr (std::is_floating_point<T>::value) {
+        LimitResult r;
+        const unsigned threads =
+            how.threads > 0 ? how.threads : std::max(1u, std::thread::hardware_concurrency());
+        if (how.lanes && search_in_lanes<T>(road, base, sweep, threads, r)) return r;
+    }
     return search_in<T, 0>(road, base, sweep);
 }
 
-LimitResult find_comfort_limit(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep) {
+LimitResult find_comfort_limit(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep,
+                               const LimitSearchRun& how) {
     const auto fail = [](const std::string& option, double value, const std::string& why) {
         throw InputError("limit: --" + option + " " + text::format_number(value) + ": " + why);
     };
@@ -55,24 +98,21 @@ LimitResult find_comfort_limit(const HostRoad& road, const RideRunConfig& base, 
     HostSaturations::reset();
     switch (base.scalar) {
         case Scalar::single_precision:
-            return search_for_metric<float>(road, base, sweep);
+            return search_for_metric<float>(road, base, sweep, how);
         case Scalar::fixed_point:
             road.check_fits_fixed_point();
-            return search_for_metric<HostFixed>(road, base, sweep);
+            return search_for_metric<HostFixed>(road, base, sweep, how);
         case Scalar::double_precision:
             break;
     }
-    return search_for_metric<double>(road, base, sweep);
+    return search_for_metric<double>(road, base, sweep, how);
 }
 
 template <typename T, std::size_t IsoCapacity>
 LimitResult search_in(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep) {
     const auto started = std::chrono::steady_clock::now();
     auto search = std::make_unique<ComfortLimitSearch<T, kHostRmsCapacity, IsoCapacity>>();
-    LimitSearchConfig config;
-    config.sweep = sweep;
-    config.run.dt_s = base.dt_s;
-    config.run.tau_s = base.tau_s;
+    const LimitSearchConfig config = search_config(base, sweep);
     if constexpr (IsoCapacity > 0)
         search->start(base.params, base.features, road.source<T>(), config,
                       MetricConfig{base.metric, base.limit_mps2});

@@ -18,11 +18,22 @@ struct LimitResult {
     std::uint64_t runs = 0;
     std::uint64_t steps = 0;
     std::uint64_t saturations = 0;  // fixed point only
+    std::uint64_t lane_steps = 0;   // the steps run in lanes, those run ahead included (0: no lanes)
+    unsigned threads = 1;
     double elapsed_s = 0.0;
+};
+
+// How the search runs: its runs in SIMD lanes on threads (batched_limit.hpp),
+// or one at a time on one core, the core's own search (the reference). Both
+// give the same answer, runs and steps.
+struct LimitSearchRun {
+    bool lanes = true;     // double and float judged by the RCL; the rest is always the core's
+    unsigned threads = 0;  // 0: every core of the machine
 };
 
 // base's speed and duration are ignored: each run lasts the spec's default.
 // InputError when the set-up cannot run (parameters, road, dt, tau, range).
-LimitResult find_comfort_limit(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep);
+LimitResult find_comfort_limit(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep,
+                               const LimitSearchRun& how = {});
 
 }  // namespace halftruck::host

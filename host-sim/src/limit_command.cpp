@@ -24,6 +24,9 @@ std::vector<OptionSpec> limit_options() {
         {"to-kmh", true, false, "V", "highest speed of the search, km/h (default 150)"},
         {"step-kmh", true, false, "S", "sweep step, km/h (default 1)"},
         {"resolution-kmh", true, false, "S", "bisection resolution, km/h (default 0.1)"},
+        {"threads", true, false, "N", "threads running the search's speeds (default: the machine's cores)"},
+        {"scalar-search", false, false, "",
+         "one speed at a time on one core, the core's own search (the reference; same answer)"},
         {"json", false, false, "", "print one JSON object"},
         {"help", false, false, "", "show this help"},
     };
@@ -88,7 +91,15 @@ int limit_command(const std::vector<std::string>& args) {
     sweep.v_hi_kmh = positive_or(options, "to-kmh", sweep.v_hi_kmh);
     sweep.sweep_step_kmh = positive_or(options, "step-kmh", sweep.sweep_step_kmh);
     sweep.resolution_kmh = positive_or(options, "resolution-kmh", sweep.resolution_kmh);
-    const LimitResult r = find_comfort_limit(road, config, sweep);
+    LimitSearchRun how;
+    how.lanes = !options.has("scalar-search");
+    if (const auto threads = options.number("threads")) {
+        if (!(*threads >= 1.0 && *threads <= 1024.0) || std::floor(*threads) != *threads)
+            throw InputError("limit: --threads " + *options.value("threads") +
+                             ": expected a whole 1 to 1024");
+        how.threads = static_cast<unsigned>(*threads);
+    }
+    const LimitResult r = find_comfort_limit(road, config, sweep, how);
 
     if (options.has("json")) {
         JsonObject report;
@@ -113,6 +124,8 @@ int limit_command(const std::vector<std::string>& args) {
         report.add("runs", r.runs);
         report.add("steps", r.steps);
         report.add("elapsed_s", r.elapsed_s);
+        report.add("lane_steps", r.lane_steps);
+        report.add("threads", static_cast<std::uint64_t>(r.threads));
         report.add("model", model_name(config.features));
         report.add("scalar", scalar_name(config.scalar));
         if (config.scalar == Scalar::fixed_point) report.add("saturations", r.saturations);

@@ -2,7 +2,9 @@
 # Sourced, not run. Every step is idempotent, so a second run costs seconds.
 
 # The Debian packages the host build and its tests need.
-HOST_PACKAGES=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox clang-format git time)
+# python3-distributed: Dask, for scripts/map-cluster and its tests (Debian's /usr/bin/python3).
+HOST_PACKAGES=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox clang-format git time
+    python3-distributed)
 
 # The ECU images: the cross compiler with newlib, QEMU to run them, and Python
 # for the footprint and stack-usage reports (scripts/lib/*.py).

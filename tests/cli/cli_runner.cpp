@@ -31,10 +31,14 @@ void write_text(const std::string& path, const std::string& text) {
 }
 
 CliResult run_halftruck(const std::string& args) {
+    return run_in_source_dir(std::string(HALFTRUCK_BIN) + " " + args);
+}
+
+CliResult run_in_source_dir(const std::string& command_line) {
     static int counter = 0;
     const std::string base = scratch_dir() + "/run" + std::to_string(++counter);
-    const std::string command = std::string("cd ") + HALFTRUCK_SOURCE_DIR + " && " + HALFTRUCK_BIN + " " +
-                                args + " >" + base + ".out 2>" + base + ".err";
+    const std::string command = std::string("cd ") + HALFTRUCK_SOURCE_DIR + " && " + command_line + " >" +
+                                base + ".out 2>" + base + ".err";
     const int status = std::system(command.c_str());
     CliResult r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -13,6 +13,8 @@ struct CliResult {
 
 // `args` is appended to the binary's path as shell words (quote as needed).
 CliResult run_halftruck(const std::string& args);
+// Any command line (shell words), run from the repository's top directory.
+CliResult run_in_source_dir(const std::string& command_line);
 
 // A fresh scratch directory for this test binary's files.
 std::string scratch_dir();

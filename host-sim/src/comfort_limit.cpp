@@ -41,6 +41,20 @@ bool search_in_lanes(const HostRoad& road, const RideRunConfig& base, const Swee
     r.status = b.status;
     r.limit_kmh = b.limit_kmh;
     r.rcl_at_limit_db = b.rcl_at_limit_db;
+    // The level at the limit from the core's own run of that speed, so that it
+    // is the core's to the last bit (a double lane's pitch may differ from the
+    // core's in its last bit: lane_model.hpp): one run more, a few per cent.
+    if (b.status != LimitStatus::invalid && b.status != LimitStatus::running) {
+        const LimitSearchConfig config = search_config(base, sweep);
+        ComfortRunConfig run = config.run;
+        run.stop_at_limit = true;  // as the search runs it
+        auto exact = std::make_unique<ComfortRun<T, kHostRmsCapacity>>();
+        if (exact->start(base.params, base.features, road.source<T>(), b.limit_kmh, run) ==
+            ComfortRunStatus::ok) {
+            while (!exact->finished()) exact->advance(1000000);
+            r.rcl_at_limit_db = exact->peak_level();
+        }
+    }
     r.first_over_kmh = b.first_over_kmh;
     r.runs = b.runs;
     r.steps = b.steps;

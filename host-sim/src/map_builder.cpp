@@ -9,6 +9,7 @@
 
 #include "input_error.hpp"
 #include "input_text.hpp"
+#include "lane_limit_search.hpp"
 #include "ride_run.hpp"
 
 namespace halftruck::host {
@@ -127,11 +128,15 @@ RouteMap build_route_map(const CompactRoute& route, const MapBuildConfig& config
         for (std::size_t k = 0; k < ahead[p]->window_count(); ++k) tasks.emplace_back(p, k);
     const LimitSearchConfig search_config = map_search_config(config);
     std::atomic<std::size_t> next{0};
+    // Each window's speeds in SIMD lanes (one thread each: the windows are
+    // spread over the threads), or the core's search one speed at a time.
     const auto worker = [&]() {
         auto search = std::make_unique<Search>();
+        auto lanes = std::make_unique<LaneLimitSearch<double>>(1);
         for (std::size_t t = next++; t < tasks.size(); t = next++) {
             const auto [p, k] = tasks[t];
-            map.payloads[p].windows[k] = ahead[p]->search_alone(k, search_config, *search);
+            map.payloads[p].windows[k] = config.lanes ? ahead[p]->search_alone(k, search_config, *lanes)
+                                                      : ahead[p]->search_alone(k, search_config, *search);
         }
     };
     const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(config.threads, tasks.size()));

@@ -22,6 +22,8 @@ struct MapBuildConfig {
     SweepConfig sweep{5.0, 150.0, 1.0, 0.1};  // the spec's full search
     std::uint32_t cell_mm = 5000;
     unsigned threads = 1;
+    bool lanes =
+        true;  // each window's speeds in SIMD lanes (lane_limit_search.hpp); false: the core's search
 };
 
 // The search's run config: the calibration's dt, tau and limit, with every

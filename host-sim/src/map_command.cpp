@@ -47,6 +47,8 @@ std::vector<OptionSpec> map_options() {
          "payloads by sprung mass (pitch inertia scaled with the mass), strictly increasing"},
         {"cell-m", true, false, "S", "the map's cell spacing along the route, m (default 5)"},
         {"threads", true, false, "N", "threads searching windows (default: the machine's cores)"},
+        {"scalar-search", false, false, "",
+         "each window's speeds one at a time, the core's own search (the reference; the same map)"},
         {"json", false, false, "", "print one JSON object"},
         {"csv", true, false, "FILE.csv", "write one row per segment"},
         {"windows", true, false, "FILE.csv", "write every window's search result"},
@@ -144,6 +146,7 @@ MapBuildConfig build_config(const ParsedOptions& options, const std::string& row
     }
     const unsigned cores = std::thread::hardware_concurrency();
     c.threads = cores ? cores : 1;
+    c.lanes = !options.has("scalar-search");
     if (const auto threads = options.number("threads")) {
         if (!(*threads >= 1.0 && *threads <= 1024.0) || std::floor(*threads) != *threads)
             throw InputError("map: --threads " + *options.value("threads") + ": expected a whole 1 to 1024");

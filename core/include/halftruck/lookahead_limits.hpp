@@ -356,10 +356,11 @@ public:
     // Window k searched alone, to its end, with the given search and config
     // (the calibration's, or the spec's full sweep): as work() does, but for any
     // window and without touching the ring. Const: threads may share this
-    // object, each with a search of its own (the host's map builder).
-    template <std::size_t N>
-    WindowLimit search_alone(std::size_t k, const LimitSearchConfig& config,
-                             ComfortLimitSearch<T, N>& search) const {
+    // object, each with a search of its own (the host's map builder). The search
+    // is a ComfortLimitSearch or anything with its start, run and results (the
+    // host's search in SIMD lanes, host-sim/src/lane_limit_search.hpp).
+    template <typename Search>
+    WindowLimit search_alone(std::size_t k, const LimitSearchConfig& config, Search& search) const {
         WindowLimit w;
         if (k >= windows_) return w;
         Job job = begin_job(k);
@@ -382,9 +383,9 @@ private:
     using Slot = WindowLimit;
 
     // Window k's result, from the search that ran it from sample `first`.
-    template <std::size_t N>
+    template <typename Search>
     WindowLimit result_of(std::size_t k, std::size_t first, std::size_t onset, bool clean, LimitStatus s,
-                          const ComfortLimitSearch<T, N>& search) const {
+                          const Search& search) const {
         WindowLimit slot;
         slot.status = s;
         slot.level = false;
@@ -477,9 +478,9 @@ private:
     }
 
     // Advances the job; true once the window's result is in `out`.
-    template <std::size_t N>
-    bool advance(Job& j, std::uint64_t& units, const LimitSearchConfig& config,
-                 ComfortLimitSearch<T, N>& search, WindowLimit& out) const {
+    template <typename Search>
+    bool advance(Job& j, std::uint64_t& units, const LimitSearchConfig& config, Search& search,
+                 WindowLimit& out) const {
         for (int phase_changes = 0; phase_changes < 8 && units > 0;) {
             switch (j.phase) {
                 case Phase::idle:

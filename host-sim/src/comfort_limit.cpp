@@ -27,6 +27,22 @@ LimitSearchConfig search_config(const RideRunConfig& base, const SweepConfig& sw
     return config;
 }
 
+// The peak level of the core's own run at this speed, as the search runs it
+// (stopping at the limit); `otherwise` if it does not start. The ring's
+// capacity does not change the sums: a small one where the window fits (the
+// host's holds 131 s, 1 MiB to clear).
+template <typename T, std::size_t Capacity>
+double core_level_at(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep,
+                     double speed_kmh, double otherwise) {
+    ComfortRunConfig run = search_config(base, sweep).run;
+    run.stop_at_limit = true;
+    auto exact = std::make_unique<ComfortRun<T, Capacity>>();
+    if (exact->start(base.params, base.features, road.source<T>(), speed_kmh, run) != ComfortRunStatus::ok)
+        return otherwise;
+    while (!exact->finished()) exact->advance(1000000);
+    return exact->peak_level();
+}
+
 // The search with its runs in lanes; false where they do not go in lanes.
 template <typename T>
 bool search_in_lanes(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep,
@@ -45,15 +61,11 @@ bool search_in_lanes(const HostRoad& road, const RideRunConfig& base, const Swee
     // is the core's to the last bit (a double lane's pitch may differ from the
     // core's in its last bit: lane_model.hpp): one run more, a few per cent.
     if (b.status != LimitStatus::invalid && b.status != LimitStatus::running) {
-        const LimitSearchConfig config = search_config(base, sweep);
-        ComfortRunConfig run = config.run;
-        run.stop_at_limit = true;  // as the search runs it
-        auto exact = std::make_unique<ComfortRun<T, kHostRmsCapacity>>();
-        if (exact->start(base.params, base.features, road.source<T>(), b.limit_kmh, run) ==
-            ComfortRunStatus::ok) {
-            while (!exact->finished()) exact->advance(1000000);
-            r.rcl_at_limit_db = exact->peak_level();
-        }
+        const double entries = base.tau_s / base.dt_s;  // the window, as ComfortRun sizes it
+        r.rcl_at_limit_db =
+            entries < 4000.0
+                ? core_level_at<T, 4096>(road, base, sweep, b.limit_kmh, r.rcl_at_limit_db)
+                : core_level_at<T, kHostRmsCapacity>(road, base, sweep, b.limit_kmh, r.rcl_at_limit_db);
     }
     r.first_over_kmh = b.first_over_kmh;
     r.runs = b.runs;

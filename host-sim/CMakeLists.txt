@@ -13,7 +13,7 @@ target_compile_definitions(halftruck_host PRIVATE HALFTRUCK_DATA_DIR="${PROJECT_
 # each lane is the core's run bit for bit), -O3 for the vectoriser; its AVX-512
 # and AVX2 code is chosen at run time (lane_runs.cpp), the baseline stays x86-64
 # (-fno-ipa-icf: identical code folding would merge the three, whatever their target).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/lane_runs.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math;-O3;-fno-ipa-icf")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/lane_runs.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math;-O3;$<$<CXX_COMPILER_ID:GNU>:-fno-ipa-icf>")
 find_package(Threads REQUIRED)
 target_link_libraries(halftruck_host PUBLIC Threads::Threads)
 

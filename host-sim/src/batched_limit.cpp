@@ -180,6 +180,9 @@ bool batched_limit_search(const VehicleParams& params, const ModelFeatures& feat
                           const RoadSource<S>& road, const LimitSearchConfig& config, const SpeedBand& band,
                           unsigned threads, BatchedLimit& out) {
     constexpr int W = kLaneWidth<S>;
+    // The lanes judge by the RCL; the MTVV's runs go to the core's search
+    // (docs/performance.md).
+    if (config.metric.metric != ComfortMetric::rcl) return false;
     ComfortRunConfig run = config.run;
     run.stop_at_limit = true;  // as ComfortLimitSearch::start
     if (threads < 1) threads = 1;

@@ -53,6 +53,7 @@ LimitSearchConfig map_search_config(const MapBuildConfig& config) {
     c.run.tau_s = config.calibration.rms_tau_s;
     c.run.limit_db = config.calibration.limit_db;
     c.run.block_samples = 1;
+    c.metric = MetricConfig{config.calibration.metric, config.calibration.limit_mps2};
     return c;
 }
 
@@ -109,6 +110,9 @@ RouteMap build_route_map(const CompactRoute& route, const MapBuildConfig& config
     map.cell_mm = config.cell_mm;
     map.window_length_m = config.calibration.window_length_m;
     map.window_hop_m = config.calibration.window_hop_m;
+    map.metric = config.calibration.metric;
+    map.threshold = config.calibration.metric == ComfortMetric::iso2631 ? config.calibration.limit_mps2
+                                                                         : config.calibration.limit_db;
     map.payloads.resize(config.payloads.size());
     std::vector<std::unique_ptr<Lookahead>> ahead;
     for (std::size_t p = 0; p < config.payloads.size(); ++p) {

@@ -18,7 +18,7 @@ namespace halftruck::host {
 struct MapBuildConfig {
     std::vector<VehicleParams> payloads;  // strictly increasing sprung mass
     ModelFeatures features{};
-    MonitorCalibration calibration{};         // the window geometry, dt, tau and 113 dB
+    MonitorCalibration calibration{};         // the window geometry, dt, tau, metric and its limit
     SweepConfig sweep{5.0, 150.0, 1.0, 0.1};  // the spec's full search
     std::uint32_t cell_mm = 5000;
     unsigned threads = 1;
@@ -42,6 +42,10 @@ struct RouteMap {
     std::uint32_t cell_mm = 5000;
     double window_length_m = 0.0;
     double window_hop_m = 0.0;
+    // What the windows were judged by: the RCL against threshold dB, or the
+    // MTVV against threshold m/s^2 (the calibration's metric).
+    ComfortMetric metric = ComfortMetric::rcl;
+    double threshold = kComfortLimitDb;
     std::vector<double> window_to_m;  // where window k ends (its start is its result's start_m)
     std::uint64_t steps = 0;          // model steps of every search
     double elapsed_s = 0.0;

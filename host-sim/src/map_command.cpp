@@ -60,6 +60,7 @@ std::vector<OptionSpec> map_options() {
         {"route-c-array", true, false, "FILE.c", "write the route table the map was built for as C arrays"},
         {"route-c-name", true, false, "NAME", "the route's C names' stem (default route_table)"},
     };
+    for (auto& o : metric_options()) table.push_back(o);
     for (auto& o : road_file_option_specs()) table.push_back(o);
     table.push_back({"route-spacing-m", true, false, "S",
                      "spacing of the route table for an unevenly spaced profile, m (default 0.05)"});
@@ -135,10 +136,26 @@ MapRoute read_route(const std::string& path, const ParsedOptions& options) {
     return {std::move(road), std::move(table)};
 }
 
-MapBuildConfig build_config(const ParsedOptions& options, const std::string& row_params) {
+// The metric and threshold of --metric and --limit-mps2, or of a manifest row's
+// own metric and limit_mps2 cells (over the options').
+void apply_metric(const ParsedOptions& options, const ManifestRow* row, MonitorCalibration& cal) {
+    RideRunConfig metric;
+    metric_from(options, metric);
+    if (row != nullptr && !row->metric.empty()) {
+        metric.metric = row->metric == "iso2631" ? ComfortMetric::iso2631 : ComfortMetric::rcl;
+        if (metric.metric == ComfortMetric::rcl) metric.limit_mps2 = kIsoComfortLimitMps2;
+    }
+    if (row != nullptr && row->limit_mps2 > 0.0) metric.limit_mps2 = row->limit_mps2;
+    cal.metric = metric.metric;
+    cal.limit_mps2 = metric.limit_mps2;
+}
+
+MapBuildConfig build_config(const ParsedOptions& options, const std::string& row_params,
+                            const ManifestRow* row = nullptr) {
     MapBuildConfig c;
     c.features = features_from(options);
     c.payloads = payloads_from(options, row_params);
+    apply_metric(options, row, c.calibration);
     if (const auto cell = options.number("cell-m")) {
         if (!(*cell >= 0.01 && *cell <= 1000.0))
             throw InputError("map: --cell-m " + *options.value("cell-m") + ": expected 0.01 to 1000 m");
@@ -179,6 +196,11 @@ JsonObject map_json(const RouteMap& map, const MapRoute& r, std::size_t image_by
     o.add("window_length_m", map.window_length_m);
     o.add("window_hop_m", map.window_hop_m);
     o.add("windows", static_cast<std::uint64_t>(map.payloads.front().windows.size()));
+    o.add("metric", comfort_metric_name(map.metric));
+    if (map.metric == ComfortMetric::iso2631)
+        o.add("limit_mps2", map.threshold);
+    else
+        o.add("limit_db", map.threshold);
     o.add("steps", map.steps);
     o.add("image_bytes", static_cast<std::uint64_t>(image_bytes));
     std::vector<JsonObject> payloads;
@@ -216,11 +238,16 @@ JsonObject map_json(const RouteMap& map, const MapRoute& r, std::size_t image_by
     return o;
 }
 
+// The measure the limits were searched by, as a column name and its value.
+const char* threshold_column(const RouteMap& map) {
+    return map.metric == ComfortMetric::iso2631 ? "limit_mps2" : "limit_db";
+}
+
 void write_segments_csv(const RouteMap& map, const CompactRoute& route, OutputFile& out) {
     out.print("from_m,to_m,limit_kmh,status");
     if (map.payloads.size() > 1)
         for (std::size_t p = 1; p <= map.payloads.size(); ++p) out.print(",limit_kmh_%zu,status_%zu", p, p);
-    out.print("\n");
+    out.print(",metric,%s\n", threshold_column(map));
     for (const MapSegment& s : map_segments(map, route)) {
         std::size_t low = 0;
         for (std::size_t p = 1; p < s.limits.size(); ++p)
@@ -230,7 +257,7 @@ void write_segments_csv(const RouteMap& map, const CompactRoute& route, OutputFi
         if (s.limits.size() > 1)
             for (const CellLimit& l : s.limits)
                 out.print(",%.1f,%s", l.limit_kmh(), cell_status_name(l.status));
-        out.print("\n");
+        out.print(",%s,%g\n", comfort_metric_name(map.metric), map.threshold);
     }
     out.close();
 }
@@ -253,6 +280,10 @@ void print_text(const RouteMap& map, const MapRoute& r, std::size_t image_bytes,
     std::printf("route      %s\n", r.road.description.c_str());
     std::printf("           %zu samples at %g m from %g m, %g m long; checksum %s\n", route.count,
                 route.spacing_m, route.begin_m, km * 1000.0, hex32(route_checksum(route)).c_str());
+    if (map.metric == ComfortMetric::iso2631)
+        std::printf("metric     iso2631: ISO 2631-1 MTVV at most %g m/s^2\n", map.threshold);
+    else
+        std::printf("metric     rcl: peak RCL at most %g dB\n", map.threshold);
     std::printf("windows    %zu of %g m every %g m, %llu model steps, %.2f s on %u threads\n",
                 map.payloads.front().windows.size(), map.window_length_m, map.window_hop_m,
                 static_cast<unsigned long long>(map.steps), map.elapsed_s, threads);
@@ -293,6 +324,13 @@ int check_image(const ParsedOptions& options, const std::string& image_path) {
                 route_file->c_str(), hex32(map_detail::u32_at(b + map_offset::route_checksum)).c_str(),
                 map_detail::u32_at(b + map_offset::route_samples), r.table.route().spacing_m,
                 map.route_begin_m(), map.route_length_m());
+    if (map.metric() == ComfortMetric::iso2631)
+        std::printf("metric     iso2631: ISO 2631-1 MTVV at most %g m/s^2\n", static_cast<double>(map.threshold()));
+    else
+        std::printf("metric     rcl: peak RCL at most %g dB%s\n", static_cast<double>(map.threshold()),
+                    map_detail::u16_at(b + map_offset::version) == kMapVersionWithoutMetric
+                        ? " (format version 1: always the RCL at 113 dB)"
+                        : "");
     std::printf("cells      %zu of %g m\n", map.cell_count(), map.cell_m());
     std::printf("windows    %g m every %g m\n", map_detail::u32_at(b + map_offset::window_length_mm) * 1e-3,
                 map_detail::u32_at(b + map_offset::window_hop_mm) * 1e-3);
@@ -318,7 +356,7 @@ int map_manifest(const ParsedOptions& options, const std::string& manifest_path)
         throw InputError("map: --out " + text::quote(*out) + ": cannot create the directory");
     for (const ManifestRow& row : rows) {
         const MapRoute r = read_route(row.route, options);
-        const MapBuildConfig config = build_config(options, row.params);
+        const MapBuildConfig config = build_config(options, row.params, &row);
         const RouteMap map = build_route_map(r.table.route(), config);
         const std::vector<std::uint8_t> image = encode_map_image(map, r.table.route());
         const std::string base = (std::filesystem::path(*out) / row.stem).string();
@@ -326,9 +364,9 @@ int map_manifest(const ParsedOptions& options, const std::string& manifest_path)
         OutputFile json(base + ".json");
         json.print("%s\n", map_json(map, r, image.size()).str().c_str());
         json.close();
-        std::printf("%s: %zu windows, %.2f s -> %s.json, %s.bin (%zu bytes)\n", row.route.c_str(),
-                    map.payloads.front().windows.size(), map.elapsed_s, base.c_str(), base.c_str(),
-                    image.size());
+        std::printf("%s: %zu windows, %s, %.2f s -> %s.json, %s.bin (%zu bytes)\n", row.route.c_str(),
+                    map.payloads.front().windows.size(), comfort_metric_name(map.metric), map.elapsed_s,
+                    base.c_str(), base.c_str(), image.size());
     }
     return 0;
 }
@@ -344,7 +382,12 @@ int map_command(const std::vector<std::string>& args) {
             "       halftruck map --manifest FILE.csv --out DIR [options]\n"
             "       halftruck map --check-image IMG --route-file ROUTE\n\n"
             "The comfort-limit map of a route: every look-ahead window of the monitor searched alone with "
-            "the spec's full search (5 to 150 km/h by 1, bisection to 0.1), on all cores; docs/map.md.\n\n%s",
+            "the spec's full search (5 to 150 km/h by 1, bisection to 0.1), on all cores; docs/map.md.\n"
+            "Each window is judged by --metric: the peak RCL at most 113 dB (rcl, the default), or ISO "
+            "2631-1's MTVV (the largest 1 s running RMS of the Wk-weighted acceleration) at most "
+            "--limit-mps2 A (iso2631; default 0.315 m/s^2). The image, JSON and CSV record which; a monitor "
+            "calibrated for another refuses the map. A manifest may give a route its own metric and "
+            "limit_mps2 (columns of those names).\n\n%s",
             options_help(table).c_str());
         return 0;
     }

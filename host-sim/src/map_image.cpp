@@ -52,6 +52,8 @@ std::vector<std::uint8_t> encode_map_image(const RouteMap& map, const CompactRou
     put_u16(b, o::version, kMapVersion);
     put_u16(b, o::header_bytes, static_cast<std::uint16_t>(header));
     put_u16(b, o::payloads, static_cast<std::uint16_t>(payloads));
+    put_u16(b, o::metric, static_cast<std::uint16_t>(map.metric));
+    put_f32(b, o::threshold, static_cast<float>(map.threshold));
     put_u32(b, o::route_checksum, route_checksum(route));
     put_u32(b, o::route_samples, static_cast<std::uint32_t>(route.count));
     put_u32(b, o::cell_mm, map.cell_mm);

@@ -1,5 +1,6 @@
 #include "map_manifest.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -32,7 +33,7 @@ std::vector<ManifestRow> read_manifest(const std::string& path) {
     text::LineReader lines(text);
     std::string_view line;
     std::size_t number = 0;
-    int route_col = -1, params_col = -1;
+    int route_col = -1, params_col = -1, metric_col = -1, limit_col = -1;
     std::size_t columns = 0;
     std::vector<ManifestRow> rows;
     std::map<std::string, std::size_t> stems;  // stem -> line
@@ -47,9 +48,14 @@ std::vector<ManifestRow> read_manifest(const std::string& path) {
                     route_col = static_cast<int>(i);
                 else if (cells[i] == "params" && params_col < 0)
                     params_col = static_cast<int>(i);
+                else if (cells[i] == "metric" && metric_col < 0)
+                    metric_col = static_cast<int>(i);
+                else if (cells[i] == "limit_mps2" && limit_col < 0)
+                    limit_col = static_cast<int>(i);
                 else
                     throw InputError(where(number) + ": column " + text::quote(cells[i]) +
-                                     ": expected the header 'route,params' (params optional)");
+                                     ": expected the header 'route,params' (params optional; metric and "
+                                     "limit_mps2 optional)");
             }
             if (route_col < 0)
                 throw InputError(where(number) + ": no 'route' column (expected the header 'route,params')");
@@ -72,6 +78,23 @@ std::vector<ManifestRow> read_manifest(const std::string& path) {
             if (!fs::is_regular_file(row.params, error))
                 throw InputError(where(number) + ": params file " + text::quote(row.params) +
                                  " does not exist");
+        }
+        if (metric_col >= 0) {
+            row.metric = cells[static_cast<std::size_t>(metric_col)];
+            if (!row.metric.empty() && row.metric != "rcl" && row.metric != "iso2631")
+                throw InputError(where(number) + ": metric " + text::quote(row.metric) +
+                                 ": expected 'rcl' or 'iso2631' (or empty: the command's --metric)");
+        }
+        if (limit_col >= 0 && !cells[static_cast<std::size_t>(limit_col)].empty()) {
+            const std::string& cell = cells[static_cast<std::size_t>(limit_col)];
+            double a = 0.0;
+            if (text::parse_number(cell, a) || !std::isfinite(a) || !(a > 0.0) || a > 100.0)
+                throw InputError(where(number) + ": limit_mps2 " + text::quote(cell) +
+                                 ": expected an MTVV limit above 0 and at most 100 m/s^2");
+            if (row.metric == "rcl")
+                throw InputError(where(number) + ": limit_mps2 " + text::quote(cell) +
+                                 " on a row whose metric is rcl: it is the limit of iso2631");
+            row.limit_mps2 = a;
         }
         row.stem = fs::path(row.route).stem().string();
         const auto [it, fresh] = stems.emplace(row.stem, number);

@@ -69,7 +69,13 @@ void write_map_plot(const RouteMap& map, const CompactRoute& route, const std::s
     }
     std::string script = plot_terminal(format, 1400, 800);
     script += "set output '" + png_tmp + "'\n";
-    script += "set multiplot layout 2,1 title 'comfort-limit map of " + plain(route_name) + "'\n";
+    char judged[96];  // the measure the limits were searched by
+    if (map.metric == ComfortMetric::iso2631)
+        std::snprintf(judged, sizeof judged, "ISO 2631-1 MTVV at most %g m/s^2", map.threshold);
+    else
+        std::snprintf(judged, sizeof judged, "peak RCL at most %g dB", map.threshold);
+    script += "set multiplot layout 2,1 title 'comfort-limit map of " + plain(route_name) + " (" + judged +
+              ")'\n";
     char xrange[96];  // the same x axis for the profile and the limit
     std::snprintf(xrange, sizeof xrange, "set xrange [%.17g:%.17g]\n", route.begin_m, route.end_m());
     script += xrange;

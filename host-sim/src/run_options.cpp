@@ -156,6 +156,9 @@ void metric_from(const ParsedOptions& options, RideRunConfig& config) {
         if (!std::isfinite(*limit) || !(*limit > 0.0))
             throw InputError(options.command + ": --limit-mps2 " + *options.value("limit-mps2") +
                              ": must be finite and greater than zero");
+        if (*limit > 100.0)  // a map's image and a monitor's calibration hold at most this
+            throw InputError(options.command + ": --limit-mps2 " + *options.value("limit-mps2") +
+                             ": must be at most 100 m/s^2 (about 10 g)");
         config.limit_mps2 = *limit;
     }
 }

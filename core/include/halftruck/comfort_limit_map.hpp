@@ -12,17 +12,20 @@
 //
 // The image, little endian throughout (docs/map.md has it byte by byte):
 //   0  'H' 'T' 'L' 'M'           magic
-//   4  u16 version (1)           6  u16 header bytes (64 + 8 P: where the cells start)
-//   8  u16 payloads P            10 u16 reserved, 0
+//   4  u16 version (2)           6  u16 header bytes (64 + 8 P: where the cells start)
+//   8  u16 payloads P            10 u16 metric: 0 the RCL, 1 ISO 2631-1's MTVV
 //   12 u32 route checksum        16 u32 route samples
 //   20 u32 cell spacing, mm      24 u32 cells C
 //   28 u32 window length, mm     (the geometry it was built with: for the reader's eyes)
 //   32 f64 route begin, m        40 f64 route length, m
-//   48 f64 route spacing, m      56 u32 window hop, mm       60 u32 reserved, 0
+//   48 f64 route spacing, m      56 u32 window hop, mm
+//   60 f32 the metric's threshold: the RCL's limit in dB, or the MTVV's in m/s^2
 //   64 P x {f32 sprung mass kg, f32 pitch inertia kg m^2}, strictly increasing mass
 //   then P x C u16 cells, payload by payload: bits 15-14 the status (0 found,
 //   1 above range, 2 below range), bits 13-0 the limit in 0.1 km/h
 //   then u32 CRC-32 (crc32.hpp) of every byte before it.
+// Version 1 (before the metric) had 0 at offsets 10 and 60 and was always
+// built by the RCL against 113 dB: it is read as that.
 //
 // open() checks everything once (O(image + route), at start-up); the lookups
 // after are O(1), or O(cells) for a range. No heap, no state but the pointer.
@@ -31,13 +34,16 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "halftruck/comfort_metric.hpp"
 #include "halftruck/compact_route.hpp"
 #include "halftruck/crc32.hpp"
+#include "halftruck/ride_comfort.hpp"
 
 namespace halftruck {
 
 inline constexpr std::uint8_t kMapMagic[4] = {'H', 'T', 'L', 'M'};
-inline constexpr std::uint16_t kMapVersion = 1;
+inline constexpr std::uint16_t kMapVersion = 2;
+inline constexpr std::uint16_t kMapVersionWithoutMetric = 1;  // still read: the RCL, 113 dB
 inline constexpr std::size_t kMapFixedHeaderBytes = 64;
 inline constexpr std::size_t kMapPayloadBytes = 8;
 inline constexpr std::size_t kMapCrcBytes = 4;
@@ -48,10 +54,10 @@ inline constexpr std::uint16_t kMapLimitMask = 0x3FFF;  // 0.1 km/h: up to 1638.
 
 // Field offsets in the fixed header.
 namespace map_offset {
-inline constexpr std::size_t version = 4, header_bytes = 6, payloads = 8, reserved16 = 10;
+inline constexpr std::size_t version = 4, header_bytes = 6, payloads = 8, metric = 10;
 inline constexpr std::size_t route_checksum = 12, route_samples = 16, cell_mm = 20, cells = 24;
 inline constexpr std::size_t window_length_mm = 28, route_begin_m = 32, route_length_m = 40;
-inline constexpr std::size_t route_spacing_m = 48, window_hop_mm = 56, reserved32 = 60;
+inline constexpr std::size_t route_spacing_m = 48, window_hop_mm = 56, threshold = 60;
 }  // namespace map_offset
 
 enum class CellStatus : std::uint8_t {
@@ -144,7 +150,7 @@ enum class MapStatus {
     truncated,                // shorter than its header says (or than a header)
     bad_magic,                // not a comfort-limit map
     unsupported_version,      // another format version
-    bad_header,               // header size, reserved fields or payload count inconsistent
+    bad_header,               // header size, payload count, metric or threshold inconsistent
     size_mismatch,            // longer than header + cells + CRC
     crc_mismatch,             // a byte changed since it was built
     bad_route,                // the route given to open() is not a valid route
@@ -155,6 +161,7 @@ enum class MapStatus {
     payloads_out_of_order,    // masses not strictly increasing
     bad_cell,                 // a cell with status code 3
     not_open,                 // a lookup on a map that did not open
+    metric_mismatch,          // built by another measure or threshold than the monitor judges by
 };
 
 constexpr const char* describe(MapStatus s) {
@@ -168,9 +175,9 @@ constexpr const char* describe(MapStatus s) {
         case MapStatus::bad_magic:
             return "not a comfort-limit map (magic is not 'HTLM')";
         case MapStatus::unsupported_version:
-            return "the map's format version is not 1";
+            return "the map's format version is neither 1 nor 2 (a newer halftruck wrote it)";
         case MapStatus::bad_header:
-            return "the map's header is inconsistent (header size, payload count or reserved fields)";
+            return "the map's header is inconsistent (header size, payload count, metric or threshold)";
         case MapStatus::size_mismatch:
             return "the map image is longer than its header, cells and CRC";
         case MapStatus::crc_mismatch:
@@ -191,6 +198,8 @@ constexpr const char* describe(MapStatus s) {
             return "a cell of the map has an invalid status code";
         case MapStatus::not_open:
             return "the map is not open";
+        case MapStatus::metric_mismatch:
+            return "the map was built by another comfort measure or threshold than the monitor's calibration";
     }
     return "unknown";
 }
@@ -227,12 +236,22 @@ public:
         if (n < kMapFixedHeaderBytes + kMapCrcBytes) return MapStatus::truncated;
         for (std::size_t i = 0; i < 4; ++i)
             if (bytes[i] != kMapMagic[i]) return MapStatus::bad_magic;
-        if (u16_at(bytes + map_offset::version) != kMapVersion) return MapStatus::unsupported_version;
+        const std::uint16_t version = u16_at(bytes + map_offset::version);
+        if (version != kMapVersion && version != kMapVersionWithoutMetric) return MapStatus::unsupported_version;
         const std::size_t payloads = u16_at(bytes + map_offset::payloads);
         const std::size_t header = u16_at(bytes + map_offset::header_bytes);
+        const std::uint16_t metric = u16_at(bytes + map_offset::metric);
+        const std::uint32_t threshold_bits = u32_at(bytes + map_offset::threshold);
+        const float threshold = float_of(threshold_bits);
+        const bool metric_ok =
+            version == kMapVersionWithoutMetric
+                ? metric == 0 && threshold_bits == 0
+                : metric <= static_cast<std::uint16_t>(ComfortMetric::iso2631) &&
+                      (metric == static_cast<std::uint16_t>(ComfortMetric::rcl)
+                           ? threshold > 0.0f && threshold < 1000.0f  // dB
+                           : threshold > 0.0f && threshold <= 100.0f);  // m/s^2
         if (payloads == 0 || payloads > kMapMaxPayloads ||
-            header != kMapFixedHeaderBytes + kMapPayloadBytes * payloads ||
-            u16_at(bytes + map_offset::reserved16) != 0 || u32_at(bytes + map_offset::reserved32) != 0)
+            header != kMapFixedHeaderBytes + kMapPayloadBytes * payloads || !metric_ok)
             return MapStatus::bad_header;
         const std::uint64_t cells = u32_at(bytes + map_offset::cells);
         const std::uint64_t size = header + 2u * payloads * cells + kMapCrcBytes;
@@ -266,6 +285,8 @@ public:
             if (decode_cell(u16_at(bytes + header + 2 * i)).status == CellStatus::invalid)
                 return MapStatus::bad_cell;
         bytes_ = bytes;
+        metric_ = static_cast<ComfortMetric>(metric);
+        threshold_ = version == kMapVersionWithoutMetric ? static_cast<float>(kComfortLimitDb) : threshold;
         payloads_ = payloads;
         cells_ = static_cast<std::size_t>(cells);
         cell_mm_ = cell_mm;
@@ -276,6 +297,15 @@ public:
     }
 
     bool is_open() const { return bytes_ != nullptr; }
+    // What the map's limits were searched by: the measure and its threshold
+    // (dB for the RCL, m/s^2 for the MTVV), as float in the image.
+    ComfortMetric metric() const { return metric_; }
+    float threshold() const { return threshold_; }
+    // Whether it answers for a monitor judging by `metric` against `threshold`
+    // (the calibration's limit_db or limit_mps2, to the float the image holds).
+    bool judged_as(ComfortMetric metric, double threshold) const {
+        return is_open() && metric == metric_ && static_cast<float>(threshold) == threshold_;
+    }
     std::size_t payload_count() const { return payloads_; }
     std::size_t cell_count() const { return cells_; }
     std::uint32_t cell_mm() const { return cell_mm_; }
@@ -378,6 +408,8 @@ private:
     }
 
     const std::uint8_t* bytes_ = nullptr;
+    ComfortMetric metric_ = ComfortMetric::rcl;
+    float threshold_ = 0.0f;
     std::size_t payloads_ = 0;
     std::size_t cells_ = 0;
     std::uint32_t cell_mm_ = 0;

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "halftruck/comfort_run.hpp"
 #include "halftruck/speed_limit_sweep.hpp"
@@ -21,28 +22,34 @@ struct LimitSearchConfig {
     // if set-up counts too (0: free, the host's searches). The answer, runs
     // and steps do not depend on it; only how many go in a call.
     std::uint32_t run_start_steps = 0;
+    // What each run is judged by: the RCL against run.limit_db, or the MTVV
+    // against metric.limit_mps2 (comfort_run.hpp).
+    MetricConfig metric{};
 };
 
-// The metric of a search whose runs measure ISO 2631-1 (IsoCapacity > 0); an
-// empty base (no memory) where they do not.
-template <std::size_t IsoCapacity>
-struct LimitSearchMetric {
-    MetricConfig judged_by{};
+// A search whose runs do not measure ISO 2631-1 (IsoCapacity 0) judges by the
+// MTVV through a weighted ring (ComfortRun::start_weighted), with Wk designed
+// here for the runs' step: once per step, not per run (a design is four
+// tangents). An empty base where the runs have the measures.
+template <typename S, std::size_t IsoCapacity>
+struct LimitSearchWeighting {};
+template <typename S>
+struct LimitSearchWeighting<S, 0> {
+    WeightingCoefficients<S> wk{};
 };
-template <>
-struct LimitSearchMetric<0> {};
 
-// IsoCapacity > 0: runs that measure ISO 2631-1 and can be judged by its MTVV
-// (start with a MetricConfig; ComfortRun).
+// IsoCapacity > 0: runs that measure ISO 2631-1 beside the RCL (ComfortRun);
+// either kind can be judged by the MTVV (LimitSearchConfig::metric).
+// The vehicle's parameters are kept by address: they must outlive the search.
 template <typename S, std::size_t RmsCapacity, std::size_t IsoCapacity = 0>
-class ComfortLimitSearch : private LimitSearchMetric<IsoCapacity> {
+class ComfortLimitSearch : private LimitSearchWeighting<S, IsoCapacity> {
 public:
-    // Judged by the metric (IsoCapacity > 0 only).
+    // Judged by the metric given (over the config's).
     LimitStatus start(const VehicleParams& params, const ModelFeatures& features, const RoadSource<S>& road,
                       const LimitSearchConfig& config, const MetricConfig& metric) {
-        static_assert(IsoCapacity > 0, "a search judged by ISO 2631-1 needs IsoCapacity > 0");
-        this->judged_by = metric;
-        return start(params, features, road, config, SpeedBand{});
+        LimitSearchConfig judged = config;
+        judged.metric = metric;
+        return start(params, features, road, judged, SpeedBand{});
     }
 
     LimitStatus start(const VehicleParams& params, const ModelFeatures& features, const RoadSource<S>& road,
@@ -54,11 +61,12 @@ public:
     // (SpeedLimitSweep::start with a band).
     LimitStatus start(const VehicleParams& params, const ModelFeatures& features, const RoadSource<S>& road,
                       const LimitSearchConfig& config, const SpeedBand& band) {
-        params_ = params;
+        params_ = &params;
         features_ = features;
         road_ = road;
         run_config_ = config.run;
         run_config_.stop_at_limit = true;  // an exceeding run has said all it can
+        judged_by_ = config.metric;
         runs_ = 0;
         steps_ = 0;
         over_front_x_m_ = Position<S>(0);
@@ -66,9 +74,19 @@ public:
         start_charge_ = config.run_start_steps;
         start_pending_ = false;
         charged_ = 0;
+        if constexpr (IsoCapacity == 0)
+            if (judged_by_.metric == ComfortMetric::iso2631 && !(this->wk.dt_s() == run_config_.dt_s))
+                this->wk.design(kWeightingWk, run_config_.dt_s);  // not ready: the first run refuses
         if (sweep_.start(config.sweep, band) == LimitStatus::running) start_run();
         return sweep_.status();
     }
+    // The parameters are kept by address: a temporary would dangle.
+    LimitStatus start(const VehicleParams&&, const ModelFeatures&, const RoadSource<S>&,
+                      const LimitSearchConfig&, const MetricConfig&) = delete;
+    LimitStatus start(const VehicleParams&&, const ModelFeatures&, const RoadSource<S>&,
+                      const LimitSearchConfig&) = delete;
+    LimitStatus start(const VehicleParams&&, const ModelFeatures&, const RoadSource<S>&,
+                      const LimitSearchConfig&, const SpeedBand&) = delete;
 
     // Advances the search by at most max_steps model steps, a run's start
     // counted as run_start_steps of them (the next run starts in this call
@@ -99,6 +117,7 @@ public:
 
     LimitStatus status() const { return sweep_.status(); }
     double limit_kmh() const { return sweep_.limit_kmh(); }
+    // The peak level of the run at the limit, in the metric's unit (dB, or the MTVV in m/s^2).
     double rcl_at_limit_db() const { return sweep_.rcl_at_limit_db(); }
     double first_over_kmh() const { return sweep_.first_over_kmh(); }
     double checked_from_kmh() const { return sweep_.checked_from_kmh(); }
@@ -113,18 +132,30 @@ public:
     std::uint64_t spent() const { return steps_ + charged_; }
     ComfortRunStatus run_status() const { return run_status_; }
     const ComfortRun<S, RmsCapacity, IsoCapacity>& current_run() const { return run_; }
+    const MetricConfig& metric() const { return judged_by_; }
+    // The Wk coefficients the weighted runs use (IsoCapacity 0; designed at the
+    // first start judged by the MTVV, ready() false before): the monitor's
+    // twin and accelerometer filters share them.
+    template <std::size_t I = IsoCapacity, typename = typename std::enable_if<I == 0>::type>
+    const WeightingCoefficients<S>& weighting() const {
+        return this->wk;
+    }
 
 private:
     void start_run() {
+        const double speed_kmh = sweep_.next_speed_kmh();
         if constexpr (IsoCapacity > 0)
-            run_status_ =
-                run_.start(params_, features_, road_, sweep_.next_speed_kmh(), run_config_, this->judged_by);
+            run_status_ = run_.start(*params_, features_, road_, speed_kmh, run_config_, judged_by_);
+        else if (judged_by_.metric == ComfortMetric::iso2631)
+            run_status_ = run_.start_weighted(*params_, features_, road_, speed_kmh, run_config_, this->wk,
+                                              judged_by_.limit_mps2);
         else
-            run_status_ = run_.start(params_, features_, road_, sweep_.next_speed_kmh(), run_config_);
+            run_status_ = run_.start(*params_, features_, road_, speed_kmh, run_config_);
         if (run_status_ != ComfortRunStatus::ok) sweep_.fail();
     }
 
-    VehicleParams params_{};
+    const VehicleParams* params_ = nullptr;
+    MetricConfig judged_by_{};
     ModelFeatures features_{};
     RoadSource<S> road_ = RoadSource<S>::flat();
     ComfortRunConfig run_config_{};

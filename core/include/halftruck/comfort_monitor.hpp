@@ -4,7 +4,9 @@
 //  2. the inputs' plausibility (input_faults.hpp): the speed to go on, faults;
 //  3. the truck's position: the odometer when given, else the speed integrated;
 //  4. the digital twin: the model over the route at the measured speed, as many
-//     1 ms steps as the tick holds, feeding a running RMS: the predicted RCL;
+//     1 ms steps as the tick holds, feeding a running RMS: the predicted RCL
+//     (with the calibration's metric iso2631, the running RMS of the
+//     Wk-weighted acceleration, as for the accelerometer's);
 //  5. the limit ahead: with a comfort-limit map (comfort_limit_map.hpp, built
 //     on the host by `halftruck map`) the lowest of its cells from the front
 //     axle to the end of the look-ahead, for the payloads around the load;
@@ -12,7 +14,7 @@
 //     (lookahead_limits.hpp): the rest of the tick's budget of model steps
 //     searches the windows ahead, the lowest that applies in the range;
 //  6. the warning (comfort_warning.hpp) from the speed against that limit and
-//     from the measured RCL.
+//     from the measured RCL (or Wk-weighted running RMS).
 // Memory is fixed by the template parameters; work per tick by the budget.
 #pragma once
 
@@ -88,6 +90,8 @@ public:
     using R = typename MonitorNumbers<T>::Real;
     using Pos = typename MonitorNumbers<T>::Pos;
     using V = typename Quantities<T>::velocity;
+    using G = typename Quantities<T>::accel;
+    using Sq = typename Quantities<T>::square;
 
     ComfortMonitor() = default;
     // Its parts point at each other: the monitor stays where it was made.
@@ -133,6 +137,23 @@ public:
         measured_db_.clear();
         if (!ahead_.initialize(params_, features, route, cal))
             return fail(MonitorStatus::search_not_starting);
+        // ISO 2631-1: the twin and the accelerometer weighted by the search's
+        // Wk (one set of coefficients, at the model's step, which the
+        // calibration's check made the tick's); their thresholds as window sums.
+        wk_ = nullptr;
+        if (cal.metric == ComfortMetric::iso2631) {
+            if (!ahead_.weighting().ready()) {
+                setup_.calibration_field = "metric";
+                return fail(MonitorStatus::invalid_calibration);
+            }
+            wk_ = &ahead_.weighting();
+            const double window = static_cast<double>(measured_rms_.window_entries());
+            const double off = cal.measured_iso_on_mps2 - cal.measured_iso_hysteresis_mps2;
+            iso_on_sum_ = lit<Sq>(cal.measured_iso_on_mps2 * cal.measured_iso_on_mps2 * window);
+            iso_off_sum_ = lit<Sq>(off * off * window);
+        }
+        twin_wk_.reset();
+        measured_wk_.reset();
         for (std::size_t k = 0; k < ahead_.window_count(); ++k)
             if (!fits_range(ahead_.window_road(k), ahead_.window_from_m(k)))
                 return fail(MonitorStatus::invalid_route);
@@ -185,6 +206,11 @@ public:
     // on, and the monitor keeps its own search. O(image + route), once.
     MapStatus attach_map(const std::uint8_t* bytes, std::size_t n) {
         map_status_ = ready_ ? map_.open(bytes, n, *route_) : MapStatus::not_open;
+        // A map built by another measure, or against another threshold, answers another question.
+        if (map_status_ == MapStatus::ok && !map_.judged_as(cal_->metric, cal_->metric == ComfortMetric::iso2631
+                                                                               ? cal_->limit_mps2
+                                                                               : cal_->limit_db))
+            map_status_ = MapStatus::metric_mismatch;
         map_cache_ = MapCache{};
         if (map_status_ != MapStatus::ok) map_ = ComfortLimitMap{};
         map_refused_ = ready_ && map_status_ != MapStatus::ok;
@@ -247,15 +273,29 @@ public:
             if (!(twin_mps > R(0))) twin_mps = 0;
             if (twin_mps > max_mps_) twin_mps = max_mps_;
             twin_.set_speed_mps(velocity_of(twin_mps));
-            for (std::uint32_t i = 0; i < n; ++i) {
-                twin_.step();
-                twin_rms_.push(twin_.current().comfort_acc_mps2);
+            if (wk_ == nullptr) {
+                for (std::uint32_t i = 0; i < n; ++i) {
+                    twin_.step();
+                    twin_rms_.push(twin_.current().comfort_acc_mps2);
+                }
+            } else {
+                for (std::uint32_t i = 0; i < n; ++i) {
+                    twin_.step();
+                    twin_rms_.push(twin_wk_.step(*wk_, twin_.current().comfort_acc_mps2));
+                }
             }
         }
 
-        // Measured RCL: valid once a whole window of sound samples has come in.
+        // Measured RCL (or weighted RMS): valid once a whole window of sound
+        // samples has come in. The weighting starts settled on the first
+        // sample (gravity in the reading is no step for its high pass).
         if (faults_.acc_sound()) {
-            measured_rms_.push(lit<typename Quantities<T>::accel>(faults_.acc_mps2()));
+            G acc = lit<G>(faults_.acc_mps2());
+            if (wk_ != nullptr) {
+                if (measured_samples_ == 0) measured_wk_.settle(*wk_, acc);
+                acc = measured_wk_.step(*wk_, acc);
+            }
+            measured_rms_.push(acc);
             if (measured_samples_ < measured_window_samples()) ++measured_samples_;
         } else if (measured_samples_ > 0) {
             measured_rms_.reset();
@@ -300,8 +340,17 @@ public:
         d.limit_ready = limit.state == LimitState::ready;
         d.route_over = limit.state == LimitState::none_ahead;
         d.limit_kmh = static_cast<R>(limit.limit_kmh);
-        d.rcl_valid = measured_valid;
-        d.rcl_db = measured_valid ? measured_db_.of(measured_rms_) : 0.0;
+        d.measured_valid = measured_valid;
+        double measured_db = 0.0;
+        if (measured_valid && wk_ == nullptr) {
+            measured_db = measured_db_.of(measured_rms_);
+            d.measured_above_on = measured_db > c.measured_rcl_on_db;
+            d.measured_below_off = measured_db < c.measured_rcl_on_db - c.measured_rcl_hysteresis_db;
+        } else if (measured_valid) {  // sums against sums: no square root a tick
+            const Sq sum = measured_rms_.sum_of_squares();
+            d.measured_above_on = sum > iso_on_sum_;
+            d.measured_below_off = sum < iso_off_sum_;
+        }
         d.speed_fault = !faults_.speed_sound();
         warning_.update(monitor_us_, d);
 
@@ -311,14 +360,17 @@ public:
         out_.speed_kmh = static_cast<double>(speed_kmh);
         out_.front_x_m = x_m;
         out_.predicted_acc_mps2 = as_double(twin_.current().comfort_acc_mps2);
-        out_.predicted_rcl_db = twin_db_.of(twin_rms_);
+        out_.metric = c.metric;
+        out_.predicted_rcl_db = wk_ == nullptr ? twin_db_.of(twin_rms_) : 0.0;
+        out_.predicted_wk_rms_mps2 = wk_ != nullptr ? twin_db_.rms_of(twin_rms_) : 0.0;
         out_.limit_state = limit.state;
         out_.limit_known = limit.known;
         out_.limit_below = limit.below;
         out_.limit_ahead_kmh = limit.limit_kmh;
         out_.limit_from_m = limit.from_m;
         out_.lookahead_m = static_cast<double>(lookahead_m);
-        out_.measured_rcl_db = d.rcl_db;
+        out_.measured_rcl_db = measured_db;
+        out_.measured_wk_rms_mps2 = wk_ != nullptr && measured_valid ? measured_db_.rms_of(measured_rms_) : 0.0;
         out_.measured_rcl_valid = measured_valid;
         out_.fault_bits = faults_.bits() | (map_refused_ ? fault_bit(FaultReason::map_refused) : 0u) |
                           (load_outside ? fault_bit(FaultReason::load_outside_map) : 0u);
@@ -469,6 +521,7 @@ private:
         twin_.initialize(params_, features_, whole, v < 0.0 ? 0.0 : v, cal_->model_dt_s, start);
         twin_rms_.reset();
         twin_db_.clear();
+        twin_wk_.reset();
         twin_ns_ = monitor_us_ * 1000u;
     }
 
@@ -497,6 +550,15 @@ private:
             }
             return db;
         }
+        // The window's RMS in m/s^2 instead (a double square root), for the
+        // Wk-weighted rings: one cache serves the one the calibration uses.
+        double rms_of(const RunningRms<T, RmsCapacity>& rms) {
+            if (rms.samples_seen() != seen) {
+                seen = rms.samples_seen();
+                db = rms.rms();
+            }
+            return db;
+        }
         void clear() { seen = ~std::size_t{0}; }
     };
 
@@ -507,6 +569,12 @@ private:
     RunningRms<T, RmsCapacity> twin_rms_{};
     RunningRms<T, RmsCapacity> measured_rms_{};
     DbCache twin_db_{}, measured_db_{};
+    // ISO 2631-1 (the calibration's metric iso2631): the search's Wk, null
+    // for the RCL; the twin's and the accelerometer's filter histories; the
+    // accelerometer's thresholds as window sums.
+    const WeightingCoefficients<T>* wk_ = nullptr;
+    WeightingHistory<T> twin_wk_{}, measured_wk_{};
+    Sq iso_on_sum_ = lit<Sq>(0.0), iso_off_sum_ = lit<Sq>(0.0);
     struct MapCache {
         bool valid = false;
         std::size_t first = 0, last = 0;

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "halftruck/comfort_metric.hpp"
 #include "halftruck/ride_comfort.hpp"
 #include "halftruck/ride_simulation.hpp"
 #include "halftruck/run_length.hpp"
@@ -22,21 +23,6 @@ struct ComfortRunConfig {
     double limit_db = kComfortLimitDb;
     bool stop_at_limit = false;  // end the run at the first sample over the limit
     double duration_s = -1.0;    // negative: the spec's default for the road
-};
-
-// What a run is judged by: the RCL's peak level against ComfortRunConfig's
-// limit_db, or ISO 2631-1's MTVV (the largest 1 s running RMS of the Wk-weighted
-// acceleration) against limit_mps2. Apart from ComfortRunConfig, which the ECU's
-// look-ahead keeps per search: there the RCL alone, with not a byte more.
-enum class ComfortMetric { rcl, iso2631 };
-
-constexpr const char* comfort_metric_name(ComfortMetric m) {
-    return m == ComfortMetric::iso2631 ? "iso2631" : "rcl";
-}
-
-struct MetricConfig {
-    ComfortMetric metric = ComfortMetric::rcl;
-    double limit_mps2 = kIsoComfortLimitMps2;  // the MTVV limit of the iso2631 metric
 };
 
 enum class ComfortRunStatus {
@@ -59,9 +45,18 @@ struct ComfortRunIso {
     MetricConfig judged_by{};
     typename Quantities<S>::square mtvv_limit_sum = lit<typename Quantities<S>::square>(0.0);
 };
+// Without the measures a run can still be judged by the MTVV (the ECU's
+// look-ahead, the map's window searches): its one ring, the RCL's, is then fed
+// the Wk-weighted acceleration through a filter history of its own and a set
+// of coefficients the caller keeps (start_weighted). The window's sums, its
+// peak and the first sample over are those of the measures' ring of a run
+// with IsoCapacity > 0 to the bit: the same filter, the same ring, the same
+// comparison.
 template <typename S>
 struct ComfortRunIso<S, 0> {
     static constexpr bool kEnabled = false;
+    WeightingHistory<S> wk_history{};
+    const WeightingCoefficients<S>* weighted_by = nullptr;  // non-null: the ring holds Wk(acc)
 };
 
 inline constexpr double kMaxRunSteps = 2e9;  // a bound on one run's work
@@ -95,9 +90,39 @@ public:
         return status;
     }
 
+    // Judged by the MTVV against limit_mps2 without the measures (IsoCapacity
+    // 0 only): the ring is fed the acceleration weighted by wk, designed for
+    // config.dt_s, which must outlive the run. The levels (peak_rcl_db(),
+    // running_rcl_db()) are then of the weighted acceleration; peak_level()
+    // is the MTVV.
+    ComfortRunStatus start_weighted(const VehicleParams& params, const ModelFeatures& features,
+                                    const RoadSource<S>& road, double speed_kmh, const ComfortRunConfig& config,
+                                    const WeightingCoefficients<S>& wk, double limit_mps2) {
+        static_assert(!Iso::kEnabled, "a run with the measures is judged through its MetricConfig");
+        this->weighted_by = nullptr;
+        const ComfortRunStatus status = start(params, features, road, speed_kmh, config);
+        if (status != ComfortRunStatus::ok) return status;
+        if (!wk.ready() || !(wk.dt_s() == config.dt_s) || !is_finite(limit_mps2) || !(limit_mps2 > 0.0)) {
+            finished_ = true;
+            return ComfortRunStatus::no_iso2631;
+        }
+        this->weighted_by = &wk;
+        this->wk_history.reset();
+        limit_sum_ = lit<Sq>(limit_mps2 * limit_mps2 * window());
+        // The first sample again, weighted (start() took it unweighted).
+        rms_.reset();
+        peak_sum_ = lit<Sq>(0.0);
+        overall_sum_ = RunSum<Sq>{};
+        samples_ = 0;
+        exceeded_ = false;
+        take_sample();
+        return status;
+    }
+
     // Judged by the RCL (and with IsoCapacity > 0 by the metric last given).
     ComfortRunStatus start(const VehicleParams& params, const ModelFeatures& features,
                            const RoadSource<S>& road, double speed_kmh, const ComfortRunConfig& config) {
+        if constexpr (!Iso::kEnabled) this->weighted_by = nullptr;
         finished_ = true;
         exceeded_ = false;
         const double speed_mps = speed_kmh / 3.6;
@@ -176,13 +201,16 @@ public:
         if constexpr (Iso::kEnabled)
             return this->judged_by.metric;
         else
-            return ComfortMetric::rcl;
+            return this->weighted_by != nullptr ? ComfortMetric::iso2631 : ComfortMetric::rcl;
     }
 
     // The run's peak in its metric's own unit: the peak RCL in dB, or the MTVV in m/s^2.
     double peak_level() const {
-        if constexpr (Iso::kEnabled)
+        if constexpr (Iso::kEnabled) {
             if (this->judged_by.metric == ComfortMetric::iso2631) return this->measures.mtvv_mps2();
+        } else {
+            if (this->weighted_by != nullptr) return __builtin_sqrt(as_double(peak_sum_) / window());
+        }
         return peak_rcl_db();
     }
 
@@ -203,11 +231,13 @@ private:
     double window() const { return static_cast<double>(rms_.window_entries()); }
 
     void take_sample() {
-        const G acc = sim_.current().comfort_acc_mps2;
+        G acc = sim_.current().comfort_acc_mps2;
         overall_sum_.add(square_of<Sq>(acc));
         ++samples_;
         bool judged_by_rcl = true;
-        if constexpr (Iso::kEnabled) {
+        if constexpr (!Iso::kEnabled) {
+            if (this->weighted_by != nullptr) acc = this->wk_history.step(*this->weighted_by, acc);  // limit_sum_ is the MTVV's
+        } else {
             judged_by_rcl = this->judged_by.metric == ComfortMetric::rcl;
             if (this->weighting_status == WeightingStatus::ok) {
                 this->measures.push(acc);

@@ -1,5 +1,6 @@
 // The warning's state machine: two demands, each with its own hysteresis (the
-// speed against the limit ahead, the measured RCL against 113 dB), and an
+// speed against the limit ahead, the measured RCL against 113 dB or the
+// measured Wk-weighted running RMS against its threshold), and an
 // output that, once switched, holds for a minimum time. So a speed wavering
 // around the limit, or an RCL around 113 dB, cannot make the warning chatter.
 //
@@ -25,8 +26,12 @@ struct WarningDemand {
     bool limit_ready = false;  // over the whole look-ahead: only then may the speed demand drop
     bool route_over = false;   // past the route's end: nothing ahead to warn of
     R limit_kmh = 0;
-    bool rcl_valid = false;
-    double rcl_db = 0.0;
+    // The measured measure (the RCL or the Wk-weighted running RMS, by the
+    // calibration's metric), judged by the monitor against its threshold:
+    // above the on threshold, below the off one (on less the hysteresis).
+    bool measured_valid = false;
+    bool measured_above_on = false;
+    bool measured_below_off = false;
     bool speed_fault = false;  // the speed cannot be trusted: hold the speed demand
 };
 
@@ -64,9 +69,9 @@ public:
         } else if (d.limit_ready && d.speed_kmh <= on_below - hysteresis_kmh_) {
             speed_demand_ = false;  // a limit not yet searched never counts as comfortable
         }
-        if (d.rcl_valid && d.rcl_db > cal_->measured_rcl_on_db)
+        if (d.measured_valid && d.measured_above_on)
             rcl_demand_ = true;
-        else if (!d.rcl_valid || d.rcl_db < cal_->measured_rcl_on_db - cal_->measured_rcl_hysteresis_db)
+        else if (!d.measured_valid || d.measured_below_off)
             rcl_demand_ = false;
 
         const bool want = speed_demand_ || rcl_demand_;
@@ -76,7 +81,10 @@ public:
             ever_switched_ = true;
             switched_at_us_ = now_us;
         }
-        if (on_ && want) reason_ = speed_demand_ ? WarningReason::limit_ahead : WarningReason::measured_rcl;
+        if (on_ && want)
+            reason_ = speed_demand_ ? WarningReason::limit_ahead
+                                    : (cal_->metric == ComfortMetric::iso2631 ? WarningReason::measured_iso2631
+                                                                              : WarningReason::measured_rcl);
         if (!on_) reason_ = WarningReason::none;
     }
 

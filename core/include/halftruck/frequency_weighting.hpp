@@ -222,20 +222,24 @@ struct WeightingArithmetic<FixedScalar<O>> {
     }
 };
 
-// A weighting filter running in the scalar family S. Its memory is its own
-// (caller-owned: the object), bounded by kMaxWeightingSections; initialize()
-// designs it, step() filters one sample in O(sections).
+// A weighting's coefficients in the scalar family S, designed once for a step
+// (design()) and only read while filtering: one set serves any number of
+// running filters of that step (WeightingHistory), so an ECU keeps one copy.
 template <typename S>
-class FrequencyWeighting {
+class WeightingCoefficients {
 public:
     using Arith = WeightingArithmetic<S>;
-    using G = typename Arith::sample;
     using Coefficient = typename Arith::coefficient;
     using Feedback = typename Arith::feedback;
-    using State = typename Arith::state;
+    struct Section {
+        Coefficient b0, b2, zs;
+        Feedback a2, ps;
+    };
 
-    WeightingStatus initialize(const WeightingParams& w, double dt_s) {
+    // Not ready (no sections) unless the status is ok.
+    WeightingStatus design(const WeightingParams& w, double dt_s) {
         count_ = 0;
+        dt_s_ = 0.0;
         const WeightingDesign d = design_weighting(w, dt_s);
         if (d.status != WeightingStatus::ok) return d.status;
         for (std::size_t i = 0; i < d.count; ++i) {
@@ -246,24 +250,65 @@ public:
         }
         for (std::size_t i = 0; i < d.count; ++i) {
             const WeightingSection& s = d.sections[i];
-            coef_[i] = {Arith::coefficient_of(s.b0), Arith::coefficient_of(s.b2), Arith::coefficient_of(s.zs),
-                        Arith::feedback_of(s.a2), Arith::feedback_of(s.ps)};
+            sections_[i] = {Arith::coefficient_of(s.b0), Arith::coefficient_of(s.b2),
+                            Arith::coefficient_of(s.zs), Arith::feedback_of(s.a2), Arith::feedback_of(s.ps)};
         }
-        count_ = d.count;
-        reset();
+        count_ = static_cast<std::uint8_t>(d.count);
+        dt_s_ = dt_s;
         return WeightingStatus::ok;
     }
 
-    // Back to rest: every section's history zero.
-    void reset() {
-        for (std::size_t i = 0; i < kMaxWeightingSections; ++i) hist_[i] = History{};
+    bool ready() const { return count_ > 0; }
+    std::size_t sections() const { return count_; }
+    double dt_s() const { return dt_s_; }  // the step designed for (0 when not ready)
+    const Section& at(std::size_t i) const { return sections_[i]; }
+
+    // The coefficients as the scalar holds them, back in double (for tests and
+    // reports: the response the running filter really has).
+    WeightingSection section(std::size_t i) const {
+        const Section& c = sections_[i < count_ ? i : 0];
+        return {as_double(c.b0), as_double(c.b2), as_double(c.zs), as_double(c.a2), as_double(c.ps)};
     }
 
-    // One sample in, the weighted sample out (zero while not initialised).
-    G step(G x) {
-        for (std::size_t i = 0; i < count_; ++i) {
-            const Coefficients& c = coef_[i];
-            History& h = hist_[i];
+private:
+    Section sections_[kMaxWeightingSections] = {};
+    double dt_s_ = 0.0;
+    std::uint8_t count_ = 0;
+};
+
+// The state of one running weighting filter: each section's last two inputs
+// and outputs, nothing else (96 bytes in fixed point, 64 in float). step()
+// filters one sample with a set of coefficients, in O(sections).
+template <typename S>
+class WeightingHistory {
+public:
+    using Arith = WeightingArithmetic<S>;
+    using G = typename Arith::sample;
+    using State = typename Arith::state;
+
+    // Back to rest: every section's history zero.
+    void reset() {
+        for (std::size_t i = 0; i < kMaxWeightingSections; ++i) hist_[i] = Section{};
+    }
+
+    // At rest as if x had always come in: where the first section is the band
+    // limit's high pass (zs = 0: no output for a constant), its inputs x and
+    // every output zero, so that gravity in a first reading (a measured
+    // accelerometer) is not a step of 9.81 m/s^2 ringing for seconds.
+    // Otherwise at rest (reset()).
+    void settle(const WeightingCoefficients<S>& coefficients, G x) {
+        reset();
+        if (coefficients.sections() == 0 || !(as_double(coefficients.at(0).zs) == 0.0)) return;
+        hist_[0].x1 = x;
+        hist_[0].x2 = x;
+    }
+
+    // One sample in, the weighted sample out (zero with coefficients not ready).
+    G step(const WeightingCoefficients<S>& coefficients, G x) {
+        const std::size_t n = coefficients.sections();
+        for (std::size_t i = 0; i < n; ++i) {
+            const typename WeightingCoefficients<S>::Section& c = coefficients.at(i);
+            Section& h = hist_[i];
             // The history's part first, so that only b0 (x - x1) waits for this
             // sample: the sections' chain is a subtraction, a product and a sum
             // each (the host's step pays a third of what the sum in order cost).
@@ -277,31 +322,44 @@ public:
             h.y1 = y;
             x = Arith::sample_of(y);
         }
-        return count_ > 0 ? x : lit<G>(0.0);
-    }
-
-    bool ready() const { return count_ > 0; }
-    std::size_t sections() const { return count_; }
-
-    // The coefficients as the scalar holds them, back in double (for tests and
-    // reports: the response the running filter really has).
-    WeightingSection section(std::size_t i) const {
-        const Coefficients& c = coef_[i < count_ ? i : 0];
-        return {as_double(c.b0), as_double(c.b2), as_double(c.zs), as_double(c.a2), as_double(c.ps)};
+        return n > 0 ? x : lit<G>(0.0);
     }
 
 private:
-    struct Coefficients {
-        Coefficient b0, b2, zs;
-        Feedback a2, ps;
-    };
-    struct History {
+    struct Section {
         G x1 = lit<G>(0.0), x2 = lit<G>(0.0);
         State y1 = lit<State>(0.0), y2 = lit<State>(0.0);
     };
-    Coefficients coef_[kMaxWeightingSections] = {};
-    History hist_[kMaxWeightingSections] = {};
-    std::size_t count_ = 0;
+    Section hist_[kMaxWeightingSections] = {};
+};
+
+// A weighting filter running in the scalar family S that owns its
+// coefficients: initialize() designs them, step() filters one sample.
+template <typename S>
+class FrequencyWeighting {
+public:
+    using G = typename WeightingHistory<S>::G;
+
+    WeightingStatus initialize(const WeightingParams& w, double dt_s) {
+        const WeightingStatus status = coefficients_.design(w, dt_s);
+        reset();
+        return status;
+    }
+
+    // Back to rest: every section's history zero.
+    void reset() { history_.reset(); }
+
+    // One sample in, the weighted sample out (zero while not initialised).
+    G step(G x) { return history_.step(coefficients_, x); }
+
+    bool ready() const { return coefficients_.ready(); }
+    std::size_t sections() const { return coefficients_.sections(); }
+    WeightingSection section(std::size_t i) const { return coefficients_.section(i); }
+    const WeightingCoefficients<S>& coefficients() const { return coefficients_; }
+
+private:
+    WeightingCoefficients<S> coefficients_{};
+    WeightingHistory<S> history_{};
 };
 
 }  // namespace halftruck

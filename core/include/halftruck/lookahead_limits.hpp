@@ -88,6 +88,7 @@ public:
         config_.run.block_samples = cal.rms_block_samples;
         config_.run.limit_db = cal.limit_db;
         config_.run_start_steps = cal.search_run_start_steps;
+        config_.metric = MetricConfig{cal.metric, cal.limit_mps2};
         band_on_ = cal.search_speed_band;
         band_kmh_ = cal.search_band_kmh;
         band_accel_mps2_ = cal.search_accel_mps2;
@@ -354,6 +355,9 @@ public:
         return k;
     }
     std::size_t oldest_window() const { return oldest_; }
+    // The search's Wk coefficients (the calibration's metric iso2631: designed
+    // by initialize() for the model's step; not ready otherwise).
+    const WeightingCoefficients<T>& weighting() const { return search_.weighting(); }
 
     // Window k searched alone, to its end, with the given search and config
     // (the calibration's, or the spec's full sweep): as work() does, but for any

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 
+#include "halftruck/comfort_metric.hpp"
+#include "halftruck/frequency_weighting.hpp"
 #include "halftruck/ride_comfort.hpp"
 #include "halftruck/scalar_traits.hpp"
 #include "halftruck/setup_code.hpp"
@@ -25,6 +27,16 @@ struct MonitorCalibration {
     double rms_tau_s = 1.0;
     std::uint32_t rms_block_samples = 10;
     double limit_db = kComfortLimitDb;
+    // What comfort is judged by, ahead and measured: the RCL (limit_db and
+    // measured_rcl_on_db) or ISO 2631-1's MTVV, the largest 1 s running RMS of
+    // the Wk-weighted acceleration, against limit_mps2 (the look-ahead's
+    // search, a map's metric) and measured_iso_on_mps2 (the accelerometer's
+    // warning; off below it less measured_iso_hysteresis_mps2). The weighting
+    // runs at the model's step on the twin and the accelerometer alike, so
+    // iso2631 needs the tick to be that step, and a step below 5 ms (the
+    // 100 Hz band limit).
+    ComfortMetric metric = ComfortMetric::rcl;
+    double limit_mps2 = kIsoComfortLimitMps2;
 
     // Warning on speed: on when speed > limit ahead - margin; off only when
     // speed <= limit ahead - margin - hysteresis. Measured RCL: on above
@@ -33,6 +45,8 @@ struct MonitorCalibration {
     double warning_hysteresis_kmh = 2.0;
     double measured_rcl_on_db = kComfortLimitDb;
     double measured_rcl_hysteresis_db = 1.0;
+    double measured_iso_on_mps2 = kIsoComfortLimitMps2;
+    double measured_iso_hysteresis_mps2 = 0.035;  // about the RCL's 1 dB at 0.315 m/s^2
     double min_on_s = 2.0;   // a warning once raised stays at least this long
     double min_off_s = 1.0;  // and once cleared stays off at least this long
     // A speed fault holds the speed warning as it was for at most this long;
@@ -121,10 +135,19 @@ HALFTRUCK_SETUP constexpr CalibrationCheck check_calibration(const MonitorCalibr
     if (!positive(c.rms_tau_s)) return {"rms_tau_s"};
     if (c.rms_block_samples < 1 || c.rms_block_samples > 100000) return {"rms_block_samples"};
     if (!is_finite(c.limit_db)) return {"limit_db"};
+    if (c.metric != ComfortMetric::rcl && c.metric != ComfortMetric::iso2631) return {"metric"};
+    if (c.metric == ComfortMetric::iso2631 &&
+        (!(c.model_dt_s == c.tick_period_s) || !(c.model_dt_s * kWeightingWk.f2_hz < 0.5)))
+        return {"metric"};
+    if (!positive(c.limit_mps2) || c.limit_mps2 > 100.0) return {"limit_mps2"};
     if (!not_negative(c.warning_margin_kmh)) return {"warning_margin_kmh"};
     if (!not_negative(c.warning_hysteresis_kmh)) return {"warning_hysteresis_kmh"};
     if (!is_finite(c.measured_rcl_on_db)) return {"measured_rcl_on_db"};
     if (!not_negative(c.measured_rcl_hysteresis_db)) return {"measured_rcl_hysteresis_db"};
+    if (!positive(c.measured_iso_on_mps2) || c.measured_iso_on_mps2 > 100.0) return {"measured_iso_on_mps2"};
+    if (!not_negative(c.measured_iso_hysteresis_mps2) ||
+        !(c.measured_iso_hysteresis_mps2 < c.measured_iso_on_mps2))
+        return {"measured_iso_hysteresis_mps2"};
     if (!not_negative(c.min_on_s)) return {"min_on_s"};
     if (!not_negative(c.min_off_s)) return {"min_off_s"};
     if (!not_negative(c.speed_fault_hold_s) || c.speed_fault_hold_s > 3600.0) return {"speed_fault_hold_s"};

@@ -5,6 +5,8 @@
 
 #include <cstdint>
 
+#include "halftruck/comfort_metric.hpp"
+
 namespace halftruck {
 
 struct MonitorInputs {
@@ -26,7 +28,8 @@ struct MonitorInputs {
     bool load_valid = false;
 };
 
-enum class WarningReason : std::uint8_t { none, limit_ahead, measured_rcl };
+// measured_iso2631: the accelerometer's Wk-weighted 1 s running RMS (the calibration's metric iso2631).
+enum class WarningReason : std::uint8_t { none, limit_ahead, measured_rcl, measured_iso2631 };
 
 constexpr const char* warning_reason_name(WarningReason r) {
     switch (r) {
@@ -36,6 +39,8 @@ constexpr const char* warning_reason_name(WarningReason r) {
             return "limit_ahead";
         case WarningReason::measured_rcl:
             return "measured_rcl";
+        case WarningReason::measured_iso2631:
+            return "measured_iso2631";
     }
     return "unknown";
 }
@@ -53,7 +58,7 @@ enum class FaultReason : std::uint8_t {
     acc_missing,        // no valid acceleration, on a truck that has the sensor
     acc_not_finite,
     acc_implausible,   // beyond the calibration's maximum magnitude
-    map_refused,       // the comfort-limit map did not open (CRC, route checksum, ...): own search
+    map_refused,       // the comfort-limit map did not open (CRC, route checksum, metric, ...): own search
     load_outside_map,  // the load input is missing or outside the map's payloads: own search
     // The clock went backwards (its source reset) or forward by more than the
     // speed's stale timeout: the tick counted as one period, not the clock's step.
@@ -152,7 +157,14 @@ struct MonitorOutputs {
     double lookahead_m = 0.0;
     // Measured RCL from the accelerometer (valid only with a sound sensor).
     double measured_rcl_db = 0.0;
-    bool measured_rcl_valid = false;
+    bool measured_rcl_valid = false;  // the measured window is full (either metric)
+    // The calibration's metric. With iso2631 the twin's and the accelerometer's
+    // rings hold the Wk-weighted acceleration: these are their 1 s running RMS
+    // (the largest over a drive is its MTVV), m/s^2, and predicted_rcl_db and
+    // measured_rcl_db stay 0; with rcl these stay 0.
+    ComfortMetric metric = ComfortMetric::rcl;
+    double predicted_wk_rms_mps2 = 0.0;
+    double measured_wk_rms_mps2 = 0.0;
     // Faults: any active, the first by priority, all as bits of fault_bit().
     bool fault = false;
     FaultReason fault_reason = FaultReason::none;

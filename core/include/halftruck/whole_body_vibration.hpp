@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "halftruck/comfort_metric.hpp"
 #include "halftruck/frequency_weighting.hpp"
 #include "halftruck/quantities.hpp"
 #include "halftruck/run_sum.hpp"
@@ -60,10 +61,6 @@ constexpr ComfortReaction comfort_reaction_of(double aw_mps2) {
         if (aw_mps2 >= lower) ++index;
     return static_cast<ComfortReaction>(index);
 }
-
-// The default MTVV limit of `--metric iso2631`: the annex's upper bound of 'not
-// uncomfortable'.
-inline constexpr double kIsoComfortLimitMps2 = 0.315;
 
 // a^4 in the square type. Fixed point: a^2 rounded to Q16 (32 bits, up to
 // 32768 (m/s^2)^2, so |a| up to 181 m/s^2; beyond, it saturates and counts), its

@@ -112,7 +112,7 @@ RouteMap build_route_map(const CompactRoute& route, const MapBuildConfig& config
     map.window_hop_m = config.calibration.window_hop_m;
     map.metric = config.calibration.metric;
     map.threshold = config.calibration.metric == ComfortMetric::iso2631 ? config.calibration.limit_mps2
-                                                                         : config.calibration.limit_db;
+                                                                        : config.calibration.limit_db;
     map.payloads.resize(config.payloads.size());
     std::vector<std::unique_ptr<Lookahead>> ahead;
     for (std::size_t p = 0; p < config.payloads.size(); ++p) {

@@ -325,7 +325,8 @@ int check_image(const ParsedOptions& options, const std::string& image_path) {
                 map_detail::u32_at(b + map_offset::route_samples), r.table.route().spacing_m,
                 map.route_begin_m(), map.route_length_m());
     if (map.metric() == ComfortMetric::iso2631)
-        std::printf("metric     iso2631: ISO 2631-1 MTVV at most %g m/s^2\n", static_cast<double>(map.threshold()));
+        std::printf("metric     iso2631: ISO 2631-1 MTVV at most %g m/s^2\n",
+                    static_cast<double>(map.threshold()));
     else
         std::printf("metric     rcl: peak RCL at most %g dB%s\n", static_cast<double>(map.threshold()),
                     map_detail::u16_at(b + map_offset::version) == kMapVersionWithoutMetric

@@ -105,8 +105,21 @@ bool is_c_identifier(const std::string& name) {
 std::string map_c_array(const std::vector<std::uint8_t>& image, const std::string& name,
                         const std::string& source) {
     const std::string safe = c_comment_text(source);
+    // What built it, from the image's own header (version 2: metric and threshold).
+    std::string judged;
+    if (image.size() >= kMapFixedHeaderBytes) {
+        const std::uint16_t metric = map_detail::u16_at(image.data() + map_offset::metric);
+        const double threshold =
+            map_detail::float_of(map_detail::u32_at(image.data() + map_offset::threshold));
+        char text[96];
+        if (metric == static_cast<std::uint16_t>(ComfortMetric::iso2631))
+            std::snprintf(text, sizeof text, ", metric iso2631: MTVV at most %g m/s^2", threshold);
+        else
+            std::snprintf(text, sizeof text, ", metric rcl: peak RCL at most %g dB", threshold);
+        judged = text;
+    }
     std::string out = "/* Comfort-limit map (halftruck map, format version " + std::to_string(kMapVersion) +
-                      ", docs/map.md) of " + safe + ". Generated: do not edit. */\n";
+                      judged + ", docs/map.md) of " + safe + ". Generated: do not edit. */\n";
     out += "#include <stddef.h>\n#include <stdint.h>\n\n";
     out += "const uint8_t " + name + "[] = {\n";
     char hex[8];

@@ -74,8 +74,8 @@ void write_map_plot(const RouteMap& map, const CompactRoute& route, const std::s
         std::snprintf(judged, sizeof judged, "ISO 2631-1 MTVV at most %g m/s^2", map.threshold);
     else
         std::snprintf(judged, sizeof judged, "peak RCL at most %g dB", map.threshold);
-    script += "set multiplot layout 2,1 title 'comfort-limit map of " + plain(route_name) + " (" + judged +
-              ")'\n";
+    script +=
+        "set multiplot layout 2,1 title 'comfort-limit map of " + plain(route_name) + " (" + judged + ")'\n";
     char xrange[96];  // the same x axis for the profile and the limit
     std::snprintf(xrange, sizeof xrange, "set xrange [%.17g:%.17g]\n", route.begin_m, route.end_m());
     script += xrange;

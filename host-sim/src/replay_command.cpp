@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "drive_file.hpp"
 #include "gnuplot_plot.hpp"
+#include "halftruck/ride_comfort.hpp"
 #include "input_error.hpp"
 #include "input_text.hpp"
 #include "json_object.hpp"
@@ -45,6 +46,7 @@ std::vector<OptionSpec> replay_options() {
          "of those, what the search charges for a run's start (default 0; the Cortex-M3's is 3)"});
     table.push_back(
         {"late-tick", true, true, "T:MS", "inject a late tick: the tick due at T s comes MS ms late"});
+    for (auto& o : metric_options()) table.push_back(o);
     table.push_back({"out", true, false, "log.csv", "write one row per tick"});
     table.push_back(
         {"windows", true, false, "windows.csv", "write each look-ahead window searched and its limit"});
@@ -94,6 +96,7 @@ JsonObject event_json(const ReplayEvent& e) {
 // Every 100 ms of the drive, for the plot.
 struct PlotTrace {
     std::vector<double> x, speed, limit, rcl, warning;
+    bool iso = false;  // rcl holds the twin's Wk-weighted running RMS as a level
     double next_t_s = -1e300;
     void add(const ReplayTick& t) {
         if (t.t_s < next_t_s) return;
@@ -101,25 +104,38 @@ struct PlotTrace {
         x.push_back(t.out.front_x_m);
         speed.push_back(t.out.speed_kmh);
         limit.push_back(t.out.limit_known ? t.out.limit_ahead_kmh : std::nan(""));
-        rcl.push_back(std::isfinite(t.out.predicted_rcl_db) &&
-                              t.out.predicted_rcl_db > 60.0  // below 60 dB: still, not drawn
-                          ? t.out.predicted_rcl_db
+        const double level =
+            iso ? (t.out.predicted_wk_rms_mps2 > 0.0
+                       ? rcl_db_of_mean_square(t.out.predicted_wk_rms_mps2 * t.out.predicted_wk_rms_mps2)
+                       : -HUGE_VAL)
+                : t.out.predicted_rcl_db;
+        rcl.push_back(std::isfinite(level) && level > 60.0  // below 60 dB: still, not drawn
+                          ? level
                           : std::nan(""));
         warning.push_back(t.out.warning ? 5.0 : 0.0);
     }
 };
 
-void draw(const PlotTrace& p, const std::string& path, const std::string& title) {
+void draw(const PlotTrace& p, const std::string& path, const std::string& title,
+          const MonitorCalibration& c) {
     PlotSpec spec;
     spec.title = title;
     spec.x_label = "front axle along the route, m";
-    spec.y_label = "km/h (speed, limit ahead), dB (RCL)";
+    spec.y_label = p.iso ? "km/h (speed, limit ahead), dB re 1e-6 m/s^2 (Wk RMS)"
+                         : "km/h (speed, limit ahead), dB (RCL)";
     spec.series.push_back({"speed, km/h", p.x, p.speed});
     spec.series.push_back({"comfort limit ahead, km/h", p.x, p.limit});
-    spec.series.push_back({"predicted RCL (digital twin), dB", p.x, p.rcl});
+    spec.series.push_back(
+        {p.iso ? "predicted Wk-weighted 1 s RMS (digital twin), dB" : "predicted RCL (digital twin), dB", p.x,
+         p.rcl});
     spec.series.push_back({"warning (on = 5)", p.x, p.warning, "steps"});
-    spec.horizontal_lines = {113.0};
-    spec.horizontal_label = "113 dB";
+    if (p.iso) {
+        spec.horizontal_lines = {rcl_db_of_mean_square(c.limit_mps2 * c.limit_mps2)};
+        spec.horizontal_label = "MTVV limit " + text::format_number(c.limit_mps2) + " m/s^2";
+    } else {
+        spec.horizontal_lines = {c.limit_db};
+        spec.horizontal_label = text::format_number(c.limit_db) + " dB";
+    }
     spec.width_px = 1400;
     write_plot(spec, path);
 }
@@ -141,14 +157,28 @@ void print_text(const ReplaySummary& s, const RouteTable& route, const std::stri
     std::printf("warnings   %llu, on for %.1f s; %.1f s above the limit ahead\n",
                 static_cast<unsigned long long>(s.warnings), s.seconds_warning, s.seconds_over_limit);
     std::printf("faults     %llu\n", static_cast<unsigned long long>(s.faults));
-    std::printf("predicted  worst RCL %.2f dB, %.1f s over %g dB\n", s.worst_predicted_rcl_db,
-                s.seconds_predicted_over_limit, c.calibration.limit_db);
-    if (std::isfinite(s.worst_measured_rcl_db))
-        std::printf("measured   worst RCL %.2f dB\n", s.worst_measured_rcl_db);
-    else if (s.worst_measured_rms_mps2 == 0.0)
-        std::printf("measured   worst RMS 0 m/s^2: the accelerometer read 0 throughout (no RCL in dB)\n");
-    else if (drive.has_acc_column)
-        std::printf("measured   no RCL: never a full 1 s of valid accelerometer readings\n");
+    if (c.calibration.metric == ComfortMetric::iso2631) {
+        std::printf("metric     iso2631: ISO 2631-1 MTVV at most %g m/s^2 (ahead and measured)\n",
+                    c.calibration.limit_mps2);
+        std::printf("predicted  MTVV %.4f m/s^2, %.1f s over %g m/s^2\n", s.predicted_mtvv_mps2,
+                    s.seconds_predicted_over_limit, c.calibration.limit_mps2);
+        if (std::isfinite(s.measured_mtvv_mps2))
+            std::printf("measured   MTVV %.4f m/s^2\n", s.measured_mtvv_mps2);
+        else if (drive.has_acc_column)
+            std::printf("measured   no MTVV: never a full 1 s of valid accelerometer readings\n");
+    } else {
+        std::printf("metric     rcl: peak RCL at most %g dB\n", c.calibration.limit_db);
+        std::printf("predicted  worst RCL %.2f dB, %.1f s over %g dB\n", s.worst_predicted_rcl_db,
+                    s.seconds_predicted_over_limit, c.calibration.limit_db);
+    }
+    if (c.calibration.metric == ComfortMetric::rcl) {
+        if (std::isfinite(s.worst_measured_rcl_db))
+            std::printf("measured   worst RCL %.2f dB\n", s.worst_measured_rcl_db);
+        else if (s.worst_measured_rms_mps2 == 0.0)
+            std::printf("measured   worst RMS 0 m/s^2: the accelerometer read 0 throughout (no RCL in dB)\n");
+        else if (drive.has_acc_column)
+            std::printf("measured   no RCL: never a full 1 s of valid accelerometer readings\n");
+    }
     std::printf("look-ahead limit not ready for %.1f s (%.1f s of them moving)\n", s.seconds_limit_not_ready,
                 s.seconds_limit_not_ready_moving);
     std::printf("work       %llu model steps, at most %u in a tick, %llu windows searched, %llu overruns\n",
@@ -176,7 +206,13 @@ int replay_command(const std::vector<std::string>& args) {
         std::printf(
             "usage: halftruck replay --road-file ROUTE --drive DRIVE.csv [options]\n\nRuns the comfort "
             "monitor's "
-            "controller loop over a recorded drive, as the ECU does, as fast as it can.\n\n%s",
+            "controller loop over a recorded drive, as the ECU does, as fast as it can.\n"
+            "--metric iso2631 judges comfort by ISO 2631-1's MTVV instead of the RCL: the look-ahead "
+            "searches "
+            "each window for the speed whose largest 1 s running RMS of the Wk-weighted acceleration is at "
+            "most --limit-mps2 A (default 0.315 m/s^2), and the accelerometer warns above A; the twin's and "
+            "the accelerometer's weighted RMS go to the log, the JSON and the summary. It needs --rate-hz "
+            "1000 (the weighting runs at the model's 1 ms step on both).\n\n%s",
             options_help(table).c_str());
         return 0;
     }
@@ -191,6 +227,21 @@ int replay_command(const std::vector<std::string>& args) {
     if (!drive_file) throw InputError("replay: --drive DRIVE.csv is required");
     config.calibration = calibration_for_rate(options.number("rate-hz").value_or(1000.0));
     config.calibration.has_accelerometer = false;
+    {
+        RideRunConfig metric;
+        metric_from(options, metric);
+        config.calibration.metric = metric.metric;
+        config.calibration.limit_mps2 = metric.limit_mps2;
+        config.calibration.measured_iso_on_mps2 = metric.limit_mps2;
+        // The hysteresis: the RCL's 1 dB below the threshold, as a ratio (0.035 at 0.315 m/s^2).
+        config.calibration.measured_iso_hysteresis_mps2 =
+            metric.limit_mps2 * (1.0 - std::pow(10.0, -1.0 / 20.0));
+        if (metric.metric == ComfortMetric::iso2631 &&
+            config.calibration.tick_period_s != config.calibration.model_dt_s)
+            throw InputError(
+                "replay: --metric iso2631 needs --rate-hz 1000: the Wk weighting runs at the model's "
+                "1 ms step on the twin and the accelerometer alike");
+    }
     if (const auto search = options.value("search")) {
         if (*search != "band" && *search != "full")
             throw InputError("replay: --search " + text::quote(*search) + ": expected band or full");
@@ -237,6 +288,7 @@ int replay_command(const std::vector<std::string>& args) {
     if (const auto events = options.value("events")) events_file.emplace(*events);
     if (const auto windows = options.value("windows")) windows_file.emplace(*windows);
     PlotTrace trace;
+    trace.iso = config.calibration.metric == ComfortMetric::iso2631;
     const bool plotting = options.has("plot");
     const ReplaySummary s = run_replay(route, drive, config, [&](const ReplayTick& t) {
         if (log) log->write(t);
@@ -246,7 +298,7 @@ int replay_command(const std::vector<std::string>& args) {
     if (events_file) write_replay_events(*events_file, s.events);
     if (windows_file) write_replay_windows(*windows_file, s.windows);
     if (const auto plot = options.value("plot"))
-        draw(trace, *plot, "replay of " + *drive_file + " over " + *road_file);
+        draw(trace, *plot, "replay of " + *drive_file + " over " + *road_file, config.calibration);
 
     if (options.has("json")) {
         JsonObject report;
@@ -257,11 +309,20 @@ int replay_command(const std::vector<std::string>& args) {
         report.add("seconds_limit_not_ready", s.seconds_limit_not_ready);
         report.add("seconds_limit_not_ready_moving", s.seconds_limit_not_ready_moving);
         report.add("seconds_predicted_over_limit", s.seconds_predicted_over_limit);
-        report.add("worst_predicted_rcl_db", s.worst_predicted_rcl_db);
-        // null: no value (JSON has no -inf); the RMS tells zeros (0) from none (null).
+        report.add("metric", comfort_metric_name(config.calibration.metric));
         report.add("accelerometer", drive.has_acc_column);
-        report.add("worst_measured_rcl_db", s.worst_measured_rcl_db);
-        report.add("worst_measured_rms_mps2", s.worst_measured_rms_mps2);
+        if (config.calibration.metric == ComfortMetric::iso2631) {
+            report.add("limit_mps2", config.calibration.limit_mps2);
+            // The largest Wk-weighted 1 s running RMS: the twin's, the accelerometer's (null: none).
+            report.add("predicted_mtvv_mps2", s.predicted_mtvv_mps2);
+            report.add("measured_mtvv_mps2", s.measured_mtvv_mps2);
+        } else {
+            report.add("limit_db", config.calibration.limit_db);
+            report.add("worst_predicted_rcl_db", s.worst_predicted_rcl_db);
+            // null: no value (JSON has no -inf); the RMS tells zeros (0) from none (null).
+            report.add("worst_measured_rcl_db", s.worst_measured_rcl_db);
+            report.add("worst_measured_rms_mps2", s.worst_measured_rms_mps2);
+        }
         report.add("realtime_factor", s.realtime_factor);
         report.add("duration_s", s.duration_s);
         report.add("wall_s", s.wall_s);

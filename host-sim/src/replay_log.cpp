@@ -9,7 +9,7 @@ namespace halftruck::host {
 const char* ReplayLogWriter::header() {
     return "t_s,x_m,speed_kmh,limit_ahead_kmh,limit_state,limit_from_m,lookahead_m,predicted_acc_mps2,"
            "predicted_rcl_db,measured_rcl_db,warning,warning_reason,fault,fault_reason,fault_bits,steps,"
-           "twin_steps,measured_rms_mps2";
+           "twin_steps,measured_rms_mps2,metric,predicted_wk_rms_mps2,measured_wk_rms_mps2";
 }
 
 ReplayLogWriter::ReplayLogWriter(const std::string& path) : file_(path) {
@@ -36,8 +36,8 @@ void ReplayLogWriter::write(const ReplayTick& t) {
     file_.print(",%s", limit_state_name(o.limit_state));
     cell(file_, o.limit_known, o.limit_from_m, 2);
     file_.print(",%.1f,%.6f", o.lookahead_m, o.predicted_acc_mps2);
-    cell(file_, true, o.predicted_rcl_db, 3);
-    cell(file_, o.measured_rcl_valid, o.measured_rcl_db, 3);
+    cell(file_, o.metric == ComfortMetric::rcl, o.predicted_rcl_db, 3);
+    cell(file_, o.measured_rcl_valid && o.metric == ComfortMetric::rcl, o.measured_rcl_db, 3);
     file_.print(",%d,%s,%d,%s,%u,%u,%u", o.warning ? 1 : 0, warning_reason_name(o.warning_reason),
                 o.fault ? 1 : 0, fault_reason_name(o.fault_reason), o.fault_bits, o.steps_this_tick,
                 o.twin_steps_this_tick);
@@ -46,7 +46,12 @@ void ReplayLogWriter::write(const ReplayTick& t) {
     const double rms = std::isfinite(o.measured_rcl_db)
                            ? kReferenceAccMps2 * std::pow(10.0, o.measured_rcl_db / 20.0)
                            : (o.measured_rcl_db < 0.0 ? 0.0 : std::nan(""));
-    cell(file_, o.measured_rcl_valid, rms, 6);
+    const bool iso = o.metric == ComfortMetric::iso2631;
+    cell(file_, o.measured_rcl_valid && !iso, rms, 6);
+    // ISO 2631-1 (metric iso2631): the twin's and the accelerometer's Wk-weighted 1 s running RMS.
+    file_.print(",%s", comfort_metric_name(o.metric));
+    cell(file_, iso, o.predicted_wk_rms_mps2, 6);
+    cell(file_, iso && o.measured_rcl_valid, o.measured_wk_rms_mps2, 6);
     file_.print("\n");
 }
 

@@ -65,6 +65,8 @@ ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const Repla
     sum.worst_predicted_rcl_db = -HUGE_VAL;
     sum.worst_measured_rcl_db = std::nan("");
     sum.worst_measured_rms_mps2 = std::nan("");
+    const bool iso = config.calibration.metric == ComfortMetric::iso2631;
+    sum.measured_mtvv_mps2 = iso ? std::nan("") : 0.0;
     MonitorOutputs previous{};
     bool first = true;
     std::unique_ptr<ReplayPlatform> platform;
@@ -107,10 +109,19 @@ ReplaySummary replay_in(const RouteTable& route, const Drive& drive, const Repla
             // Standing still, the search has all the time it needs: moving, it must keep up.
             if (out.speed_kmh > 0.0) sum.seconds_limit_not_ready_moving += dt;
         }
-        if (out.predicted_rcl_db > config.calibration.limit_db) sum.seconds_predicted_over_limit += dt;
-        if (out.predicted_rcl_db > sum.worst_predicted_rcl_db)
-            sum.worst_predicted_rcl_db = out.predicted_rcl_db;
-        if (out.measured_rcl_valid && !(out.measured_rcl_db <= sum.worst_measured_rcl_db)) {
+        if (iso) {
+            if (out.predicted_wk_rms_mps2 > config.calibration.limit_mps2)
+                sum.seconds_predicted_over_limit += dt;
+            if (out.predicted_wk_rms_mps2 > sum.predicted_mtvv_mps2)
+                sum.predicted_mtvv_mps2 = out.predicted_wk_rms_mps2;
+            if (out.measured_rcl_valid && !(out.measured_wk_rms_mps2 <= sum.measured_mtvv_mps2))
+                sum.measured_mtvv_mps2 = out.measured_wk_rms_mps2;
+        } else {
+            if (out.predicted_rcl_db > config.calibration.limit_db) sum.seconds_predicted_over_limit += dt;
+            if (out.predicted_rcl_db > sum.worst_predicted_rcl_db)
+                sum.worst_predicted_rcl_db = out.predicted_rcl_db;
+        }
+        if (!iso && out.measured_rcl_valid && !(out.measured_rcl_db <= sum.worst_measured_rcl_db)) {
             sum.worst_measured_rcl_db = out.measured_rcl_db;
             // An RMS of 0 has no level in dB (-inf): the RMS says it as a number.
             sum.worst_measured_rms_mps2 = std::isfinite(out.measured_rcl_db)

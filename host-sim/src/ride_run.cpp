@@ -137,7 +137,7 @@ template <typename T>
 using HostRun = ComfortRun<T, kHostRmsCapacity, kHostRmsCapacity>;
 
 template <typename T>
-RideSample sample_of(const HostRun<T>& run) {
+RideSample sample_of(const HostRun<T>& run, const VehicleParams& params) {
     const auto d = [](auto v) { return as_double(v); };
     const RideSimulation<T>& sim = run.simulation();
     const VehicleState<T>& y = sim.state();
@@ -163,7 +163,7 @@ RideSample sample_of(const HostRun<T>& run) {
         s.iso.vdv_mps175 = m.vdv_mps175();
         s.iso.crest_factor = m.crest_factor();
     }
-    s.params = &sim.model().params();
+    s.params = &params;
     return s;
 }
 
@@ -182,10 +182,10 @@ void run_in(const HostRoad& road, const RideRunConfig& config, RideRunInfo& info
     if (status == ComfortRunStatus::invalid_setup) throw InputError(setup_message(run->sim_setup(), config));
     if (status != ComfortRunStatus::ok) throw InputError("the run could not start (internal check failed)");
     info.iso_status = run->iso_status();
-    on_sample(sample_of(*run));
+    on_sample(sample_of(*run, config.params));
     while (!run->finished()) {
         run->advance(1);
-        on_sample(sample_of(*run));
+        on_sample(sample_of(*run, config.params));
     }
     info.saturations = HostSaturations::count();
 }

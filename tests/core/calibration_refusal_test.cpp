@@ -103,11 +103,12 @@ TEST(CalibrationRefusal, TheSweepCheckIsWhereAFixedPointSearchFails) {
     const TestRoute r(40.0, test_support::hump(0.003, 2.0, 20.0));
     const auto road = RoadSource<FixedScalar<>>::route(&r.route, RoadPosition(r.route.begin_m),
                                                        RoadPosition(r.route.end_m()));
+    const VehicleParams truck = damped_example_truck();  // the search keeps it by address
     const auto search_with = [&](const SweepConfig& sweep) {
         LimitSearchConfig config;
         config.sweep = sweep;
         auto s = std::make_unique<ComfortLimitSearch<FixedScalar<>, 1000>>();
-        s->start(damped_example_truck(), ModelFeatures::nonlinear(), road, config);
+        s->start(truck, ModelFeatures::nonlinear(), road, config);
         while (s->run(1000000) == LimitStatus::running) {
         }
         return s->status();

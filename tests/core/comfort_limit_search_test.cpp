@@ -12,6 +12,9 @@ namespace {
 
 // Room for a 1 s window at 0.5 ms.
 using Search = ComfortLimitSearch<double, 2048>;
+// The searches keep the parameters by address: these outlive them.
+const VehicleParams kDampedTruck = damped_example_truck();
+const VehicleParams kPaperTruck = paper_truck();
 
 struct Result {
     LimitStatus status;
@@ -49,7 +52,7 @@ TEST(ComfortLimitSearch, SameAnswerInOneSliceOrInMany) {
 
 TEST(ComfortLimitSearch, NeverExceedsItsBudgetPerCall) {
     auto search = std::make_unique<Search>();
-    search->start(damped_example_truck(), ModelFeatures::nonlinear(), kHump, LimitSearchConfig{});
+    search->start(kDampedTruck, ModelFeatures::nonlinear(), kHump, LimitSearchConfig{});
     std::uint64_t before = 0;
     while (search->status() == LimitStatus::running) {
         search->run(250);
@@ -68,7 +71,7 @@ TEST(ComfortLimitSearch, ChargedRunStartsKeepTheAnswerAndTheAllowance) {
             auto search = std::make_unique<Search>();
             LimitSearchConfig config;
             config.run_start_steps = charge;
-            search->start(damped_example_truck(), ModelFeatures::nonlinear(), kHump, config);
+            search->start(kDampedTruck, ModelFeatures::nonlinear(), kHump, config);
             std::uint64_t spent = 0, calls = 0;
             while (search->status() == LimitStatus::running && calls < 100000000) {
                 search->run(slice);
@@ -137,7 +140,7 @@ TEST(ComfortLimitSearch, BadSetupIsInvalidNotACrash) {
     EXPECT_EQ(search->run_status(), ComfortRunStatus::invalid_setup);
     LimitSearchConfig too_long_window;
     too_long_window.run.tau_s = 3.0;  // 3000 samples do not fit a capacity of 2048
-    EXPECT_EQ(search->start(paper_truck(), ModelFeatures::nonlinear(), kHump, too_long_window),
+    EXPECT_EQ(search->start(kPaperTruck, ModelFeatures::nonlinear(), kHump, too_long_window),
               LimitStatus::invalid);
     EXPECT_EQ(search->run_status(), ComfortRunStatus::window_not_fitting);
 }

@@ -62,9 +62,10 @@ TEST(CompactRoute, SameLimitAsTheCutProfile) {
     }
     LimitSearchConfig config;
     config.sweep = {10.0, 60.0, 10.0, 0.5};
+    const VehicleParams truck = damped_example_truck();  // the search keeps it by address
     const auto limit_of = [&](const RoadSource<double>& road) {
         auto s = std::make_unique<ComfortLimitSearch<double, 1000>>();
-        s->start(damped_example_truck(), ModelFeatures::nonlinear(), road, config);
+        s->start(truck, ModelFeatures::nonlinear(), road, config);
         while (s->run(100000) == LimitStatus::running) {
         }
         return s->limit_kmh();

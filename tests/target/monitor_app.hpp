@@ -42,6 +42,17 @@ inline constexpr MonitorCalibration firmware_calibration() {
 }
 inline constexpr MonitorCalibration kFirmwareCalibration = firmware_calibration();
 
+// The same judged by ISO 2631-1: the look-ahead searches each window for the
+// MTVV at most 0.315 m/s^2 (the hump's limit 28.3 km/h), and the truck's
+// accelerometer warns when its Wk-weighted 1 s running RMS passes 0.315.
+inline constexpr MonitorCalibration firmware_iso_calibration() {
+    MonitorCalibration c = firmware_calibration();
+    c.metric = ComfortMetric::iso2631;
+    c.has_accelerometer = true;
+    return c;
+}
+inline constexpr MonitorCalibration kFirmwareIsoCalibration = firmware_iso_calibration();
+
 // The drive: 4 s standing (the look-ahead searches the first windows), then up
 // at 1.5 m/s^2 to 36 km/h (reached 33 m down the road), over the hump (limit
 // 25.3 km/h) and on to the route's end. A bus frame every 10 ms.
@@ -51,6 +62,19 @@ inline double drive_speed_kmh(std::uint64_t tick) {
     if (t <= 0.0) return 0.0;
     const double v_kmh = 3.6 * 1.5 * t;
     return v_kmh < 36.0 ? v_kmh : 36.0;
+}
+
+// The accelerometer of the ISO drive: gravity, and while the truck stands
+// (1 to 3 s) a 4 Hz triangle of 1 m/s^2 (RMS 0.58 m/s^2; Wk passes 4 Hz
+// whole): the measured warning's burst, before the speed can warn. Exact in
+// binary on both sides (no libm).
+inline double drive_acc_mps2(std::uint64_t tick) {
+    double a = 9.81;
+    if (tick >= 1000 && tick < 3000) {
+        const double phase = static_cast<double>(tick % 250) / 250.0;  // 250 ticks: 4 Hz
+        a += phase < 0.25 ? 4.0 * phase : (phase < 0.75 ? 2.0 - 4.0 * phase : 4.0 * phase - 4.0);
+    }
+    return a;
 }
 
 // What both sides compare.
@@ -70,6 +94,8 @@ struct MonitorDigest {
     std::uint32_t max_steps_per_tick = 0;
     std::uint64_t overruns = 0;
     std::uint64_t map_ticks = 0;  // ticks whose limit ahead came from a comfort-limit map
+    // Ticks warning for the measured ISO 2631-1 weighted RMS (the ISO drive's burst).
+    std::uint64_t measured_iso_ticks = 0;
 };
 
 // Fills the digest from every tick's outputs.
@@ -90,6 +116,7 @@ public:
         if (out.steps_this_tick > d_.max_steps_per_tick) d_.max_steps_per_tick = out.steps_this_tick;
         d_.total_steps = out.total_steps;
         if (out.limit_from_map) ++d_.map_ticks;
+        if (out.warning && out.warning_reason == WarningReason::measured_iso2631) ++d_.measured_iso_ticks;
         d_.windows_searched = out.windows_searched;
         previous_ = out;
         ++ticks_;
@@ -109,11 +136,16 @@ private:
 };
 
 // The drive's inputs for the tick at time_us (time in whole ticks of 1 ms).
-inline void drive_inputs(std::uint64_t time_us, MonitorInputs& in) {
+// With an accelerometer (the ISO drive), its reading too.
+inline void drive_inputs(std::uint64_t time_us, MonitorInputs& in, bool accelerometer = false) {
     const std::uint64_t tick = time_us / 1000;
     in.speed_kmh = drive_speed_kmh(tick);
     in.speed_valid = true;
     in.speed_frame = static_cast<std::uint32_t>(tick / 10);
+    if (accelerometer) {
+        in.acc_mps2 = drive_acc_mps2(tick);
+        in.acc_valid = true;
+    }
 }
 
 // The application: initialize() once, then step() once per tick, through the
@@ -127,13 +159,15 @@ public:
         : route_(monitor_route(counts)), loop_(platform, monitor_) {}
 
     // With a comfort-limit map (flash, built on the host for this route), the
-    // monitor reads its limits there; refused, initialize() fails.
-    bool initialize(const std::uint8_t* map = nullptr, std::size_t map_bytes = 0) {
+    // monitor reads its limits there; refused, initialize() fails (and the
+    // monitor searches on board: map_status() says why).
+    bool initialize(const std::uint8_t* map = nullptr, std::size_t map_bytes = 0,
+                    const MonitorCalibration& cal = kFirmwareCalibration) {
         const bool ok =
-            loop_.initialize(damped_example_truck(), ModelFeatures::nonlinear(), route_, kFirmwareCalibration)
-                .ok();
+            loop_.initialize(damped_example_truck(), ModelFeatures::nonlinear(), route_, cal).ok();
         return ok && (map == nullptr || monitor_.attach_map(map, map_bytes) == MapStatus::ok);
     }
+    MapStatus map_status() const { return monitor_.map_status(); }
     bool step() { return loop_.step(); }
     const ControllerLoop<Monitor>& loop() const { return loop_; }
     const Monitor& monitor() const { return monitor_; }
@@ -149,7 +183,8 @@ private:
 // the same drive, outputs into the digest.
 class SimulatedPlatform final : public ControllerPlatform {
 public:
-    explicit SimulatedPlatform(DigestRecorder& recorder) : recorder_(recorder) {}
+    explicit SimulatedPlatform(DigestRecorder& recorder, bool accelerometer = false)
+        : recorder_(recorder), accelerometer_(accelerometer) {}
     std::uint64_t now_us() override { return now_us_; }
     void wait_until_us(std::uint64_t deadline_us) override {
         if (deadline_us > now_us_) now_us_ = deadline_us;
@@ -161,7 +196,7 @@ public:
             started_ = true;
         }
         if ((now_us_ - start_us_) / 1000 >= kDriveTicks) return false;
-        drive_inputs(now_us_ - start_us_, in);
+        drive_inputs(now_us_ - start_us_, in, accelerometer_);
         return true;
     }
     void set_warning(bool, WarningReason) override {}
@@ -170,6 +205,7 @@ public:
 
 private:
     DigestRecorder& recorder_;
+    bool accelerometer_ = false;
     std::uint64_t now_us_ = 0;
     std::uint64_t start_us_ = 0;
     bool started_ = false;

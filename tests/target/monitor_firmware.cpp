@@ -27,6 +27,7 @@ using platform::semihost_write;
 // The drive, as the vehicle bus would deliver it; and the time each step began.
 class CompiledDrive final : public platform::InputSource {
 public:
+    explicit CompiledDrive(bool accelerometer = false) : accelerometer_(accelerometer) {}
     bool read(std::uint64_t now_us, MonitorInputs& in) override {
         // The drive's clock starts at the loop's first tick, as the host's
         // does: however long the monitor's set-up took, no tick of it is lost.
@@ -36,13 +37,14 @@ public:
         }
         const std::uint64_t drive_us = now_us - start_us_;
         if (drive_us / 1000 >= kDriveTicks) return false;
-        drive_inputs(drive_us, in);
+        drive_inputs(drive_us, in, accelerometer_);
         step_began_us_ = platform::now_us();
         return true;
     }
     std::uint64_t step_began_us() const { return step_began_us_; }
 
 private:
+    bool accelerometer_ = false;
     std::uint64_t start_us_ = 0;
     bool started_ = false;
     std::uint64_t step_began_us_ = 0;
@@ -98,27 +100,33 @@ int check_clock(const Recorder& recorder) {
 #if defined(HALFTRUCK_TARGET_SCALAR_FIXED)
 const MonitorDigest& kGolden = kGoldenMonitorFixed;
 const MonitorDigest& kGoldenMap = kGoldenMonitorMapFixed;
+const MonitorDigest& kGoldenIso = kGoldenMonitorIsoFixed;
 constexpr double kAccBarPpm = 0.0;  // bit for bit
 #else
 const MonitorDigest& kGolden = kGoldenMonitorFloat;
 const MonitorDigest& kGoldenMap = kGoldenMonitorMapFloat;
+const MonitorDigest& kGoldenIso = kGoldenMonitorIsoFloat;
 constexpr double kAccBarPpm = 10.0;
 #endif
 
 // In static storage, as firmware keeps them: the drive searching on board,
 // then again with the route's comfort-limit map in flash (kMonitorMap).
-MonitorDigest g_digest, g_digest_map;
-CompiledDrive g_drive, g_drive_map;
-Recorder g_recorder(g_digest, g_drive), g_recorder_map(g_digest_map, g_drive_map);
-platform::CortexMPlatform g_platform(g_drive, g_recorder), g_platform_map(g_drive_map, g_recorder_map);
+// And a third time judged by ISO 2631-1, with the accelerometer (the ISO drive).
+MonitorDigest g_digest, g_digest_map, g_digest_iso;
+CompiledDrive g_drive, g_drive_map, g_drive_iso(true);
+Recorder g_recorder(g_digest, g_drive), g_recorder_map(g_digest_map, g_drive_map),
+    g_recorder_iso(g_digest_iso, g_drive_iso);
+platform::CortexMPlatform g_platform(g_drive, g_recorder), g_platform_map(g_drive_map, g_recorder_map),
+    g_platform_iso(g_drive_iso, g_recorder_iso);
 MonitorApp<TargetScalar> g_app(g_platform, kMonitorRouteCounts),
-    g_app_map(g_platform_map, kMonitorRouteCounts);
+    g_app_map(g_platform_map, kMonitorRouteCounts), g_app_iso(g_platform_iso, kMonitorRouteCounts);
 
 double magnitude(double v) {
     return v < 0 ? -v : v;
 }
 
-int compare(const MonitorDigest& run, const MonitorDigest& golden) {
+int compare(const MonitorDigest& run, const MonitorDigest& golden,
+            const MonitorCalibration& cal = kFirmwareCalibration) {
     int failures = 0;
     const auto check = [&](bool ok, const char* what) {
         semihost_write(Line().text(ok ? "ok   " : "FAIL ").text(what).text("\n").c_str());
@@ -155,8 +163,9 @@ int compare(const MonitorDigest& run, const MonitorDigest& golden) {
     for (int i = 0; i < run.events; ++i)
         warned_before = warned_before || (run.event_kind[i] == 1 && run.event_x_m[i] < kHumpStartM);
     check(warned_before, "the warning came on before the front axle reached the hump");
-    check(run.max_steps_per_tick <= kFirmwareCalibration.budget_steps_per_tick,
-          "no tick worked past its budget");
+    check(run.max_steps_per_tick <= cal.budget_steps_per_tick, "no tick worked past its budget");
+    check(run.measured_iso_ticks == golden.measured_iso_ticks,
+          "ticks warning for the measured ISO 2631-1 weighted RMS: the host's");
     return failures;
 }
 
@@ -232,6 +241,42 @@ int main() {
                        .text("; map in flash ")
                        .integer(static_cast<std::int64_t>(kMonitorMapBytes))
                        .text(" bytes\n")
+                       .c_str());
+    // Judged by ISO 2631-1: the look-ahead by the MTVV, the accelerometer by
+    // its Wk-weighted running RMS; the RCL's map offered and refused.
+    semihost_write("judged by ISO 2631-1 (MTVV at most 0.315 m/s^2), with the accelerometer:\n");
+    const bool iso_up = g_app_iso.initialize(kMonitorMap, kMonitorMapBytes, kFirmwareIsoCalibration);
+    const bool refused = !iso_up && g_app_iso.map_status() == MapStatus::metric_mismatch &&
+                         g_app_iso.monitor().ready() && !g_app_iso.monitor().has_map();
+    semihost_write(
+        Line()
+            .text(refused ? "ok   " : "FAIL ")
+            .text("the RCL's map refused by the ISO 2631-1 monitor (metric_mismatch), its own search on\n")
+            .c_str());
+    failures += refused ? 0 : 1;
+    if (!g_app_iso.monitor().ready()) {
+        semihost_write("FAIL the ISO 2631-1 monitor did not initialise\nFAILED\n");
+        return 1;
+    }
+    while (g_app_iso.step()) {
+    }
+    failures += compare(g_digest_iso, kGoldenIso, kFirmwareIsoCalibration);
+    const bool measured_warned = g_digest_iso.measured_iso_ticks > 0;
+    semihost_write(Line()
+                       .text(measured_warned ? "ok   " : "FAIL ")
+                       .text("the accelerometer's burst warned (measured_iso2631) for ")
+                       .integer(static_cast<std::int64_t>(g_digest_iso.measured_iso_ticks))
+                       .text(" ticks, overruns ")
+                       .integer(static_cast<std::int64_t>(g_app_iso.loop().overruns()))
+                       .text("\n")
+                       .c_str());
+    failures += measured_warned && g_app_iso.loop().overruns() == 0 ? 0 : 1;
+    semihost_write(Line()
+                       .text("     instructions per monitor tick judged by ISO 2631-1: mean ")
+                       .decimal(g_recorder_iso.mean_instructions(), 0)
+                       .text(", worst ")
+                       .decimal(g_recorder_iso.worst_instructions(), 0)
+                       .text("\n")
                        .c_str());
     failures += report_stack(512) ? 0 : 1;
     semihost_write(failures == 0 ? "PASS\n" : "FAILED\n");

@@ -97,7 +97,8 @@ int trace(const TraceCase& c, RideSimulation<S>& sim, double (&out)[kTraceMax]) 
 // The comfort limit of the gentle hump for the damped truck, in slices of 1000 steps.
 template <typename S, std::size_t Capacity>
 double hump_limit_kmh(ComfortLimitSearch<S, Capacity>& search) {
-    search.start(damped_example_truck(), ModelFeatures::nonlinear(),
+    static const VehicleParams truck = damped_example_truck();  // the search keeps it by address
+    search.start(truck, ModelFeatures::nonlinear(),
                  RoadSource<S>::half_sine(lit<typename Quantities<S>::length>(0.06), 10.0, 1.0),
                  LimitSearchConfig{});
     while (search.run(1000) == LimitStatus::running) {

@@ -66,14 +66,18 @@ std::vector<std::uint8_t> route_map(const std::int16_t* counts) {
     return host::encode_map_image(host::build_route_map(route, config), route);
 }
 
+// The ISO drive (iso): the ISO calibration with the accelerometer, offered the
+// RCL's map, which it must refuse (and search on board).
 template <typename S>
 void print_monitor(const char* suffix, const char* digits, const std::int16_t* counts,
-                   const std::vector<std::uint8_t>* map = nullptr) {
+                   const std::vector<std::uint8_t>* map = nullptr, bool iso = false) {
     auto digest = std::make_unique<MonitorDigest>();
     DigestRecorder recorder(*digest);
-    SimulatedPlatform platform(recorder);
+    SimulatedPlatform platform(recorder, iso);
     auto app = std::make_unique<MonitorApp<S>>(platform, counts);
-    if (!app->initialize(map ? map->data() : nullptr, map ? map->size() : 0))
+    const bool ok = app->initialize(map ? map->data() : nullptr, map ? map->size() : 0,
+                                    iso ? kFirmwareIsoCalibration : kFirmwareCalibration);
+    if (!ok && !(iso && app->map_status() == MapStatus::metric_mismatch))
         std::fprintf(stderr, "the monitor did not initialise\n");
     while (app->step()) {
     }
@@ -101,10 +105,11 @@ void print_monitor(const char* suffix, const char* digits, const std::int16_t* c
         "limit_kmh", [&](int i) { return d.limit_kmh[i]; }, d.samples, digits);
     list(
         "limit_state", [&](int i) { return static_cast<unsigned>(d.limit_state[i]); }, d.samples, "%u");
-    std::printf("    %lluu, %lluu, %uu, %lluu, %lluu};\n\n", static_cast<unsigned long long>(d.total_steps),
-                static_cast<unsigned long long>(d.windows_searched),
-                static_cast<unsigned>(d.max_steps_per_tick), static_cast<unsigned long long>(d.overruns),
-                static_cast<unsigned long long>(d.map_ticks));
+    std::printf(
+        "    %lluu, %lluu, %uu, %lluu, %lluu, %lluu};\n\n", static_cast<unsigned long long>(d.total_steps),
+        static_cast<unsigned long long>(d.windows_searched), static_cast<unsigned>(d.max_steps_per_tick),
+        static_cast<unsigned long long>(d.overruns), static_cast<unsigned long long>(d.map_ticks),
+        static_cast<unsigned long long>(d.measured_iso_ticks));
 }
 
 }  // namespace
@@ -136,6 +141,11 @@ int main() {
     std::printf("};\n\n");
     print_monitor<float>("MapFloat", "%.9g", counts.data(), &map);
     print_monitor<TargetFixed>("MapFixed", "%.17g", counts.data(), &map);
+    std::printf(
+        "// The ISO 2631-1 drive: the monitor judging by the MTVV, with the accelerometer's burst,\n"
+        "// offered the RCL's map above (refused: metric_mismatch).\n");
+    print_monitor<float>("IsoFloat", "%.9g", counts.data(), &map, true);
+    print_monitor<TargetFixed>("IsoFixed", "%.17g", counts.data(), &map, true);
     std::printf("}  // namespace halftruck::selftest\n// clang-format on\n");
     return 0;
 }

@@ -237,19 +237,19 @@ public:
         for (std::size_t i = 0; i < 4; ++i)
             if (bytes[i] != kMapMagic[i]) return MapStatus::bad_magic;
         const std::uint16_t version = u16_at(bytes + map_offset::version);
-        if (version != kMapVersion && version != kMapVersionWithoutMetric) return MapStatus::unsupported_version;
+        if (version != kMapVersion && version != kMapVersionWithoutMetric)
+            return MapStatus::unsupported_version;
         const std::size_t payloads = u16_at(bytes + map_offset::payloads);
         const std::size_t header = u16_at(bytes + map_offset::header_bytes);
         const std::uint16_t metric = u16_at(bytes + map_offset::metric);
         const std::uint32_t threshold_bits = u32_at(bytes + map_offset::threshold);
         const float threshold = float_of(threshold_bits);
-        const bool metric_ok =
-            version == kMapVersionWithoutMetric
-                ? metric == 0 && threshold_bits == 0
-                : metric <= static_cast<std::uint16_t>(ComfortMetric::iso2631) &&
-                      (metric == static_cast<std::uint16_t>(ComfortMetric::rcl)
-                           ? threshold > 0.0f && threshold < 1000.0f  // dB
-                           : threshold > 0.0f && threshold <= 100.0f);  // m/s^2
+        const bool metric_ok = version == kMapVersionWithoutMetric
+                                   ? metric == 0 && threshold_bits == 0
+                                   : metric <= static_cast<std::uint16_t>(ComfortMetric::iso2631) &&
+                                         (metric == static_cast<std::uint16_t>(ComfortMetric::rcl)
+                                              ? threshold > 0.0f && threshold < 1000.0f    // dB
+                                              : threshold > 0.0f && threshold <= 100.0f);  // m/s^2
         if (payloads == 0 || payloads > kMapMaxPayloads ||
             header != kMapFixedHeaderBytes + kMapPayloadBytes * payloads || !metric_ok)
             return MapStatus::bad_header;

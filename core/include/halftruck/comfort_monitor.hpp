@@ -207,9 +207,9 @@ public:
     MapStatus attach_map(const std::uint8_t* bytes, std::size_t n) {
         map_status_ = ready_ ? map_.open(bytes, n, *route_) : MapStatus::not_open;
         // A map built by another measure, or against another threshold, answers another question.
-        if (map_status_ == MapStatus::ok && !map_.judged_as(cal_->metric, cal_->metric == ComfortMetric::iso2631
-                                                                               ? cal_->limit_mps2
-                                                                               : cal_->limit_db))
+        if (map_status_ == MapStatus::ok &&
+            !map_.judged_as(cal_->metric,
+                            cal_->metric == ComfortMetric::iso2631 ? cal_->limit_mps2 : cal_->limit_db))
             map_status_ = MapStatus::metric_mismatch;
         map_cache_ = MapCache{};
         if (map_status_ != MapStatus::ok) map_ = ComfortLimitMap{};
@@ -370,7 +370,8 @@ public:
         out_.limit_from_m = limit.from_m;
         out_.lookahead_m = static_cast<double>(lookahead_m);
         out_.measured_rcl_db = measured_db;
-        out_.measured_wk_rms_mps2 = wk_ != nullptr && measured_valid ? measured_db_.rms_of(measured_rms_) : 0.0;
+        out_.measured_wk_rms_mps2 =
+            wk_ != nullptr && measured_valid ? measured_db_.rms_of(measured_rms_) : 0.0;
         out_.measured_rcl_valid = measured_valid;
         out_.fault_bits = faults_.bits() | (map_refused_ ? fault_bit(FaultReason::map_refused) : 0u) |
                           (load_outside ? fault_bit(FaultReason::load_outside_map) : 0u);

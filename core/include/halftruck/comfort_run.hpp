@@ -96,8 +96,9 @@ public:
     // running_rcl_db()) are then of the weighted acceleration; peak_level()
     // is the MTVV.
     ComfortRunStatus start_weighted(const VehicleParams& params, const ModelFeatures& features,
-                                    const RoadSource<S>& road, double speed_kmh, const ComfortRunConfig& config,
-                                    const WeightingCoefficients<S>& wk, double limit_mps2) {
+                                    const RoadSource<S>& road, double speed_kmh,
+                                    const ComfortRunConfig& config, const WeightingCoefficients<S>& wk,
+                                    double limit_mps2) {
         static_assert(!Iso::kEnabled, "a run with the measures is judged through its MetricConfig");
         this->weighted_by = nullptr;
         const ComfortRunStatus status = start(params, features, road, speed_kmh, config);
@@ -236,7 +237,8 @@ private:
         ++samples_;
         bool judged_by_rcl = true;
         if constexpr (!Iso::kEnabled) {
-            if (this->weighted_by != nullptr) acc = this->wk_history.step(*this->weighted_by, acc);  // limit_sum_ is the MTVV's
+            if (this->weighted_by != nullptr)
+                acc = this->wk_history.step(*this->weighted_by, acc);  // limit_sum_ is the MTVV's
         } else {
             judged_by_rcl = this->judged_by.metric == ComfortMetric::rcl;
             if (this->weighting_status == WeightingStatus::ok) {

@@ -82,9 +82,10 @@ public:
             switched_at_us_ = now_us;
         }
         if (on_ && want)
-            reason_ = speed_demand_ ? WarningReason::limit_ahead
-                                    : (cal_->metric == ComfortMetric::iso2631 ? WarningReason::measured_iso2631
-                                                                              : WarningReason::measured_rcl);
+            reason_ = speed_demand_
+                          ? WarningReason::limit_ahead
+                          : (cal_->metric == ComfortMetric::iso2631 ? WarningReason::measured_iso2631
+                                                                    : WarningReason::measured_rcl);
         if (!on_) reason_ = WarningReason::none;
     }
 

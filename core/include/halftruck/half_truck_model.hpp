@@ -4,6 +4,8 @@
 // so a step needs no division and forces stay in the range of accelerations.
 #pragma once
 
+#include <cstdint>
+
 #include "halftruck/model_features.hpp"
 #include "halftruck/param_check.hpp"
 #include "halftruck/quantities.hpp"
@@ -73,16 +75,20 @@ public:
     // scalar); on failure the model is left unusable (ok() is false).
     ParamCheck initialize(const VehicleParams& p, const ModelFeatures& features) {
         // The same truck again (every run of a limit search starts a model):
-        // nothing to work out. Compared byte for byte, so any difference, even
-        // in padding, works it all out again. An ECU saves 37 000 instructions
-        // a run (the parameter checks and the equilibrium, in soft double).
-        if (ok_ && features == features_ && __builtin_memcmp(&p, &params_, sizeof p) == 0)
-            return ParamCheck{};
+        // nothing to work out. Known by a 64-bit FNV-1a hash of its bytes, so
+        // any difference, even in padding, works it all out again (two trucks
+        // alike to the hash: one chance in 2^64), without a copy of them (208
+        // bytes a model: an ECU's monitor holds two). An ECU saves 37 000
+        // instructions a run (the parameter checks and the equilibrium, in
+        // soft double); the hash costs a few hundred.
+        const std::uint64_t hash = params_hash(p);
+        if (ok_ && features == features_ && hash == params_hash_) return ParamCheck{};
         ok_ = false;
         ParamCheck check = check_params(p);
         if (!check.ok()) return check;
         features_ = features;
-        params_ = p;
+        params_hash_ = hash;
+        wheelbase_m_ = p.wheelbase_m();
         equilibrium_ = static_equilibrium(p, features.spring);
         Folder fold{};
         front_ = axle(fold, p, equilibrium_.front, p.front_axle_x_m, p.front_mount_z_m, p.front_damping_nspm,
@@ -141,9 +147,17 @@ public:
 
     bool ok() const { return ok_; }
     const ModelFeatures& features() const { return features_; }
-    const VehicleParams& params() const { return params_; }
     const StaticEquilibrium& equilibrium() const { return equilibrium_; }
-    double wheelbase_m() const { return params_.wheelbase_m(); }
+    double wheelbase_m() const { return wheelbase_m_; }
+
+    // FNV-1a over the parameters' bytes (the set-up's cache key).
+    static std::uint64_t params_hash(const VehicleParams& p) {
+        unsigned char bytes[sizeof p];
+        __builtin_memcpy(bytes, &p, sizeof p);
+        std::uint64_t h = 0xcbf29ce484222325u;
+        for (unsigned char b : bytes) h = (h ^ b) * 0x100000001b3u;
+        return h;
+    }
 
 private:
     // Converts the folded data into the model's quantities, remembering the
@@ -230,7 +244,8 @@ private:
 
     bool ok_ = false;
     ModelFeatures features_{};
-    VehicleParams params_{};
+    std::uint64_t params_hash_ = 0;  // of the parameters set up from (params_hash)
+    double wheelbase_m_ = 0.0;
     StaticEquilibrium equilibrium_{};
     AxleCoefficients<S> front_{};
     AxleCoefficients<S> rear_{};

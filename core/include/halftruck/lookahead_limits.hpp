@@ -51,10 +51,13 @@ struct LimitAhead {
 };
 
 // One window's result: its limit and where that limit applies.
+// (The flags side by side: 64 bytes, not 72, each of the ring's 16.)
 struct WindowLimit {
     LimitStatus status = LimitStatus::invalid;
     bool level = false;    // found level, not searched
     bool below = false;    // over_band: the limit lies below limit_kmh (the band's lowest, over)
+    bool stale = false;    // in the ring, to be searched again (the speed left its band)
+    bool exact = false;    // the spec's search, every sweep speed (or level): holds at any speed
     double start_m = 0.0;  // where its search started (the clean start)
     double limit_kmh = 0.0;
     double apply_from_m = 0.0;
@@ -64,8 +67,6 @@ struct WindowLimit {
     // LookaheadLimits::track_speed): all of them for the whole sweep.
     double valid_from_kmh = 0.0;
     double valid_to_kmh = kMaxSweepTopKmh;
-    bool stale = false;  // in the ring, to be searched again (the speed left its band)
-    bool exact = false;  // the spec's search, every sweep speed (or level): holds at any speed
 };
 
 template <typename T, std::size_t RmsCapacity, std::size_t WindowCapacity>

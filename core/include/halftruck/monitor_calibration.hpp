@@ -47,8 +47,8 @@ struct MonitorCalibration {
     double measured_rcl_hysteresis_db = 1.0;
     double measured_iso_on_mps2 = kIsoComfortLimitMps2;
     double measured_iso_hysteresis_mps2 = 0.035;  // about the RCL's 1 dB at 0.315 m/s^2
-    double min_on_s = 2.0;   // a warning once raised stays at least this long
-    double min_off_s = 1.0;  // and once cleared stays off at least this long
+    double min_on_s = 2.0;                        // a warning once raised stays at least this long
+    double min_off_s = 1.0;                       // and once cleared stays off at least this long
     // A speed fault holds the speed warning as it was for at most this long;
     // the measured-RCL warning keeps working through it.
     double speed_fault_hold_s = 5.0;

@@ -190,6 +190,27 @@ TEST(Iso2631MapCli, MixedMetricManifest) {
         HasSubstr("metric     rcl: peak RCL at most 113 dB"));
 }
 
+// A regression: a run judged by the MTVV compared its first sample (t = 0)
+// with the limit of the run before, or none for the first run, so a float
+// search, whose first sample is rarely exactly 0, was "below 5 km/h" after one
+// step. Every scalar now finds double's limit, to one step of the search's
+// 1/16 km/h grid (float and fixed point move the MTVV by parts in 10^5:
+// docs/comfort.md).
+TEST(Iso2631LimitScalars, FloatAndFixedFindDoublesLimit) {
+    const std::string road =
+        "limit --truck damped --road half-sine:height=0.06,length=10 --metric iso2631 --json";
+    const CliResult d = run_halftruck(road);
+    ASSERT_EQ(d.exit_code, 0) << d.err;
+    const double limit = json_number(d.out, "limit_kmh");
+    EXPECT_NEAR(limit, 28.375, 0.07);
+    for (const std::string scalar : {"float", "fixed"}) {
+        const CliResult r = run_halftruck(road + " --scalar " + scalar);
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_THAT(r.out, HasSubstr("\"status\": \"found\"")) << scalar;
+        EXPECT_NEAR(json_number(r.out, "limit_kmh"), limit, 0.0625 + 1e-9) << scalar;
+    }
+}
+
 void refused(const std::string& args, const std::string& says) {
     const CliResult r = run_halftruck(args);
     EXPECT_EQ(r.exit_code, 2) << args;

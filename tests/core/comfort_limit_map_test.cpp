@@ -244,9 +244,11 @@ TEST(ComfortLimitMap, RefusesABadHeaderWithAValidCrc) {
         return m.open(b.data(), b.size(), f.route.route);
     };
     EXPECT_EQ(with(0, 'X', 1), MapStatus::bad_magic);
-    EXPECT_EQ(with(4, 2, 2), MapStatus::unsupported_version);
+    // The fixture is a version 1 image (0 at the metric's and threshold's offsets).
+    EXPECT_EQ(with(4, 3, 2), MapStatus::unsupported_version);
+    EXPECT_EQ(with(4, 2, 2), MapStatus::bad_header);            // version 2 without a threshold
     EXPECT_EQ(with(6, 64, 2), MapStatus::bad_header);           // header size not 64 + 8 P
-    EXPECT_EQ(with(10, 1, 2), MapStatus::bad_header);           // reserved
+    EXPECT_EQ(with(10, 1, 2), MapStatus::bad_header);           // reserved in version 1
     EXPECT_EQ(with(20, 2500, 4), MapStatus::bad_cell_spacing);  // 21 cells are not 100 m at 2.5 m
     EXPECT_EQ(with(20, 1, 4), MapStatus::bad_cell_spacing);
     EXPECT_EQ(with(64 + 16, 0xFFFF, 2), MapStatus::bad_cell);  // status code 3
@@ -255,7 +257,7 @@ TEST(ComfortLimitMap, RefusesABadHeaderWithAValidCrc) {
 }
 
 TEST(ComfortLimitMap, DescribesEveryStatus) {
-    for (int s = 0; s <= static_cast<int>(MapStatus::not_open); ++s)
+    for (int s = 0; s <= static_cast<int>(MapStatus::metric_mismatch); ++s)
         EXPECT_STRNE(describe(static_cast<MapStatus>(s)), "unknown") << s;
 }
 

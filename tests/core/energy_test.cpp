@@ -19,8 +19,8 @@ double spring_energy(double k, double beta, double d, bool nonlinear) {
 
 // Total mechanical energy, with the gravity datum at the static equilibrium.
 // Uses the spec's kinematics (section 3), large or small angle as the model does.
-double mechanical_energy(const HalfTruckModel<double>& model, const VehicleState<double>& y) {
-    const VehicleParams& p = model.params();
+double mechanical_energy(const HalfTruckModel<double>& model, const VehicleParams& p,
+                         const VehicleState<double>& y) {
     const ModelFeatures& f = model.features();
     const StaticEquilibrium& eq = model.equilibrium();
     const double s = f.large_angle ? std::sin(y.theta_rad) : y.theta_rad;
@@ -62,15 +62,15 @@ VehicleState<double> displaced_body(const VehicleParams& p, double z, double the
 // "Relative" must be relative to the oscillation's own energy, E0 - E_static. The
 // total E holds the static spring and tire energy (~1 kJ) and a gravity term whose
 // datum is arbitrary: relative to it, any drift could be made to look small.
-double worst_relative_drift(const HalfTruckModel<double>& model, VehicleState<double> y, double h,
-                            int steps) {
-    const double e_static = mechanical_energy(model, VehicleState<double>{});
-    const double e0 = mechanical_energy(model, y);
+double worst_relative_drift(const HalfTruckModel<double>& model, const VehicleParams& p,
+                            VehicleState<double> y, double h, int steps) {
+    const double e_static = mechanical_energy(model, p, VehicleState<double>{});
+    const double e0 = mechanical_energy(model, p, y);
     const double excess = e0 - e_static;
     double worst = 0.0;
     for (int n = 0; n < steps; ++n) {
         y = test_support::rk4_flat_step(model, y, h);
-        worst = std::fmax(worst, std::fabs(mechanical_energy(model, y) - e0) / excess);
+        worst = std::fmax(worst, std::fabs(mechanical_energy(model, p, y) - e0) / excess);
     }
     return worst;
 }
@@ -87,7 +87,7 @@ TEST(Energy, UndampedLinearModelConservesEnergy) {
     HalfTruckModel<double> model;
     ASSERT_TRUE(model.initialize(p, ModelFeatures::linear()).ok());
     const VehicleState<double> y = displaced_body(p, 0.03, 0.01);
-    const double drift = worst_relative_drift(model, y, 1e-3, 10000);
+    const double drift = worst_relative_drift(model, p, y, 1e-3, 10000);
     std::printf("linear: worst relative energy drift over 10 s at 1 ms: %.3g\n", drift);
     EXPECT_LT(drift, 1e-6);
 }
@@ -96,7 +96,8 @@ TEST(Energy, UndampedLinearModelConservesEnergy) {
 TEST(Energy, DampedModelLosesEnergy) {
     HalfTruckModel<double> model;
     ASSERT_TRUE(model.initialize(paper_truck(), ModelFeatures::linear()).ok());
-    const double drift = worst_relative_drift(model, displaced_body(paper_truck(), 0.03, 0.01), 1e-3, 1000);
+    const double drift =
+        worst_relative_drift(model, paper_truck(), displaced_body(paper_truck(), 0.03, 0.01), 1e-3, 1000);
     EXPECT_GT(drift, 1e-2);  // c/(2 sqrt(k m)) ~ 1 %: about a tenth of the energy goes in 1 s
 }
 
@@ -112,7 +113,7 @@ TEST(Energy, LargeAngleAndHardeningSpringConserveEnergy) {
     f.spring = true;
     HalfTruckModel<double> model;
     ASSERT_TRUE(model.initialize(p, f).ok());
-    const double drift = worst_relative_drift(model, displaced_body(p, 0.03, 0.02), 1e-3, 10000);
+    const double drift = worst_relative_drift(model, p, displaced_body(p, 0.03, 0.02), 1e-3, 10000);
     std::printf("large angle + spring: worst relative energy drift: %.3g\n", drift);
     EXPECT_LT(drift, 1e-6);  // same RK4 budget as the linear case
 }

@@ -180,5 +180,55 @@ TEST(MapBuild, SameMapOnOneThreadOrMany) {
     EXPECT_EQ(encode_map_image(build_route_map(t.route(), config), t.route()), one);
 }
 
+// --metric iso2631: every window's limit is what the search with the full ISO
+// 2631-1 measures (`halftruck limit --metric iso2631`'s: ComfortLimitSearch
+// with IsoCapacity > 0) finds on that window's road alone, exactly: the same
+// speeds, runs, steps and first speed over, in lanes (which hand the MTVV to
+// the core's search) and in the core's search alike. And the image says so.
+TEST(MapBuild, Iso2631WindowsAreLimitMetricIso2631OnEachWindow) {
+    const RouteTable t = flat_route(100.0);
+    MapBuildConfig config;
+    config.payloads = {damped_example_truck()};
+    config.calibration.metric = ComfortMetric::iso2631;
+    config.calibration.limit_mps2 = 0.315;
+    const RouteMap lanes = build_route_map(t.route(), config);
+    config.lanes = false;
+    const RouteMap core = build_route_map(t.route(), config);
+    auto ahead = std::make_unique<LookaheadLimits<double, kHostRmsCapacity, 3>>();
+    ASSERT_TRUE(ahead->initialize(config.payloads[0], config.features, t.route(), config.calibration));
+    LimitSearchConfig limit_config = map_search_config(config);
+    ASSERT_EQ(limit_config.metric.metric, ComfortMetric::iso2631);
+    int searched = 0;
+    for (std::size_t k = 0; k < lanes.payloads[0].windows.size(); ++k) {
+        const WindowLimit& w = lanes.payloads[0].windows[k];
+        EXPECT_EQ(w.limit_kmh, core.payloads[0].windows[k].limit_kmh) << k;
+        EXPECT_EQ(w.steps, core.payloads[0].windows[k].steps) << k;
+        if (w.level) continue;
+        ++searched;
+        const auto road = RoadSource<double>::route(&t.route(), w.start_m, lanes.window_to_m[k]);
+        auto full = std::make_unique<ComfortLimitSearch<double, kHostRmsCapacity, kHostRmsCapacity>>();
+        full->start(config.payloads[0], config.features, road, limit_config);
+        while (full->run(1000000) == LimitStatus::running) {
+        }
+        EXPECT_EQ(full->limit_kmh(), w.limit_kmh) << k;
+        EXPECT_EQ(full->steps(), w.steps) << k;
+        EXPECT_EQ(full->status(), w.status) << k;
+        EXPECT_LE(full->rcl_at_limit_db(), 0.315) << k;  // the MTVV at the limit, m/s^2
+    }
+    EXPECT_GE(searched, 1);
+    // Not the RCL's map: the hump's ISO limit lies above (28.3 against 25.3 km/h).
+    config.calibration.metric = ComfortMetric::rcl;
+    const RouteMap rcl = build_route_map(t.route(), config);
+    EXPECT_GT(lanes.payloads[0].cells[11].limit_dkmh, rcl.payloads[0].cells[11].limit_dkmh + 10);
+    const std::vector<std::uint8_t> image = encode_map_image(lanes, t.route());
+    ComfortLimitMap reader;
+    ASSERT_EQ(reader.open(image.data(), image.size(), t.route()), MapStatus::ok);
+    EXPECT_EQ(reader.metric(), ComfortMetric::iso2631);
+    EXPECT_EQ(reader.threshold(), 0.315f);
+    const std::vector<std::uint8_t> rcl_image = encode_map_image(rcl, t.route());
+    ASSERT_EQ(reader.open(rcl_image.data(), rcl_image.size(), t.route()), MapStatus::ok);
+    EXPECT_TRUE(reader.judged_as(ComfortMetric::rcl, 113.0));
+}
+
 }  // namespace
 }  // namespace halftruck::host

@@ -77,16 +77,21 @@ public:
                            const RoadSource<S>& road, double speed_kmh, const ComfortRunConfig& config,
                            const MetricConfig& metric) {
         static_assert(Iso::kEnabled, "a run judged by ISO 2631-1 needs IsoCapacity > 0");
-        this->judged_by = metric;
-        const ComfortRunStatus status = start(params, features, road, speed_kmh, config);
-        if (status != ComfortRunStatus::ok) return status;
-        if (metric.metric == ComfortMetric::iso2631 &&
-            (this->weighting_status != WeightingStatus::ok || !is_finite(metric.limit_mps2) ||
-             !(metric.limit_mps2 > 0.0))) {
+        const bool iso = metric.metric == ComfortMetric::iso2631;
+        if (iso && (!is_finite(metric.limit_mps2) || !(metric.limit_mps2 > 0.0))) {
             finished_ = true;
             return ComfortRunStatus::no_iso2631;
         }
-        this->mtvv_limit_sum = lit<Sq>(metric.limit_mps2 * metric.limit_mps2 * window());
+        // start() judges its first sample (t = 0) already: against this limit,
+        // set there once the window is known (not the last run's, nor none:
+        // a float run's first sample is rarely exactly 0).
+        this->judged_by = metric;
+        const ComfortRunStatus status = start(params, features, road, speed_kmh, config);
+        if (status != ComfortRunStatus::ok) return status;
+        if (iso && this->weighting_status != WeightingStatus::ok) {
+            finished_ = true;
+            return ComfortRunStatus::no_iso2631;
+        }
         return status;
     }
 
@@ -144,6 +149,8 @@ public:
             if (this->judged_by.metric == ComfortMetric::iso2631 &&
                 this->weighting_status != WeightingStatus::ok)
                 return ComfortRunStatus::no_iso2631;
+            this->mtvv_limit_sum = lit<Sq>(this->judged_by.limit_mps2 * this->judged_by.limit_mps2 *
+                                           static_cast<double>(window_entries));
         }
         double duration = config.duration_s;
         if (!(duration > 0.0)) {

@@ -81,6 +81,44 @@ TEST(MapCluster, WritesTheManifestsBytesOnTwoWorkersOneKilledMidRun) {
     EXPECT_EQ(run_in_source_dir("ls " + dir + "/cluster | grep -c part").out, "0\n");  // no half-written file
 }
 
+// A fleet mapped by two measures in one run (the manifest's metric and
+// limit_mps2 columns, over --metric and --limit-mps2): the same bytes as
+// `halftruck map --manifest` writes, each route's JSON naming its own.
+TEST(MapCluster, AMixedMetricManifestGivesTheManifestsBytes) {
+    const std::string dir = scratch_dir() + "/cluster_mixed";
+    std::system(("rm -rf " + dir + " && mkdir -p " + dir + "/routes").c_str());
+    std::string manifest = "route,metric,limit_mps2\n";
+    const char* rows[] = {"iso2631,0.4", "rcl,", ","};
+    for (int i = 1; i <= 3; ++i) {
+        write_text(dir + "/routes/m" + std::to_string(i) + ".csv", hump_route_csv(0.03 + 0.005 * i));
+        manifest += "routes/m" + std::to_string(i) + ".csv," + rows[i - 1] + "\n";
+    }
+    write_text(dir + "/fleet.csv", manifest);
+    const std::string options = " --truck damped --metric iso2631 --limit-mps2 0.3";
+    const CliResult one =
+        run_halftruck("map --manifest " + dir + "/fleet.csv --out " + dir + "/one" + options);
+    ASSERT_EQ(one.exit_code, 0) << one.err;
+    const CliResult cluster =
+        map_cluster("--manifest " + dir + "/fleet.csv --out " + dir + "/cluster --local-workers 2" + options);
+    ASSERT_EQ(cluster.exit_code, 0) << cluster.err;
+    for (int i = 1; i <= 3; ++i) {
+        const std::string stem = "m" + std::to_string(i);
+        for (const char* ending : {".json", ".bin"}) {
+            const std::string expected = read_text(dir + "/one/" + stem + ending);
+            ASSERT_FALSE(expected.empty()) << stem << ending;
+            EXPECT_EQ(read_text(dir + "/cluster/" + stem + ending), expected) << stem << ending;
+        }
+    }
+    EXPECT_THAT(read_text(dir + "/one/m1.json"), HasSubstr("\"limit_mps2\": 0.4"));
+    EXPECT_THAT(read_text(dir + "/one/m2.json"), HasSubstr("\"metric\": \"rcl\""));
+    EXPECT_THAT(read_text(dir + "/one/m3.json"), HasSubstr("\"limit_mps2\": 0.3"));
+    write_text(dir + "/bad.csv", "route,metric\nroutes/m1.csv,wk\n");
+    const CliResult bad =
+        map_cluster("--manifest " + dir + "/bad.csv --out " + dir + "/bad --local-workers 2");
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_THAT(bad.err, HasSubstr("line 2: metric 'wk'"));
+}
+
 TEST(MapCluster, ARefusedRouteIsNamedAndTheOthersAreWritten) {
     const std::string dir = scratch_dir() + "/cluster_refused";
     write_fleet(dir, 2);

@@ -273,16 +273,11 @@ public:
             if (!(twin_mps > R(0))) twin_mps = 0;
             if (twin_mps > max_mps_) twin_mps = max_mps_;
             twin_.set_speed_mps(velocity_of(twin_mps));
-            if (wk_ == nullptr) {
-                for (std::uint32_t i = 0; i < n; ++i) {
-                    twin_.step();
-                    twin_rms_.push(twin_.current().comfort_acc_mps2);
-                }
-            } else {
-                for (std::uint32_t i = 0; i < n; ++i) {
-                    twin_.step();
-                    twin_rms_.push(twin_wk_.step(*wk_, twin_.current().comfort_acc_mps2));
-                }
+            for (std::uint32_t i = 0; i < n; ++i) {
+                twin_.step();
+                G acc = twin_.current().comfort_acc_mps2;
+                if (wk_ != nullptr) acc = twin_wk_.step(*wk_, acc);  // one push inlined, not two
+                twin_rms_.push(acc);
             }
         }
 
@@ -575,7 +570,7 @@ private:
     // accelerometer's thresholds as window sums.
     const WeightingCoefficients<T>* wk_ = nullptr;
     WeightingHistory<T> twin_wk_{}, measured_wk_{};
-    Sq iso_on_sum_ = lit<Sq>(0.0), iso_off_sum_ = lit<Sq>(0.0);
+    Sq iso_on_sum_{}, iso_off_sum_{};
     struct MapCache {
         bool valid = false;
         std::size_t first = 0, last = 0;

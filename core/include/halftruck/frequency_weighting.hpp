@@ -39,6 +39,7 @@
 
 #include "halftruck/quantities.hpp"
 #include "halftruck/scalar_traits.hpp"
+#include "halftruck/setup_code.hpp"
 
 namespace halftruck {
 
@@ -116,11 +117,32 @@ constexpr bool positive(double v) {
     return is_finite(v) && v > 0.0;
 }
 
+// tan(x) for 0 < x < pi/2 (the prewarping's argument, half a pole's angle
+// a step: below pi/2 wherever the design accepts the step), from the Taylor
+// series of sine and cosine, without libm: an ECU's libm tangent brings its
+// argument reduction for any double along (5 KiB of the M3's flash). Terms
+// to x^27: the first left out is below 3e-21 of the sum at pi/2; the sums'
+// rounding is a few ulps, grown by 1 / cos x in the quotient near pi/2
+// (against libm's tan: within 3.6e-15 of it for x up to 1.55, a 4.9 ms step's
+// band limit; a few ulps, 2e-16, at the 1 ms step's arguments).
+HALFTRUCK_SETUP inline double tan_of(double x) {
+    const double xx = x * x;
+    double sin_sum = 0.0, cos_sum = 0.0, term_s = x, term_c = 1.0;
+    for (int k = 0; k < 14; ++k) {
+        sin_sum += term_s;
+        cos_sum += term_c;
+        term_s *= -xx / static_cast<double>((2 * k + 2) * (2 * k + 3));
+        term_c *= -xx / static_cast<double>((2 * k + 1) * (2 * k + 2));
+    }
+    return sin_sum / cos_sum;
+}
+
 // (n2 s^2 + n1 s + n0) / (s^2 + d1 s + d0) by the bilinear transform
 // s = c (1 - z^-1) / (1 + z^-1), prewarped at the poles' natural frequency.
-inline WeightingSection bilinear(double n2, double n1, double n0, double d1, double d0, double dt_s) {
+HALFTRUCK_SETUP inline WeightingSection bilinear(double n2, double n1, double n0, double d1, double d0,
+                                                 double dt_s) {
     const double wp = __builtin_sqrt(d0);
-    const double c = wp / __builtin_tan(0.5 * wp * dt_s);
+    const double c = wp / tan_of(0.5 * wp * dt_s);
     const double cc = c * c;
     const double a0 = cc + d1 * c + d0;
     WeightingSection s{};
@@ -134,7 +156,7 @@ inline WeightingSection bilinear(double n2, double n1, double n0, double d1, dou
 
 }  // namespace weighting_detail
 
-inline WeightingDesign design_weighting(const WeightingParams& w, double dt_s) {
+HALFTRUCK_SETUP inline WeightingDesign design_weighting(const WeightingParams& w, double dt_s) {
     using weighting_detail::bilinear;
     using weighting_detail::kPi;
     using weighting_detail::positive;
@@ -236,8 +258,8 @@ public:
         Feedback a2, ps;
     };
 
-    // Not ready (no sections) unless the status is ok.
-    WeightingStatus design(const WeightingParams& w, double dt_s) {
+    // Not ready (no sections) unless the status is ok. Set-up: once per step.
+    HALFTRUCK_SETUP WeightingStatus design(const WeightingParams& w, double dt_s) {
         count_ = 0;
         dt_s_ = 0.0;
         const WeightingDesign d = design_weighting(w, dt_s);
@@ -326,9 +348,9 @@ public:
     }
 
 private:
-    struct Section {
-        G x1 = lit<G>(0.0), x2 = lit<G>(0.0);
-        State y1 = lit<State>(0.0), y2 = lit<State>(0.0);
+    struct Section {  // zero: value-initialised, no code at start-up
+        G x1{}, x2{};
+        State y1{}, y2{};
     };
     Section hist_[kMaxWeightingSections] = {};
 };

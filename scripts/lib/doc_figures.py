@@ -916,7 +916,7 @@ def main():
             fresh = ecu_figures(a.build, a.board, a.logs)
             golden = (ROOT / "tests" / "target" / "golden_vectors.hpp").read_text()
             which = "kGoldenMonitorFloat" if PRESETS[preset][2] == "float" else "kGoldenMonitorFixed"
-            fresh["golden_steps"] = int(re.search(which + r" = \{.*?\n\s+(\d+)u, \d+u, \d+u, \d+u(?:, \d+u)?\};", golden,
+            fresh["golden_steps"] = int(re.search(which + r" = \{.*?\n\s+(\d+)u, \d+u, \d+u, \d+u(?:, \d+u)*\};", golden,
                                                   re.S).group(1))
             if a.what == "check-ecu":
                 stale = budget_consistent(preset, fresh)

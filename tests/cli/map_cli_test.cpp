@@ -194,10 +194,12 @@ TEST(MapCli, MorePayloadsTheSameMapsForEachAndTheLowestOverAll) {
     ASSERT_EQ(run_halftruck(map_of("--masses-kg 9000 --csv " + dir + "/p9.csv")).exit_code, 0);
     ASSERT_EQ(run_halftruck(map_of("--masses-kg 7000,9000 --csv " + dir + "/p79.csv")).exit_code, 0);
     const auto alone = csv_rows(dir + "/p9.csv"), both = csv_rows(dir + "/p79.csv");
-    // from_m,to_m,limit_kmh,status,limit_kmh_1,status_1,limit_kmh_2,status_2
+    // from_m,to_m,limit_kmh,status,limit_kmh_1,status_1,limit_kmh_2,status_2,metric,limit_db
     for (const auto& row : both) {
         const double x = std::stod(row[0]);
-        ASSERT_EQ(row.size(), 8u);
+        ASSERT_EQ(row.size(), 10u);
+        EXPECT_EQ(row[8], "rcl");
+        EXPECT_EQ(row[9], "113");
         EXPECT_DOUBLE_EQ(std::stod(row[2]), std::min(std::stod(row[4]), std::stod(row[6])));
         for (const auto& a : alone)
             if (std::stod(a[0]) <= x && x < std::stod(a[1])) {

@@ -15,11 +15,11 @@ namespace halftruck::host {
 
 struct ManifestRow {
     std::size_t line = 0;
-    std::string route;   // resolved against the manifest's directory
-    std::string params;  // empty: the --truck default
-    std::string stem;    // the route file's name without its ending: names the results
-    std::string metric;        // "rcl", "iso2631", or empty: the command's --metric
-    double limit_mps2 = 0.0;   // > 0: the row's MTVV limit (its metric iso2631); 0: the command's
+    std::string route;        // resolved against the manifest's directory
+    std::string params;       // empty: the --truck default
+    std::string stem;         // the route file's name without its ending: names the results
+    std::string metric;       // "rcl", "iso2631", or empty: the command's --metric
+    double limit_mps2 = 0.0;  // > 0: the row's MTVV limit (its metric iso2631); 0: the command's
 };
 
 // InputError naming the manifest and the line for: a missing route column, an

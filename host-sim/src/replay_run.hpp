@@ -73,8 +73,8 @@ struct ReplaySummary {
     double seconds_limit_not_ready = 0.0;
     double seconds_limit_not_ready_moving = 0.0;  // of those, with the truck moving
     double seconds_predicted_over_limit = 0.0;    // the twin's RCL above 113 dB (or Wk RMS above the limit)
-    double worst_predicted_rcl_db = 0.0;  // the RCL metric's (-inf with iso2631)
-    double worst_measured_rcl_db = 0.0;  // NaN without a sound accelerometer; -inf for one reading 0
+    double worst_predicted_rcl_db = 0.0;          // the RCL metric's (-inf with iso2631)
+    double worst_measured_rcl_db = 0.0;           // NaN without a sound accelerometer; -inf for one reading 0
     // The iso2631 metric's: the largest 1 s running RMS of the Wk-weighted
     // acceleration over the drive, the twin's and the accelerometer's (their
     // MTVV; NaN without a sound accelerometer). 0 with the RCL.

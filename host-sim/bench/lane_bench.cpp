@@ -96,10 +96,10 @@ void search(benchmark::State& state, const RoadSource<S>& road) {
     const auto threads = static_cast<unsigned>(state.range(0));
     auto core = std::make_unique<halftruck::ComfortLimitSearch<S, kHostRmsCapacity>>();
     halftruck::host::BatchedLimit lanes;
+    const halftruck::VehicleParams truck = halftruck::damped_example_truck();  // the search keeps its address
     for (auto _ : state) {
         if (threads == 0) {
-            core->start(halftruck::damped_example_truck(), ModelFeatures::nonlinear(), road,
-                        halftruck::LimitSearchConfig{});
+            core->start(truck, ModelFeatures::nonlinear(), road, halftruck::LimitSearchConfig{});
             while (core->run(UINT64_MAX) == halftruck::LimitStatus::running) {
             }
             benchmark::DoNotOptimize(core->limit_kmh());

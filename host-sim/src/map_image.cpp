@@ -52,6 +52,8 @@ std::vector<std::uint8_t> encode_map_image(const RouteMap& map, const CompactRou
     put_u16(b, o::version, kMapVersion);
     put_u16(b, o::header_bytes, static_cast<std::uint16_t>(header));
     put_u16(b, o::payloads, static_cast<std::uint16_t>(payloads));
+    put_u16(b, o::metric, static_cast<std::uint16_t>(map.metric));
+    put_f32(b, o::threshold, static_cast<float>(map.threshold));
     put_u32(b, o::route_checksum, route_checksum(route));
     put_u32(b, o::route_samples, static_cast<std::uint32_t>(route.count));
     put_u32(b, o::cell_mm, map.cell_mm);
@@ -103,8 +105,21 @@ bool is_c_identifier(const std::string& name) {
 std::string map_c_array(const std::vector<std::uint8_t>& image, const std::string& name,
                         const std::string& source) {
     const std::string safe = c_comment_text(source);
+    // What built it, from the image's own header (version 2: metric and threshold).
+    std::string judged;
+    if (image.size() >= kMapFixedHeaderBytes) {
+        const std::uint16_t metric = map_detail::u16_at(image.data() + map_offset::metric);
+        const double threshold =
+            map_detail::float_of(map_detail::u32_at(image.data() + map_offset::threshold));
+        char text[96];
+        if (metric == static_cast<std::uint16_t>(ComfortMetric::iso2631))
+            std::snprintf(text, sizeof text, ", metric iso2631: MTVV at most %g m/s^2", threshold);
+        else
+            std::snprintf(text, sizeof text, ", metric rcl: peak RCL at most %g dB", threshold);
+        judged = text;
+    }
     std::string out = "/* Comfort-limit map (halftruck map, format version " + std::to_string(kMapVersion) +
-                      ", docs/map.md) of " + safe + ". Generated: do not edit. */\n";
+                      judged + ", docs/map.md) of " + safe + ". Generated: do not edit. */\n";
     out += "#include <stddef.h>\n#include <stdint.h>\n\n";
     out += "const uint8_t " + name + "[] = {\n";
     char hex[8];

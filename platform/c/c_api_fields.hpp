@@ -30,46 +30,52 @@
     X(gravity_mps2, gravity_mps2)
 
 // Numbers of the calibration (the sweep's four are its own list below).
-#define HALFTRUCK_CALIBRATION_NUMBERS(X)                      \
-    X(tick_period_s, tick_period_s)                           \
-    X(model_dt_s, model_dt_s)                                 \
-    X(late_tick_tolerance_s, late_tick_tolerance_s)           \
-    X(rms_tau_s, rms_tau_s)                                   \
-    X(rms_block_samples, rms_block_samples)                   \
-    X(limit_db, limit_db)                                     \
-    X(warning_margin_kmh, warning_margin_kmh)                 \
-    X(warning_hysteresis_kmh, warning_hysteresis_kmh)         \
-    X(measured_rcl_on_db, measured_rcl_on_db)                 \
-    X(measured_rcl_hysteresis_db, measured_rcl_hysteresis_db) \
-    X(min_on_s, min_on_s)                                     \
-    X(min_off_s, min_off_s)                                   \
-    X(speed_fault_hold_s, speed_fault_hold_s)                 \
-    X(window_length_m, window_length_m)                       \
-    X(window_hop_m, window_hop_m)                             \
-    X(lead_time_s, lead_time_s)                               \
-    X(min_lookahead_m, min_lookahead_m)                       \
-    X(feature_threshold_m, feature_threshold_m)               \
-    X(window_start_search_m, window_start_search_m)           \
-    X(search_band_kmh, search_band_kmh)                       \
-    X(search_accel_mps2, search_accel_mps2)                   \
-    X(refine_steps_per_tick, refine_steps_per_tick)           \
-    X(budget_steps_per_tick, budget_steps_per_tick)           \
-    X(search_run_start_steps, search_run_start_steps)         \
-    X(odometer_jump_m, odometer_jump_m)                       \
-    X(odometer_correction_share, odometer_correction_share)   \
-    X(odometer_correction_mps, odometer_correction_mps)       \
-    X(max_speed_kmh, max_speed_kmh)                           \
-    X(max_accel_mps2, max_accel_mps2)                         \
-    X(max_decel_mps2, max_decel_mps2)                         \
-    X(speed_jump_slack_kmh, speed_jump_slack_kmh)             \
-    X(stale_timeout_s, stale_timeout_s)                       \
-    X(max_abs_acc_mps2, max_abs_acc_mps2)                     \
+#define HALFTRUCK_CALIBRATION_NUMBERS(X)                          \
+    X(tick_period_s, tick_period_s)                               \
+    X(model_dt_s, model_dt_s)                                     \
+    X(late_tick_tolerance_s, late_tick_tolerance_s)               \
+    X(rms_tau_s, rms_tau_s)                                       \
+    X(rms_block_samples, rms_block_samples)                       \
+    X(limit_db, limit_db)                                         \
+    X(limit_mps2, limit_mps2)                                     \
+    X(warning_margin_kmh, warning_margin_kmh)                     \
+    X(warning_hysteresis_kmh, warning_hysteresis_kmh)             \
+    X(measured_rcl_on_db, measured_rcl_on_db)                     \
+    X(measured_rcl_hysteresis_db, measured_rcl_hysteresis_db)     \
+    X(measured_iso_on_mps2, measured_iso_on_mps2)                 \
+    X(measured_iso_hysteresis_mps2, measured_iso_hysteresis_mps2) \
+    X(min_on_s, min_on_s)                                         \
+    X(min_off_s, min_off_s)                                       \
+    X(speed_fault_hold_s, speed_fault_hold_s)                     \
+    X(window_length_m, window_length_m)                           \
+    X(window_hop_m, window_hop_m)                                 \
+    X(lead_time_s, lead_time_s)                                   \
+    X(min_lookahead_m, min_lookahead_m)                           \
+    X(feature_threshold_m, feature_threshold_m)                   \
+    X(window_start_search_m, window_start_search_m)               \
+    X(search_band_kmh, search_band_kmh)                           \
+    X(search_accel_mps2, search_accel_mps2)                       \
+    X(refine_steps_per_tick, refine_steps_per_tick)               \
+    X(budget_steps_per_tick, budget_steps_per_tick)               \
+    X(search_run_start_steps, search_run_start_steps)             \
+    X(odometer_jump_m, odometer_jump_m)                           \
+    X(odometer_correction_share, odometer_correction_share)       \
+    X(odometer_correction_mps, odometer_correction_mps)           \
+    X(max_speed_kmh, max_speed_kmh)                               \
+    X(max_accel_mps2, max_accel_mps2)                             \
+    X(max_decel_mps2, max_decel_mps2)                             \
+    X(speed_jump_slack_kmh, speed_jump_slack_kmh)                 \
+    X(stale_timeout_s, stale_timeout_s)                           \
+    X(max_abs_acc_mps2, max_abs_acc_mps2)                         \
     X(recovery_s, recovery_s)
 
 #define HALFTRUCK_CALIBRATION_FLAGS(X)      \
     X(search_speed_band, search_speed_band) \
     X(has_accelerometer, has_accelerometer) \
     X(has_load_sensor, has_load_sensor)
+
+// Enumerations of the calibration, as uint8_t in C.
+#define HALFTRUCK_CALIBRATION_ENUMS(X) X(metric, metric)
 
 #define HALFTRUCK_SWEEP_FIELDS(X)     \
     X(sweep_from_kmh, v_lo_kmh)       \
@@ -95,21 +101,23 @@
     X(load_error, load_error)         \
     X(load_timeout, load_timeout)
 
-#define HALFTRUCK_OUTPUT_NUMBERS(X)               \
-    X(time_us, time_us)                           \
-    X(speed_kmh, speed_kmh)                       \
-    X(front_x_m, front_x_m)                       \
-    X(predicted_acc_mps2, predicted_acc_mps2)     \
-    X(predicted_rcl_db, predicted_rcl_db)         \
-    X(limit_ahead_kmh, limit_ahead_kmh)           \
-    X(limit_from_m, limit_from_m)                 \
-    X(lookahead_m, lookahead_m)                   \
-    X(measured_rcl_db, measured_rcl_db)           \
-    X(fault_bits, fault_bits)                     \
-    X(steps_this_tick, steps_this_tick)           \
-    X(twin_steps_this_tick, twin_steps_this_tick) \
-    X(total_steps, total_steps)                   \
-    X(windows_searched, windows_searched)         \
+#define HALFTRUCK_OUTPUT_NUMBERS(X)                 \
+    X(time_us, time_us)                             \
+    X(speed_kmh, speed_kmh)                         \
+    X(front_x_m, front_x_m)                         \
+    X(predicted_acc_mps2, predicted_acc_mps2)       \
+    X(predicted_rcl_db, predicted_rcl_db)           \
+    X(limit_ahead_kmh, limit_ahead_kmh)             \
+    X(limit_from_m, limit_from_m)                   \
+    X(lookahead_m, lookahead_m)                     \
+    X(measured_rcl_db, measured_rcl_db)             \
+    X(predicted_wk_rms_mps2, predicted_wk_rms_mps2) \
+    X(measured_wk_rms_mps2, measured_wk_rms_mps2)   \
+    X(fault_bits, fault_bits)                       \
+    X(steps_this_tick, steps_this_tick)             \
+    X(twin_steps_this_tick, twin_steps_this_tick)   \
+    X(total_steps, total_steps)                     \
+    X(windows_searched, windows_searched)           \
     X(ticks, ticks)
 
 #define HALFTRUCK_OUTPUT_FLAGS(X)             \
@@ -123,4 +131,5 @@
 #define HALFTRUCK_OUTPUT_ENUMS(X)     \
     X(warning_reason, warning_reason) \
     X(limit_state, limit_state)       \
+    X(metric, metric)                 \
     X(fault_reason, fault_reason)

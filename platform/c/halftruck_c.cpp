@@ -20,6 +20,10 @@ static_assert(sizeof(Instance) == HALFTRUCK_MONITOR_BYTES,
 static_assert(alignof(Instance) <= alignof(HALFTRUCK_MONITOR_ALIGN_TYPE),
               "the monitor needs a stricter alignment than HALFTRUCK_MONITOR_ALIGN_TYPE");
 
+static_assert(HALFTRUCK_METRIC_RCL == static_cast<int>(halftruck::ComfortMetric::rcl) &&
+                  HALFTRUCK_METRIC_ISO2631 == static_cast<int>(halftruck::ComfortMetric::iso2631),
+              "halftruck.h's metric numbers are the core's");
+
 // A monitor's storage once its object is constructed (the first init).
 constexpr std::uint32_t kConstructed = 0x48540131u;
 
@@ -65,6 +69,10 @@ halftruck::MonitorCalibration to_core(const halftruck_calibration& c) {
 #undef HALFTRUCK_COPY
 #undef HALFTRUCK_COPY_FLAG
 #undef HALFTRUCK_COPY_SWEEP
+    // Any other number stays out of range, for check_calibration to name.
+#define HALFTRUCK_COPY_ENUM(c_name, cpp_name) k.cpp_name = static_cast<decltype(k.cpp_name)>(c.c_name);
+    HALFTRUCK_CALIBRATION_ENUMS(HALFTRUCK_COPY_ENUM)
+#undef HALFTRUCK_COPY_ENUM
     return k;
 }
 
@@ -123,6 +131,9 @@ halftruck_status halftruck_calibration_defaults(halftruck_calibration* c) {
 #undef HALFTRUCK_COPY
 #undef HALFTRUCK_COPY_FLAG
 #undef HALFTRUCK_COPY_SWEEP
+#define HALFTRUCK_COPY_ENUM(c_name, cpp_name) c->c_name = static_cast<std::uint8_t>(k.cpp_name);
+    HALFTRUCK_CALIBRATION_ENUMS(HALFTRUCK_COPY_ENUM)
+#undef HALFTRUCK_COPY_ENUM
     return HALFTRUCK_OK;
 }
 
@@ -239,7 +250,7 @@ const char* halftruck_fault_name(uint8_t fault_reason) {
 }
 
 const char* halftruck_warning_reason_name(uint8_t warning_reason) {
-    return warning_reason <= static_cast<std::uint8_t>(halftruck::WarningReason::measured_rcl)
+    return warning_reason <= static_cast<std::uint8_t>(halftruck::WarningReason::measured_iso2631)
                ? halftruck::warning_reason_name(static_cast<halftruck::WarningReason>(warning_reason))
                : "unknown";
 }

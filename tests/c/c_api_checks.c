@@ -27,6 +27,8 @@ int check_identity(report_fn report, const char* expected_version, const char* e
     CHECK(strcmp(halftruck_fault_name(0), "none") == 0);
     CHECK(strcmp(halftruck_fault_name(255), "unknown") == 0);
     CHECK(strcmp(halftruck_warning_reason_name(1), "limit_ahead") == 0);
+    CHECK(strcmp(halftruck_warning_reason_name(3), "measured_iso2631") == 0);
+    CHECK(strcmp(halftruck_warning_reason_name(4), "unknown") == 0);
     CHECK(strcmp(halftruck_limit_state_name(1), "ready") == 0);
     return failed;
 }
@@ -39,7 +41,7 @@ int check_identity(report_fn report, const char* expected_version, const char* e
 int check_drive(report_fn report) {
     int failed = 0;
     drive_result r;
-    drive_run(&drive_monitor, &r);
+    drive_run(&drive_monitor, HALFTRUCK_METRIC_RCL, &r);
     CHECK(r.init_status == HALFTRUCK_OK);
     CHECK(r.worst_step_status == HALFTRUCK_OK);
     CHECK(r.warned_before_hump);
@@ -47,6 +49,32 @@ int check_drive(report_fn report) {
     CHECK(r.limit_at_warning_kmh >= 25.3 - 0.5 && r.limit_at_warning_kmh <= 36.0 - 2.0);
     CHECK(r.fault_ticks == 0);
     CHECK(r.max_steps_per_tick <= 25);
+    CHECK(r.outputs_metric_matched);
+    CHECK(r.max_predicted_wk_rms_mps2 == 0.0);
+    return failed;
+}
+
+/* The same drive judged by ISO 2631-1 (MTVV at most 0.315 m/s^2): it warns
+ * before the hump too, its limit ahead no lower than the hump's ISO limit
+ * (ISO_HUMP_LIMIT_KMH, from halftruck limit --metric iso2631 on the same
+ * hump, less the 0.5 km/h resolution) and under 38 km/h: it warns when the
+ * speed, at most 36 km/h, is above the limit less the 2 km/h margin (the
+ * band search's answer may be a bound above the true limit, 34.06 km/h here).
+ * The twin's running RMS over the hump at 36 km/h, above that limit, exceeds
+ * 0.315 m/s^2. */
+#define ISO_HUMP_LIMIT_KMH 28.3
+int check_iso_drive(report_fn report) {
+    int failed = 0;
+    drive_result r;
+    drive_run(&drive_monitor, HALFTRUCK_METRIC_ISO2631, &r);
+    CHECK(r.init_status == HALFTRUCK_OK);
+    CHECK(r.worst_step_status == HALFTRUCK_OK);
+    CHECK(r.warned_before_hump);
+    CHECK(r.limit_at_warning_kmh >= ISO_HUMP_LIMIT_KMH - 0.5 && r.limit_at_warning_kmh < 36.0 + 2.0);
+    CHECK(r.fault_ticks == 0);
+    CHECK(r.max_steps_per_tick <= 25);
+    CHECK(r.outputs_metric_matched);
+    CHECK(r.max_predicted_wk_rms_mps2 > 0.315);
     return failed;
 }
 
@@ -84,6 +112,25 @@ int check_refusals(report_fn report) {
     /* Refused, the monitor does not step. */
     CHECK(halftruck_monitor_step(&refusal_monitor, &in, &out) == HALFTRUCK_NOT_INITIALIZED);
     halftruck_calibration_defaults(&cal);
+    CHECK(cal.metric == HALFTRUCK_METRIC_RCL);
+    CHECK(cal.limit_mps2 == 0.315);
+
+    /* A metric that is neither, and ISO 2631-1 at a tick that is not the model's step. */
+    cal.metric = 7;
+    CHECK(halftruck_monitor_init(&refusal_monitor, &truck, &route, &cal, &setup) ==
+          HALFTRUCK_INVALID_CALIBRATION);
+    CHECK(strcmp(setup.calibration_field, "metric") == 0);
+    cal.metric = HALFTRUCK_METRIC_ISO2631;
+    cal.tick_period_s = 10.0 * cal.model_dt_s;
+    CHECK(halftruck_monitor_init(&refusal_monitor, &truck, &route, &cal, &setup) ==
+          HALFTRUCK_INVALID_CALIBRATION);
+    CHECK(strcmp(setup.calibration_field, "metric") == 0);
+    halftruck_calibration_defaults(&cal);
+    cal.limit_mps2 = -0.315;
+    CHECK(halftruck_monitor_init(&refusal_monitor, &truck, &route, &cal, &setup) ==
+          HALFTRUCK_INVALID_CALIBRATION);
+    CHECK(strcmp(setup.calibration_field, "limit_mps2") == 0);
+    halftruck_calibration_defaults(&cal);
 
     /* So is a vehicle's parameter, with why. */
     truck.sprung_mass_kg = -1.0;
@@ -115,6 +162,7 @@ int check_refusals(report_fn report) {
 int check_all(report_fn report, const char* expected_version, const char* expected_scalar) {
     int failed = check_identity(report, expected_version, expected_scalar);
     failed += check_drive(report);
+    failed += check_iso_drive(report);
     failed += check_refusals(report);
     return failed;
 }

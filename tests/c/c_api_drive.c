@@ -48,7 +48,7 @@ void drive_inputs(uint64_t tick, halftruck_inputs* in) {
 
 static int16_t route_counts[DRIVE_ROUTE_SAMPLES];
 
-void drive_run(halftruck_monitor* monitor, drive_result* r) {
+void drive_run(halftruck_monitor* monitor, uint8_t metric, drive_result* r) {
     halftruck_route route;
     halftruck_vehicle truck;
     halftruck_calibration cal;
@@ -59,6 +59,7 @@ void drive_run(halftruck_monitor* monitor, drive_result* r) {
     halftruck_vehicle_damped_example(&truck);
     halftruck_calibration_defaults(&cal);
     cal.budget_steps_per_tick = 25; /* the ECU's (docs/ecu.md) */
+    cal.metric = metric;
     r->init_status = halftruck_monitor_init(monitor, &truck, &route, &cal, NULL);
     r->worst_step_status = HALFTRUCK_OK;
     r->warned_before_hump = 0;
@@ -66,6 +67,8 @@ void drive_run(halftruck_monitor* monitor, drive_result* r) {
     r->limit_at_warning_kmh = -1.0;
     r->fault_ticks = 0;
     r->max_steps_per_tick = 0;
+    r->outputs_metric_matched = 1;
+    r->max_predicted_wk_rms_mps2 = 0.0;
     if (r->init_status != HALFTRUCK_OK) return;
     for (tick = 0; tick < DRIVE_TICKS; ++tick) {
         halftruck_status s;
@@ -76,6 +79,9 @@ void drive_run(halftruck_monitor* monitor, drive_result* r) {
             return;
         }
         if (out.fault) ++r->fault_ticks;
+        if (out.metric != metric) r->outputs_metric_matched = 0;
+        if (out.predicted_wk_rms_mps2 > r->max_predicted_wk_rms_mps2)
+            r->max_predicted_wk_rms_mps2 = out.predicted_wk_rms_mps2;
         if (out.steps_this_tick > r->max_steps_per_tick) r->max_steps_per_tick = out.steps_this_tick;
         if (out.warning && r->warning_on_x_m < 0.0) {
             r->warning_on_x_m = out.front_x_m;

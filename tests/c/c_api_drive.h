@@ -30,9 +30,12 @@ typedef struct drive_result {
     double limit_at_warning_kmh; /* the limit ahead when it came on */
     uint64_t fault_ticks;        /* ticks with any fault */
     uint32_t max_steps_per_tick;
+    int outputs_metric_matched;       /* every tick's outputs named the calibration's metric */
+    double max_predicted_wk_rms_mps2; /* the twin's MTVV (ISO 2631-1 only) */
 } drive_result;
 
-/* Runs the drive through the C interface with the ECU's budget (25 steps a tick). */
-void drive_run(halftruck_monitor* monitor, drive_result* result);
+/* Runs the drive through the C interface with the ECU's budget (25 steps a
+ * tick), judged by metric (HALFTRUCK_METRIC_RCL or HALFTRUCK_METRIC_ISO2631). */
+void drive_run(halftruck_monitor* monitor, uint8_t metric, drive_result* result);
 
 #endif

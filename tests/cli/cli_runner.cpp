@@ -114,4 +114,34 @@ void cut_profile(const std::string& profile_csv, double from_m, double to_m, con
     write_text(out, text);
 }
 
+std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream in(read_text(path));
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ',')) cells.push_back(cell);
+        rows.push_back(cells);
+    }
+    return rows;
+}
+
+const std::string& obstacle_route_csv() {
+    static const std::string path = [] {
+        const std::string spec = scratch_dir() + "/map_route.spec", csv = scratch_dir() + "/map_route.csv";
+        write_text(spec, "spacing 0.05\nflat 50\nbump 0.06 10\nflat 95\nbump 0.08 3.5\nflat 56.5\n");
+        const CliResult r = run_halftruck("road compose " + spec + " --out " + csv);
+        EXPECT_EQ(r.exit_code, 0) << "road compose of the map tests' route: " << r.err;
+        return csv;
+    }();
+    return path;
+}
+
+std::string map_of(const std::string& extra) {
+    return "map --route-file " + obstacle_route_csv() + " --truck damped " + extra;
+}
+
 }  // namespace halftruck::test

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace halftruck::test {
 
@@ -37,5 +38,13 @@ bool path_exists(const std::string& path);
 std::string fresh_dir(const std::string& name);
 // The rows of a CSV profile (distance_m first) from from_m to to_m, as a CSV file.
 void cut_profile(const std::string& profile_csv, double from_m, double to_m, const std::string& out);
+// A CSV file's rows after its header, as cells.
+std::vector<std::vector<std::string>> csv_rows(const std::string& path);
+
+// The map tests' route, composed once per test binary: two obstacles (6 cm x
+// 10 m at 50 m, 8 cm x 3.5 m at 155 m) between level road, 215 m at 5 cm.
+const std::string& obstacle_route_csv();
+// `halftruck map` of that route with the damped truck, then `extra`.
+std::string map_of(const std::string& extra);
 
 }  // namespace halftruck::test

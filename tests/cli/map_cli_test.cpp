@@ -22,33 +22,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// The route, composed once for the whole suite.
-const std::string& route_csv() {
-    static const std::string path = [] {
-        const std::string spec = scratch_dir() + "/map_route.spec", csv = scratch_dir() + "/map_route.csv";
-        write_text(spec, "spacing 0.05\nflat 50\nbump 0.06 10\nflat 95\nbump 0.08 3.5\nflat 56.5\n");
-        const CliResult r = run_halftruck("road compose " + spec + " --out " + csv);
-        EXPECT_EQ(r.exit_code, 0) << r.err;
-        return csv;
-    }();
-    return path;
-}
-
-std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
-    std::vector<std::vector<std::string>> rows;
-    std::istringstream in(read_text(path));
-    std::string line;
-    std::getline(in, line);  // header
-    while (std::getline(in, line)) {
-        std::vector<std::string> cells;
-        std::stringstream ss(line);
-        std::string cell;
-        while (std::getline(ss, cell, ',')) cells.push_back(cell);
-        rows.push_back(cells);
-    }
-    return rows;
-}
-
 struct Window {
     double start_m, to_m, limit_kmh, apply_from_m, apply_to_m;
     bool level;
@@ -76,10 +49,6 @@ std::vector<Segment> read_segments(const std::string& path) {
     return s;
 }
 
-std::string map_of(const std::string& extra) {
-    return "map --route-file " + route_csv() + " --truck damped " + extra;
-}
-
 // The judged property: a window's limit is the spec's search on its stretch
 // alone. Cutting the route CSV from the window's clean start to its end and
 // running `halftruck limit` on it is what a user does to check; the map runs
@@ -100,7 +69,7 @@ TEST(MapCli, WindowLimitsAreTheLimitOfEachStretchAlone) {
         const Window& w = windows[k];
         if (w.level) continue;
         const std::string cut = dir + "/window" + std::to_string(k) + ".csv";
-        cut_profile(route_csv(), w.start_m, w.to_m, cut);
+        cut_profile(obstacle_route_csv(), w.start_m, w.to_m, cut);
         const CliResult alone = run_halftruck("limit --truck damped --road-file " + cut + " --json");
         ASSERT_EQ(alone.exit_code, 0) << alone.err;
         EXPECT_NEAR(json_number(alone.out, "limit_kmh"), w.limit_kmh, 0.5) << "window " << k;
@@ -175,10 +144,12 @@ TEST(MapCli, MorePayloadsTheSameMapsForEachAndTheLowestOverAll) {
     ASSERT_EQ(run_halftruck(map_of("--masses-kg 9000 --csv " + dir + "/p9.csv")).exit_code, 0);
     ASSERT_EQ(run_halftruck(map_of("--masses-kg 7000,9000 --csv " + dir + "/p79.csv")).exit_code, 0);
     const auto alone = csv_rows(dir + "/p9.csv"), both = csv_rows(dir + "/p79.csv");
-    // from_m,to_m,limit_kmh,status,limit_kmh_1,status_1,limit_kmh_2,status_2
+    // from_m,to_m,limit_kmh,status,limit_kmh_1,status_1,limit_kmh_2,status_2,metric,limit_db
     for (const auto& row : both) {
         const double x = std::stod(row[0]);
-        ASSERT_EQ(row.size(), 8u);
+        ASSERT_EQ(row.size(), 10u);
+        EXPECT_EQ(row[8], "rcl");
+        EXPECT_EQ(row[9], "113");
         EXPECT_DOUBLE_EQ(std::stod(row[2]), std::min(std::stod(row[4]), std::stod(row[6])));
         for (const auto& a : alone)
             if (std::stod(a[0]) <= x && x < std::stod(a[1])) {
@@ -192,7 +163,8 @@ TEST(MapCli, ImageChecksAgainstItsRouteAndRefusesAnother) {
     const CliResult built =
         run_halftruck(map_of("--masses-kg 7000,12000 --image " + dir + "/img.bin --json"));
     ASSERT_EQ(built.exit_code, 0) << built.err;
-    const CliResult ok = run_halftruck("map --check-image " + dir + "/img.bin --route-file " + route_csv());
+    const CliResult ok =
+        run_halftruck("map --check-image " + dir + "/img.bin --route-file " + obstacle_route_csv());
     ASSERT_EQ(ok.exit_code, 0) << ok.err;
     EXPECT_THAT(ok.out, HasSubstr("matches"));
     EXPECT_THAT(ok.out, HasSubstr("7000 kg"));
@@ -200,7 +172,7 @@ TEST(MapCli, ImageChecksAgainstItsRouteAndRefusesAnother) {
     EXPECT_THAT(ok.out, HasSubstr("cells      44 of 5 m"));  // 215 m: 43 cells of 5 m and the end's
 
     // Another route of the same grid, 1 mm higher at 100 m: the checksum says so.
-    std::istringstream in(read_text(route_csv()));
+    std::istringstream in(read_text(obstacle_route_csv()));
     std::string line, other;
     int changed = 0;
     while (std::getline(in, line)) {
@@ -223,16 +195,19 @@ TEST(MapCli, ImageChecksAgainstItsRouteAndRefusesAnother) {
     bytes[bytes.size() / 2] ^= 0x01;
     write_text(dir + "/corrupt.bin", bytes);
     const CliResult corrupt =
-        run_halftruck("map --check-image " + dir + "/corrupt.bin --route-file " + route_csv());
+        run_halftruck("map --check-image " + dir + "/corrupt.bin --route-file " + obstacle_route_csv());
     EXPECT_EQ(corrupt.exit_code, 2);
     EXPECT_THAT(corrupt.err, HasSubstr("CRC-32 does not match"));
     EXPECT_THAT(corrupt.err, HasSubstr("corrupt.bin"));
     // Truncated, and not a map at all.
     write_text(dir + "/short.bin", read_text(dir + "/img.bin").substr(0, 70));
-    EXPECT_THAT(run_halftruck("map --check-image " + dir + "/short.bin --route-file " + route_csv()).err,
-                HasSubstr("truncated"));
-    EXPECT_THAT(run_halftruck("map --check-image " + route_csv() + " --route-file " + route_csv()).err,
-                HasSubstr("not a comfort-limit map"));
+    EXPECT_THAT(
+        run_halftruck("map --check-image " + dir + "/short.bin --route-file " + obstacle_route_csv()).err,
+        HasSubstr("truncated"));
+    EXPECT_THAT(
+        run_halftruck("map --check-image " + obstacle_route_csv() + " --route-file " + obstacle_route_csv())
+            .err,
+        HasSubstr("not a comfort-limit map"));
 }
 
 TEST(MapCli, CArrayHoldsTheImage) {
@@ -321,7 +296,7 @@ TEST(MapCli, PlotWithAHostileFileName) {
 TEST(MapCli, ManifestMapsEveryRoute) {
     const std::string dir = scratch_dir() + "/fleet";
     std::system(("mkdir -p " + dir + "/routes").c_str());
-    write_text(dir + "/routes/a.csv", read_text(route_csv()));
+    write_text(dir + "/routes/a.csv", read_text(obstacle_route_csv()));
     write_text(dir + "/routes/b.csv", "distance_m,elevation_m\n0,0\n50,0\n");
     write_text(dir + "/heavy.params", "sprung_mass_kg = 9000\n");
     write_text(dir + "/fleet.csv", "route,params\nroutes/a.csv,heavy.params\nroutes/b.csv,\n");
@@ -381,7 +356,7 @@ TEST(MapCli, BadInputIsOneLineAndExit2) {
     refused("map", "--route-file ROUTE is required");
     refused(map_of("--threads 0"), "--threads");
     refused(map_of("--cell-m 0"), "--cell-m");
-    refused("map --check-image " + dir + "/none.bin --route-file " + route_csv(), "none.bin");
+    refused("map --check-image " + dir + "/none.bin --route-file " + obstacle_route_csv(), "none.bin");
     refused("map --check-image " + dir + "/none.bin", "needs --route-file");
 }
 

@@ -69,13 +69,24 @@ halftruck_target_image(monitor_firmware monitor_firmware.cpp ${platform_dir}/sys
 # with little inlining (at -Os its fixed-point step is not inlined and a tick
 # costs 1.6 times as much), its set-up compiled for size function by function
 # (core/include/halftruck/setup_code.hpp): 62 KiB, 65 with all of it at -O2
-# (docs/ecu.md, "The budget").
+# (docs/ecu.md, "The budget"). The product's images link with link-time
+# optimisation: the M3's code 67.6 KiB without, 62.6 with (ISO 2631-1's filter
+# and design came in), and 2 % fewer instructions a tick.
 if(HALFTRUCK_CPU STREQUAL "cortex-m3")
   set(firmware_options -O2 -finline-limit=30)
 else()
   set(firmware_options -Os)
 endif()
-target_compile_options(monitor_firmware PRIVATE ${firmware_options})
+include(CheckIPOSupported)
+check_ipo_supported(RESULT firmware_lto OUTPUT firmware_lto_why LANGUAGES C CXX)
+if(NOT firmware_lto)
+  message(FATAL_ERROR "the firmware links with LTO, which this toolchain cannot: ${firmware_lto_why}")
+endif()
+function(halftruck_firmware_build target)
+  target_compile_options(${target} PRIVATE ${firmware_options})
+  set_property(TARGET ${target} PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
+endfunction()
+halftruck_firmware_build(monitor_firmware)
 qemu_run_logged(qemu_firmware monitor_firmware)
 add_test(NAME target_monitor_firmware
   COMMAND ${qemu_firmware} -icount shift=0,sleep=off -kernel $<TARGET_FILE:monitor_firmware>)
@@ -85,7 +96,7 @@ set_tests_properties(target_monitor_firmware PROPERTIES TIMEOUT 600)
 # 20 million by ./scripts/soak (`-append ticks=N`), memory, RMS, position,
 # saturations, faults and warnings each against its bound.
 halftruck_target_image(monitor_soak monitor_soak.cpp)
-target_compile_options(monitor_soak PRIVATE ${firmware_options})
+halftruck_firmware_build(monitor_soak)
 qemu_run_logged(qemu_soak monitor_soak)
 add_test(NAME target_monitor_soak COMMAND ${qemu_soak} -kernel $<TARGET_FILE:monitor_soak>)
 set_tests_properties(target_monitor_soak PROPERTIES TIMEOUT 300)
@@ -129,7 +140,7 @@ if(HALFTRUCK_BENCH_DATA AND EXISTS ${HALFTRUCK_BENCH_DATA}/bench_route.c
                          ${platform_dir}/cortex_m_platform.cpp
                          ${HALFTRUCK_BENCH_DATA}/bench_route.c ${HALFTRUCK_BENCH_DATA}/bench_map.c)
   # As the firmware is built: its flash figure is the product's.
-  target_compile_options(monitor_bench PRIVATE ${firmware_options})
+  halftruck_firmware_build(monitor_bench)
 endif()
 # The figures of docs/performance.md, ecu.md and monitor.md that this target gives
 # (docs/figures/${HALFTRUCK_CPU}.json): instructions per step (core_bench, run here

@@ -6,6 +6,7 @@
 #include "halftruck/calibration_range.hpp"
 #include "halftruck/comfort_limit_map.hpp"
 #include "halftruck/comfort_limit_search.hpp"
+#include "halftruck/comfort_metric.hpp"
 #include "halftruck/comfort_monitor.hpp"
 #include "halftruck/comfort_run.hpp"
 #include "halftruck/comfort_warning.hpp"

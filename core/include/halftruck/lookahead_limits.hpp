@@ -51,10 +51,13 @@ struct LimitAhead {
 };
 
 // One window's result: its limit and where that limit applies.
+// (The flags side by side: 64 bytes, not 72, each of the ring's 16.)
 struct WindowLimit {
     LimitStatus status = LimitStatus::invalid;
     bool level = false;    // found level, not searched
     bool below = false;    // over_band: the limit lies below limit_kmh (the band's lowest, over)
+    bool stale = false;    // in the ring, to be searched again (the speed left its band)
+    bool exact = false;    // the spec's search, every sweep speed (or level): holds at any speed
     double start_m = 0.0;  // where its search started (the clean start)
     double limit_kmh = 0.0;
     double apply_from_m = 0.0;
@@ -64,8 +67,6 @@ struct WindowLimit {
     // LookaheadLimits::track_speed): all of them for the whole sweep.
     double valid_from_kmh = 0.0;
     double valid_to_kmh = kMaxSweepTopKmh;
-    bool stale = false;  // in the ring, to be searched again (the speed left its band)
-    bool exact = false;  // the spec's search, every sweep speed (or level): holds at any speed
 };
 
 template <typename T, std::size_t RmsCapacity, std::size_t WindowCapacity>
@@ -88,6 +89,7 @@ public:
         config_.run.block_samples = cal.rms_block_samples;
         config_.run.limit_db = cal.limit_db;
         config_.run_start_steps = cal.search_run_start_steps;
+        config_.metric = MetricConfig{cal.metric, cal.limit_mps2};
         band_on_ = cal.search_speed_band;
         band_kmh_ = cal.search_band_kmh;
         band_accel_mps2_ = cal.search_accel_mps2;
@@ -354,6 +356,9 @@ public:
         return k;
     }
     std::size_t oldest_window() const { return oldest_; }
+    // The search's Wk coefficients (the calibration's metric iso2631: designed
+    // by initialize() for the model's step; not ready otherwise).
+    const WeightingCoefficients<T>& weighting() const { return search_.weighting(); }
 
     // Window k searched alone, to its end, with the given search and config
     // (the calibration's, or the spec's full sweep): as work() does, but for any

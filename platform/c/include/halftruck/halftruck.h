@@ -27,6 +27,10 @@
 extern "C" {
 #endif
 
+/* The calibration's and the outputs' metric. */
+#define HALFTRUCK_METRIC_RCL 0
+#define HALFTRUCK_METRIC_ISO2631 1
+
 /* What a call returns. */
 typedef enum halftruck_status {
     HALFTRUCK_OK = 0,
@@ -89,10 +93,18 @@ typedef struct halftruck_calibration {
     double rms_tau_s;
     uint32_t rms_block_samples;
     double limit_db;
+    /* What comfort is judged by: HALFTRUCK_METRIC_RCL (limit_db,
+     * measured_rcl_on_db) or HALFTRUCK_METRIC_ISO2631, ISO 2631-1's MTVV of the
+     * Wk-weighted acceleration (limit_mps2, measured_iso_on_mps2; it needs
+     * tick_period_s == model_dt_s). */
+    uint8_t metric;
+    double limit_mps2;
     double warning_margin_kmh;
     double warning_hysteresis_kmh;
     double measured_rcl_on_db;
     double measured_rcl_hysteresis_db;
+    double measured_iso_on_mps2;
+    double measured_iso_hysteresis_mps2;
     double min_on_s;
     double min_off_s;
     double speed_fault_hold_s;
@@ -163,7 +175,13 @@ typedef struct halftruck_outputs {
     double limit_from_m;
     double lookahead_m;
     double measured_rcl_db;
-    uint8_t measured_rcl_valid;
+    uint8_t measured_rcl_valid; /* the measured window is full (either metric) */
+    /* The calibration's metric; with HALFTRUCK_METRIC_ISO2631 the twin's and
+     * the accelerometer's 1 s running RMS of the Wk-weighted acceleration
+     * (m/s^2; the rcl_db fields stay 0), with HALFTRUCK_METRIC_RCL these stay 0. */
+    uint8_t metric;
+    double predicted_wk_rms_mps2;
+    double measured_wk_rms_mps2;
     uint8_t fault;
     uint8_t fault_reason; /* halftruck_fault_name() */
     uint32_t fault_bits;  /* bit n: fault reason n */

@@ -1,6 +1,6 @@
 # Host-side readers, writers and commands, shared by the tool and its tests.
-file(GLOB HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(REMOVE_ITEM HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
+file(GLOB_RECURSE HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(REMOVE_ITEM HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
 # The host's implementation of the controller platform, for the replay harness.
 file(GLOB HOST_PLATFORM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/platform/host/*.cpp)
 add_library(halftruck_host STATIC ${HOST_SOURCES} ${HOST_PLATFORM_SOURCES})
@@ -25,13 +25,13 @@ if(HALFTRUCK_SANITIZE OR HALFTRUCK_TSAN OR HALFTRUCK_FUZZ)
 else()
   set(lane_opt -O3)
 endif()
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/lane_runs.cpp PROPERTIES
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/lanes/lane_runs.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math;${lane_opt};$<$<CXX_COMPILER_ID:GNU>:-fno-ipa-icf>"
   SKIP_UNITY_BUILD_INCLUSION ON)
 find_package(Threads REQUIRED)
 target_link_libraries(halftruck_host PUBLIC Threads::Threads)
 
-add_executable(halftruck src/main.cpp)
+add_executable(halftruck src/cli/main.cpp)
 target_link_libraries(halftruck PRIVATE halftruck_host)
 
 if(HALFTRUCK_BENCHMARKS)

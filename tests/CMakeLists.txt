@@ -67,6 +67,12 @@ add_test(NAME target_golden_vectors_up_to_date
           -DCOMMITTED=${CMAKE_CURRENT_SOURCE_DIR}/target/golden_vectors.hpp
           -P ${CMAKE_CURRENT_SOURCE_DIR}/target/compare_golden.cmake)
 
+# The core's folders layered as docs/architecture.md says (each stage includes
+# only the numeric folders and the stages before it).
+find_program(HALFTRUCK_PYTHON3 python3 REQUIRED)
+add_test(NAME core_folders_are_layered
+  COMMAND ${HALFTRUCK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/lib/core_layers.py ${PROJECT_SOURCE_DIR}/core/include)
+
 # The documentation's commands (docs/testing.md, "The documentation is tested"):
 # every ```sh block of README.md and docs/*.md run against the tool in a scratch
 # folder, one test per page. In the optimised build only: it runs the tool users

@@ -1,4 +1,4 @@
-// Lane-steps per second per core (host-sim/src/lane_runs.hpp: W runs of one
+// Lane-steps per second per core (host-sim/src/lanes/lane_runs.hpp: W runs of one
 // truck side by side in SIMD lanes, the road under each wheel and the running
 // RMS per lane) beside the core's scored steps per second (ComfortRun, one run
 // at a time), in double (8 lanes) and float (16 lanes), on one thread; the
@@ -8,12 +8,12 @@
 
 #include <memory>
 
-#include "batched_limit.hpp"
-#include "halftruck/comfort_limit_search.hpp"
-#include "halftruck/comfort_run.hpp"
-#include "iso8608_road.hpp"
-#include "lane_runs.hpp"
-#include "ride_run.hpp"
+#include "halftruck/comfort/comfort_run.hpp"
+#include "halftruck/limit/comfort_limit_search.hpp"
+#include "lanes/batched_limit.hpp"
+#include "lanes/lane_runs.hpp"
+#include "ride/ride_run.hpp"
+#include "road/iso8608_road.hpp"
 
 namespace {
 

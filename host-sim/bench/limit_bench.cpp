@@ -4,9 +4,9 @@
 
 #include <memory>
 
-#include "halftruck/comfort_limit_search.hpp"
-#include "iso8608_road.hpp"
-#include "ride_run.hpp"
+#include "halftruck/limit/comfort_limit_search.hpp"
+#include "ride/ride_run.hpp"
+#include "road/iso8608_road.hpp"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <vector>
 
-#include "halftruck/quantities.hpp"
-#include "halftruck/ride_simulation.hpp"
-#include "halftruck/whole_body_vibration.hpp"
+#include "halftruck/comfort/whole_body_vibration.hpp"
+#include "halftruck/model/ride_simulation.hpp"
+#include "halftruck/scalar/quantities.hpp"
 
 namespace {
 

@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include "drive_file.hpp"
-#include "replay_run.hpp"
-#include "road_file.hpp"
-#include "route_table.hpp"
+#include "replay/drive_file.hpp"
+#include "replay/replay_run.hpp"
+#include "road/road_file.hpp"
+#include "road/route_table.hpp"
 
 namespace {
 

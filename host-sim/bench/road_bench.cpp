@@ -7,8 +7,8 @@
 #include <cmath>
 #include <vector>
 
-#include "iri.hpp"
-#include "iso8608_road.hpp"
+#include "road/iri.hpp"
+#include "road/iso8608_road.hpp"
 
 namespace {
 

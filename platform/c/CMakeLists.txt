@@ -31,7 +31,7 @@ unset(CMAKE_REQUIRED_INCLUDES)
 if(NOT HAVE_HALFTRUCK_MONITOR_BYTES)
   message(FATAL_ERROR "cannot measure the monitor's size for the C interface (see CMakeFiles/CMakeError.log)")
 endif()
-file(GLOB core_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/include/halftruck/*.hpp
+file(GLOB_RECURSE core_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/include/halftruck/*.hpp
      ${CMAKE_CURRENT_SOURCE_DIR}/c_api_instance.hpp)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${core_headers})
 

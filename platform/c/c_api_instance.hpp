@@ -3,9 +3,9 @@
 // Its size is measured at configure time for halftruck_config.h.
 #pragma once
 
-#include "halftruck/comfort_monitor.hpp"
-#include "halftruck/compact_route.hpp"
-#include "halftruck/monitor_calibration.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
+#include "halftruck/monitor/monitor_calibration.hpp"
+#include "halftruck/road/compact_route.hpp"
 
 namespace halftruck::c_api {
 

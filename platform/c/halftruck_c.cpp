@@ -5,10 +5,10 @@
 
 #include "c_api_fields.hpp"
 #include "c_api_instance.hpp"
-#include "halftruck/comfort_monitor.hpp"
 #include "halftruck/halftruck.h"
-#include "halftruck/monitor_calibration.hpp"
-#include "halftruck/vehicle_params.hpp"
+#include "halftruck/model/vehicle_params.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
+#include "halftruck/monitor/monitor_calibration.hpp"
 
 namespace {
 

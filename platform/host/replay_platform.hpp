@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "halftruck/platform/can_frame.hpp"
+#include "halftruck/platform/can/can_frame.hpp"
 #include "halftruck/platform/controller_platform.hpp"
 
 namespace halftruck::host {

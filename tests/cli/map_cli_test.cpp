@@ -246,7 +246,7 @@ TEST(MapCli, RouteCArrayIsTheRouteTheMapOpensAgainst) {
     EXPECT_THAT(r.out, HasSubstr("wrote " + dir + "/route_data.c"));
     write_text(
         dir + "/open.cpp",
-        "#include <cstdio>\n#include \"halftruck/comfort_limit_map.hpp\"\n"
+        "#include <cstdio>\n#include \"halftruck/limit/comfort_limit_map.hpp\"\n"
         "extern \"C\" {\nextern const uint8_t route_map[];\nextern const size_t route_map_size;\n"
         "extern const int16_t route_counts[];\nextern const size_t route_count;\n"
         "extern const double route_spacing_m, route_quantum_m, route_base_elevation_m, route_begin_m;\n}\n"

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "halftruck/ride_simulation.hpp"
-#include "halftruck/run_length.hpp"
+#include "halftruck/model/ride_simulation.hpp"
+#include "halftruck/model/run_length.hpp"
 
 namespace halftruck {
 namespace {

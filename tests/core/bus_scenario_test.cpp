@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "../target/golden_vectors.hpp"
-#include "halftruck/platform/j1939_node.hpp"
+#include "halftruck/platform/can/j1939_node.hpp"
 
 namespace halftruck::selftest {
 namespace {

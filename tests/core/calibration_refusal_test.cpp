@@ -8,12 +8,12 @@
 #include <cmath>
 #include <memory>
 
-#include "halftruck/calibration_range.hpp"
-#include "halftruck/comfort_limit_search.hpp"
-#include "halftruck/lookahead_fit.hpp"
-#include "halftruck/lookahead_limits.hpp"
-#include "halftruck/monitor_calibration.hpp"
-#include "halftruck/speed_limit_sweep.hpp"
+#include "halftruck/limit/comfort_limit_search.hpp"
+#include "halftruck/limit/speed_limit_sweep.hpp"
+#include "halftruck/monitor/calibration_range.hpp"
+#include "halftruck/monitor/lookahead_fit.hpp"
+#include "halftruck/monitor/lookahead_limits.hpp"
+#include "halftruck/monitor/monitor_calibration.hpp"
 #include "monitor_test_support.hpp"
 
 namespace halftruck {

@@ -1,7 +1,7 @@
 // The comfort-limit map's reader: an image written here by hand from the
 // documented layout (so the test checks the format, not the host's writer),
 // refused with the status that names what is wrong, and its lookups.
-#include "halftruck/comfort_limit_map.hpp"
+#include "halftruck/limit/comfort_limit_map.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "halftruck/crc32.hpp"
+#include "halftruck/base/crc32.hpp"
 #include "monitor_test_support.hpp"
 
 namespace halftruck {

@@ -1,6 +1,6 @@
 // ComfortLimitSearch on the real model: the answer does not depend on how the
 // work is sliced, it is stable in dt, and it matches the definition.
-#include "halftruck/comfort_limit_search.hpp"
+#include "halftruck/limit/comfort_limit_search.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // 25 km/h for the damped truck: it warns before the front axle gets there when
 // the truck is too fast, stays quiet when it is slow, does not chatter around
 // the limit, never works past its budget, and replays the same way twice.
-#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
 
 #include <gtest/gtest.h>
 

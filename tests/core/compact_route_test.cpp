@@ -1,15 +1,15 @@
 // The compact route seen through a window is the profile file cut to that
 // stretch, as `halftruck limit` runs it: relative to the window's first sample,
 // flat before it and flat at its last height after it.
-#include "halftruck/compact_route.hpp"
+#include "halftruck/road/compact_route.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "halftruck/comfort_limit_search.hpp"
-#include "halftruck/road_source.hpp"
+#include "halftruck/limit/comfort_limit_search.hpp"
+#include "halftruck/road/road_source.hpp"
 #include "monitor_test_support.hpp"
 
 namespace halftruck {

@@ -8,8 +8,8 @@
 #include <memory>
 #include <vector>
 
+#include "halftruck/platform/can/j1939_node.hpp"
 #include "halftruck/platform/controller_loop.hpp"
-#include "halftruck/platform/j1939_node.hpp"
 #include "monitor_test_support.hpp"
 
 namespace halftruck {

@@ -6,9 +6,9 @@
 #include <array>
 #include <cmath>
 
-#include "halftruck/half_truck_model.hpp"
-#include "halftruck/vehicle_params.hpp"
-#include "halftruck/vehicle_state.hpp"
+#include "halftruck/model/half_truck_model.hpp"
+#include "halftruck/model/vehicle_params.hpp"
+#include "halftruck/model/vehicle_state.hpp"
 
 namespace halftruck {
 namespace test_support {

@@ -1,5 +1,5 @@
 // power_ratio_of_db replaces pow(10, dB/10) in the core (decibel_ratio.hpp).
-#include "halftruck/decibel_ratio.hpp"
+#include "halftruck/scalar/decibel_ratio.hpp"
 
 #include <gtest/gtest.h>
 

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "halftruck/fixed_math.hpp"
-#include "halftruck/quantities.hpp"
+#include "halftruck/fixed_point/fixed_math.hpp"
+#include "halftruck/scalar/quantities.hpp"
 
 namespace halftruck {
 namespace {

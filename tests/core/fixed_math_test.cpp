@@ -1,6 +1,6 @@
 // sin, cos, sqrt, log10 of the fixed-point type against double, over the whole
 // input range each is used on, with the error bounds fixed_math.hpp states.
-#include "halftruck/fixed_math.hpp"
+#include "halftruck/fixed_point/fixed_math.hpp"
 
 #include <gtest/gtest.h>
 

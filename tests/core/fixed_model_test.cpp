@@ -11,10 +11,10 @@
 #include <cstdlib>
 #include <vector>
 
-#include "halftruck/comfort_run.hpp"
-#include "halftruck/quantities.hpp"
-#include "halftruck/ride_simulation.hpp"
-#include "halftruck/vehicle_params.hpp"
+#include "halftruck/comfort/comfort_run.hpp"
+#include "halftruck/model/ride_simulation.hpp"
+#include "halftruck/model/vehicle_params.hpp"
+#include "halftruck/scalar/quantities.hpp"
 
 namespace halftruck {
 namespace {

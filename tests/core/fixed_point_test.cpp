@@ -1,7 +1,7 @@
 // The fixed-point type against exact arithmetic: rounding, saturation, the trap
 // policy, and no undefined behaviour anywhere in its range (this suite runs
 // under UBSan with -fno-sanitize-recover).
-#include "halftruck/fixed_point.hpp"
+#include "halftruck/fixed_point/fixed_point.hpp"
 
 #include <gtest/gtest.h>
 

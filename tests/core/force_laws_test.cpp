@@ -5,7 +5,7 @@
 #include <cmath>
 #include <initializer_list>
 
-#include "halftruck/half_truck_model.hpp"
+#include "halftruck/model/half_truck_model.hpp"
 
 namespace halftruck {
 namespace {

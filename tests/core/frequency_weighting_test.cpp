@@ -3,7 +3,7 @@
 // weighting factors, sines of known weighted RMS against the analog definition
 // (written here again, from the standard, not from the core's design), and the
 // float and fixed-point filters against double.
-#include "halftruck/frequency_weighting.hpp"
+#include "halftruck/comfort/frequency_weighting.hpp"
 
 #include <gtest/gtest.h>
 

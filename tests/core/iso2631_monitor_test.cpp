@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "halftruck/comfort_limit_search.hpp"
-#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/limit/comfort_limit_search.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
 #include "monitor_test_support.hpp"
 
 namespace halftruck {

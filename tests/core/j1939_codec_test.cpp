@@ -8,8 +8,8 @@
 #include <deque>
 #include <vector>
 
-#include "halftruck/platform/j1939_messages.hpp"
-#include "halftruck/platform/j1939_node.hpp"
+#include "halftruck/platform/can/j1939_messages.hpp"
+#include "halftruck/platform/can/j1939_node.hpp"
 
 namespace halftruck::j1939 {
 namespace {

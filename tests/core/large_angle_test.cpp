@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "halftruck/half_truck_model.hpp"
+#include "halftruck/model/half_truck_model.hpp"
 
 namespace halftruck {
 namespace {

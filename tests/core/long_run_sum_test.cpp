@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "halftruck/comfort_run.hpp"
-#include "halftruck/ride_comfort.hpp"
-#include "halftruck/run_sum.hpp"
+#include "halftruck/comfort/comfort_run.hpp"
+#include "halftruck/comfort/ride_comfort.hpp"
+#include "halftruck/scalar/run_sum.hpp"
 
 namespace halftruck {
 namespace {

@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "halftruck/comfort_monitor.hpp"
-#include "halftruck/lookahead_limits.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
+#include "halftruck/monitor/lookahead_limits.hpp"
 #include "monitor_test_support.hpp"
 
 namespace halftruck {

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "halftruck/half_truck_model.hpp"
+#include "halftruck/model/half_truck_model.hpp"
 
 namespace halftruck {
 namespace {

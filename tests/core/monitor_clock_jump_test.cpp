@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
 #include "halftruck/platform/controller_loop.hpp"
 #include "monitor_test_support.hpp"
 

@@ -8,7 +8,7 @@
 #include <functional>
 #include <limits>
 
-#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
 #include "monitor_test_support.hpp"
 
 namespace halftruck {

@@ -12,7 +12,7 @@
 #include <random>
 #include <vector>
 
-#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
 #include "monitor_test_support.hpp"
 
 namespace halftruck {

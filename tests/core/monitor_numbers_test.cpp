@@ -1,7 +1,7 @@
 // The numbers of the monitor's bookkeeping (monitor_numbers.hpp): durations in
 // whole microseconds, and the float build's position along the route, a
 // RoadPosition advanced by float spans tick by tick.
-#include "halftruck/monitor_numbers.hpp"
+#include "halftruck/monitor/monitor_numbers.hpp"
 
 #include <gtest/gtest.h>
 

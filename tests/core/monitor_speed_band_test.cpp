@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
 #include "monitor_test_support.hpp"
 
 namespace halftruck {

@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
 #include "monitor_test_support.hpp"
 
 namespace halftruck {

@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
 
 namespace halftruck::test_support {
 

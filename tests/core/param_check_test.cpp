@@ -1,6 +1,6 @@
 // Spec section 2: an invalid parameter set is rejected, naming the offending key,
 // and RideSimulation::initialize refuses to simulate it (nor a bad step, speed or road).
-#include "halftruck/param_check.hpp"
+#include "halftruck/model/param_check.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <limits>
 #include <string>
 
-#include "halftruck/half_truck_model.hpp"
-#include "halftruck/ride_simulation.hpp"
+#include "halftruck/model/half_truck_model.hpp"
+#include "halftruck/model/ride_simulation.hpp"
 
 namespace halftruck {
 namespace {

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "halftruck/road_source.hpp"
+#include "halftruck/road/road_source.hpp"
 
 namespace halftruck {
 namespace {

@@ -1,5 +1,5 @@
 // RCL in dB and the comfort classes of the paper's Table 1 (spec section 10).
-#include "halftruck/ride_comfort.hpp"
+#include "halftruck/comfort/ride_comfort.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <initializer_list>
 
-#include "halftruck/ride_simulation.hpp"
+#include "halftruck/model/ride_simulation.hpp"
 
 namespace halftruck {
 namespace {

@@ -1,7 +1,7 @@
 // The integer position of the float and fixed-point builds (road_position.hpp)
 // and the route lookup done with it in the model's formats (route_lookup.hpp),
 // against the double build's doubles.
-#include "halftruck/road_position.hpp"
+#include "halftruck/scalar/road_position.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "halftruck/road_source.hpp"
-#include "halftruck/route_lookup.hpp"
+#include "halftruck/road/road_source.hpp"
+#include "halftruck/road/route_lookup.hpp"
 
 namespace halftruck {
 namespace {

@@ -1,5 +1,5 @@
 // Spec section 8: road elevation and slope of each road kind at known points.
-#include "halftruck/road_source.hpp"
+#include "halftruck/road/road_source.hpp"
 
 #include <gtest/gtest.h>
 

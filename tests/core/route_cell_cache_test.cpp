@@ -10,8 +10,8 @@
 #include <tuple>
 #include <vector>
 
-#include "halftruck/road_source.hpp"
-#include "halftruck/route_lookup.hpp"
+#include "halftruck/road/road_source.hpp"
+#include "halftruck/road/route_lookup.hpp"
 
 namespace halftruck {
 namespace {

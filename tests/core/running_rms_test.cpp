@@ -1,5 +1,5 @@
 // RunningRms against a brute-force RMS over the same window (spec section 10).
-#include "halftruck/running_rms.hpp"
+#include "halftruck/comfort/running_rms.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <functional>
 
-#include "halftruck/speed_limit_sweep.hpp"
+#include "halftruck/limit/speed_limit_sweep.hpp"
 
 namespace halftruck {
 namespace {

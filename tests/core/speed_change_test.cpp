@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "halftruck/ride_simulation.hpp"
+#include "halftruck/model/ride_simulation.hpp"
 
 namespace halftruck {
 namespace {

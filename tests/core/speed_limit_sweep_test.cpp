@@ -1,5 +1,5 @@
 // The limit search's logic on synthetic RCL(v) curves (spec section 11).
-#include "halftruck/speed_limit_sweep.hpp"
+#include "halftruck/limit/speed_limit_sweep.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Spec section 4: the static equilibrium on a level road.
-#include "halftruck/static_equilibrium.hpp"
+#include "halftruck/model/static_equilibrium.hpp"
 
 #include <gtest/gtest.h>
 

@@ -10,8 +10,8 @@
 #include <memory>
 #include <vector>
 
-#include "halftruck/ride_simulation.hpp"
-#include "halftruck/run_length.hpp"
+#include "halftruck/model/ride_simulation.hpp"
+#include "halftruck/model/run_length.hpp"
 
 namespace halftruck {
 namespace {

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <initializer_list>
 
-#include "halftruck/ride_simulation.hpp"
-#include "halftruck/run_length.hpp"
+#include "halftruck/model/ride_simulation.hpp"
+#include "halftruck/model/run_length.hpp"
 
 namespace halftruck {
 namespace {

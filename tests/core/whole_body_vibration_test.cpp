@@ -3,7 +3,7 @@
 // sqrt 2) and a one-second burst in a quiet minute (the MTVV is the burst's RMS,
 // the overall aw its RMS diluted over the minute); the comfort reactions' bands;
 // float and fixed point against double.
-#include "halftruck/whole_body_vibration.hpp"
+#include "halftruck/comfort/whole_body_vibration.hpp"
 
 #include <gtest/gtest.h>
 

@@ -9,10 +9,10 @@
 #include <cstring>
 #include <string>
 
-#include "candump_log.hpp"
-#include "input_error.hpp"
-#include "replay_run.hpp"
-#include "route_table.hpp"
+#include "cli/input_error.hpp"
+#include "replay/candump_log.hpp"
+#include "replay/replay_run.hpp"
+#include "road/route_table.hpp"
 
 namespace {
 

@@ -8,10 +8,10 @@
 #include <cstdlib>
 #include <string>
 
-#include "drive_file.hpp"
-#include "input_error.hpp"
-#include "replay_run.hpp"
-#include "route_table.hpp"
+#include "cli/input_error.hpp"
+#include "replay/drive_file.hpp"
+#include "replay/replay_run.hpp"
+#include "road/route_table.hpp"
 
 namespace {
 

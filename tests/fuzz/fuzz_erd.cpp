@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <string>
 
-#include "erd_profile.hpp"
-#include "input_error.hpp"
+#include "cli/input_error.hpp"
 #include "profile_check.hpp"
+#include "road/erd_profile.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string bytes(reinterpret_cast<const char*>(data), size);

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "halftruck/comfort_limit_map.hpp"
+#include "halftruck/limit/comfort_limit_map.hpp"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string>
 
-#include "input_error.hpp"
-#include "opencrg_reader.hpp"
+#include "cli/input_error.hpp"
 #include "profile_check.hpp"
+#include "road/opencrg/opencrg_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string bytes(reinterpret_cast<const char*>(data), size);

@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "halftruck/param_check.hpp"
-#include "input_error.hpp"
-#include "param_file.hpp"
+#include "cli/input_error.hpp"
+#include "halftruck/model/param_check.hpp"
+#include "io/param_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "halftruck/road_source.hpp"
-#include "input_error.hpp"
-#include "road_csv.hpp"
+#include "cli/input_error.hpp"
+#include "halftruck/road/road_source.hpp"
+#include "road/road_csv.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <string>
 
-#include "halftruck/road_source.hpp"
-#include "input_error.hpp"
-#include "route_compose.hpp"
-#include "route_table.hpp"
+#include "cli/input_error.hpp"
+#include "halftruck/road/road_source.hpp"
+#include "road/route_compose.hpp"
+#include "road/route_table.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

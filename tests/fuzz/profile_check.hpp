@@ -6,10 +6,10 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "halftruck/road_source.hpp"
-#include "input_error.hpp"
-#include "iri.hpp"
-#include "road_csv.hpp"
+#include "cli/input_error.hpp"
+#include "halftruck/road/road_source.hpp"
+#include "road/iri.hpp"
+#include "road/road_csv.hpp"
 
 namespace halftruck::fuzz {
 

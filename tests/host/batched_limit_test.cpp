@@ -11,7 +11,7 @@
 // equal; the level at the limit within 1e-9 dB (a relative 1e-16 on a mean
 // square moves the level by 4e-16 dB; 1e-9 leaves room for the sums of squares
 // over a run and still shows a wrong run, which differs by 0.01 dB and more).
-#include "batched_limit.hpp"
+#include "lanes/batched_limit.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "halftruck/comfort_limit_search.hpp"
-#include "iso8608_road.hpp"
-#include "ride_run.hpp"
-#include "route_table.hpp"
+#include "halftruck/limit/comfort_limit_search.hpp"
+#include "ride/ride_run.hpp"
+#include "road/iso8608_road.hpp"
+#include "road/route_table.hpp"
 
 namespace halftruck::host {
 namespace {

@@ -1,7 +1,7 @@
-// The candump -l reader and writer (host-sim/src/candump_log.hpp): frames with
+// The candump -l reader and writer (host-sim/src/replay/candump_log.hpp): frames with
 // their times, standard and extended identifiers, the traffic it reads but does
 // not replay, and one message naming file, line and problem for every bad line.
-#include "candump_log.hpp"
+#include "replay/candump_log.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

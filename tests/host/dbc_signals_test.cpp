@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "halftruck/platform/j1939_messages.hpp"
-#include "halftruck/platform/j1939_node.hpp"
+#include "halftruck/platform/can/j1939_messages.hpp"
+#include "halftruck/platform/can/j1939_node.hpp"
 
 namespace halftruck {
 namespace {

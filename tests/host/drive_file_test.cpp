@@ -1,7 +1,7 @@
 // The DRIVE.csv reader: columns by their header names, comments, the values a
 // faulty bus can carry (they reach the monitor), and one clear message naming
 // file, line, column and value for every bad input.
-#include "drive_file.hpp"
+#include "replay/drive_file.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

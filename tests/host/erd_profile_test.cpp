@@ -1,7 +1,7 @@
 // Profilometer files in the ERD format: text and binary data parts, several
 // channels picked by name or number, units converted to metres, and each
 // malformed file refused naming the file, the line or byte, and the value.
-#include "erd_profile.hpp"
+#include "road/erd_profile.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@
 #include <string>
 
 #include "input_error_message.hpp"
-#include "road_file.hpp"
+#include "road/road_file.hpp"
 
 namespace halftruck::host {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "input_error.hpp"
+#include "cli/input_error.hpp"
 
 namespace halftruck::host::testing {
 

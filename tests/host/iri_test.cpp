@@ -2,7 +2,7 @@
 // of the product's state-transition matrix: the golden car's closed-form
 // frequency response to sinusoids, and a Runge-Kutta integration of its
 // equations over a random road.
-#include "iri.hpp"
+#include "road/iri.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "input_error_message.hpp"
-#include "iso8608_road.hpp"
+#include "road/iso8608_road.hpp"
 
 namespace halftruck::host {
 namespace {

@@ -8,7 +8,7 @@
 #include <complex>
 #include <cstdint>
 
-#include "iso8608_road.hpp"
+#include "road/iso8608_road.hpp"
 
 namespace halftruck::host {
 namespace {

@@ -1,5 +1,5 @@
 // ISO 8608 random roads: the PSD of each class, reproducibility, bad input.
-#include "iso8608_road.hpp"
+#include "road/iso8608_road.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

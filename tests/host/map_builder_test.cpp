@@ -2,18 +2,18 @@
 // in a cell; over a connected rough stretch the lowest of the windows not yet
 // passed, as the monitor's query joins them), and the image it writes read
 // back by the core's ComfortLimitMap, cell for cell.
-#include "map_builder.hpp"
+#include "map/map_builder.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
 
-#include "halftruck/comfort_limit_map.hpp"
-#include "map_image.hpp"
-#include "ride_run.hpp"
-#include "route_compose.hpp"
-#include "route_table.hpp"
+#include "halftruck/limit/comfort_limit_map.hpp"
+#include "map/map_image.hpp"
+#include "ride/ride_run.hpp"
+#include "road/route_compose.hpp"
+#include "road/route_table.hpp"
 
 namespace halftruck::host {
 namespace {

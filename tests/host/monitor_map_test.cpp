@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "../core/monitor_test_support.hpp"
-#include "halftruck/comfort_monitor.hpp"
-#include "map_builder.hpp"
-#include "map_image.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
+#include "map/map_builder.hpp"
+#include "map/map_image.hpp"
 
 namespace halftruck {
 namespace {

@@ -1,7 +1,7 @@
 // ASAM OpenCRG files: the sample files read to the values written in them, the
 // layouts of all four formats, options and modifiers, the profiles taken from a
 // surface, and a corpus of broken files each refused with its own message.
-#include "opencrg_reader.hpp"
+#include "road/opencrg/opencrg_reader.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "input_error_message.hpp"
-#include "input_text.hpp"
-#include "road_csv.hpp"
+#include "io/input_text.hpp"
+#include "road/road_csv.hpp"
 
 namespace halftruck::host {
 namespace {

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "input_error_message.hpp"
-#include "opencrg_reader.hpp"
+#include "road/opencrg/opencrg_reader.hpp"
 
 namespace halftruck::host {
 namespace {

@@ -1,12 +1,12 @@
 // Parameter files (spec section 2): the shipped files, the format and every error.
-#include "param_file.hpp"
+#include "io/param_file.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "halftruck/param_fields.hpp"
+#include "halftruck/model/param_fields.hpp"
 #include "input_error_message.hpp"
 
 namespace halftruck::host {

@@ -1,5 +1,5 @@
 // Detrending and contact-patch enveloping of recorded profiles.
-#include "profile_preparation.hpp"
+#include "road/profile_preparation.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

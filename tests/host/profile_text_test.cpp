@@ -1,7 +1,7 @@
 // Profilers' plain text exports: columns named with their units, converted to
 // metres, a channel picked by name or number, and every malformed file refused
 // naming the file, the line, the column and the value.
-#include "profile_text.hpp"
+#include "road/profile_text.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Recorded road profiles in CSV (spec section 8): the good files and every error.
-#include "road_csv.hpp"
+#include "road/road_csv.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The command line's road SPEC (spec section 8): kinds, defaults and every error.
-#include "road_spec.hpp"
+#include "road/road_spec.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "input_error_message.hpp"
-#include "route_compose.hpp"
+#include "road/route_compose.hpp"
 
 namespace halftruck::host {
 namespace {

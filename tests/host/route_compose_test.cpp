@@ -1,5 +1,5 @@
 // `road compose` specs and the compact route table built from a profile.
-#include "route_compose.hpp"
+#include "road/route_compose.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "input_error_message.hpp"
-#include "route_table.hpp"
+#include "road/route_table.hpp"
 
 namespace halftruck::host {
 namespace {

@@ -1,5 +1,5 @@
 // The core in float and in fixed point against the core in double, on the
-// parity cases of the float/fixed issue (host-sim/src/parity.cpp: the spec's
+// parity cases of the float/fixed issue (host-sim/src/ride/parity.cpp: the spec's
 // obstacles at 30, 60 and 90 km/h, ISO 8608 roads of classes A to E (500 m,
 // seeded) at 40, 70 and 100 km/h, the Belgian-block track at 20 and 40 km/h,
 // both model variants), with the issue's bars:
@@ -21,8 +21,8 @@
 #include <cstdio>
 #include <string>
 
-#include "parity.hpp"
-#include "quantities_table.hpp"
+#include "ride/parity.hpp"
+#include "ride/quantities_table.hpp"
 
 namespace halftruck::host {
 namespace {

@@ -34,7 +34,7 @@ endforeach()
 
 # The umbrella header names every header of the core.
 file(READ ${prefix}/include/halftruck/halftruck.hpp umbrella)
-file(GLOB core_headers RELATIVE ${SOURCE_DIR}/core/include ${SOURCE_DIR}/core/include/halftruck/*.hpp)
+file(GLOB_RECURSE core_headers RELATIVE ${SOURCE_DIR}/core/include ${SOURCE_DIR}/core/include/halftruck/*.hpp)
 foreach(h ${core_headers})
   if(NOT h STREQUAL "halftruck/halftruck.hpp" AND NOT umbrella MATCHES "#include \"${h}\"")
     message(FATAL_ERROR "<halftruck/halftruck.hpp> does not include ${h}")

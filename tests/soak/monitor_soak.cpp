@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "halftruck/comfort_monitor.hpp"
-#include "host_fixed.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
+#include "ride/host_fixed.hpp"
 
 namespace {
 

@@ -68,7 +68,7 @@ halftruck_target_image(monitor_firmware monitor_firmware.cpp ${platform_dir}/sys
 # inlining (68 KiB once the speed band and the map came in). The M3 stays at -O2
 # with little inlining (at -Os its fixed-point step is not inlined and a tick
 # costs 1.6 times as much), its set-up compiled for size function by function
-# (core/include/halftruck/setup_code.hpp): 62 KiB, 65 with all of it at -O2
+# (core/include/halftruck/base/setup_code.hpp): 62 KiB, 65 with all of it at -O2
 # (docs/ecu.md, "The budget"). The product's images link with link-time
 # optimisation: the M3's code 67.6 KiB without, 62.6 with (ISO 2631-1's filter
 # and design came in), and 2 % fewer instructions a tick.

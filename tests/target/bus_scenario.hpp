@@ -16,10 +16,10 @@
 
 #include <cstdint>
 
-#include "halftruck/monitor_calibration.hpp"
-#include "halftruck/monitor_signals.hpp"
-#include "halftruck/platform/can_frame.hpp"
-#include "halftruck/platform/j1939_messages.hpp"
+#include "halftruck/monitor/monitor_calibration.hpp"
+#include "halftruck/monitor/monitor_signals.hpp"
+#include "halftruck/platform/can/can_frame.hpp"
+#include "halftruck/platform/can/j1939_messages.hpp"
 #include "monitor_app.hpp"
 
 namespace halftruck::selftest {

@@ -6,8 +6,8 @@
 #include <cstdint>
 
 #include "golden_vectors.hpp"
-#include "halftruck/comfort_run.hpp"
-#include "halftruck/whole_body_vibration.hpp"
+#include "halftruck/comfort/comfort_run.hpp"
+#include "halftruck/comfort/whole_body_vibration.hpp"
 #include "monitor_app.hpp"
 #include "semihosting.hpp"
 #include "stack_paint.hpp"

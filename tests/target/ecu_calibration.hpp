@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "halftruck/monitor_calibration.hpp"
+#include "halftruck/monitor/monitor_calibration.hpp"
 
 namespace halftruck::selftest {
 

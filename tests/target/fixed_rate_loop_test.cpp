@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "busy_loop.hpp"
-#include "halftruck/ride_simulation.hpp"
+#include "halftruck/model/ride_simulation.hpp"
 #include "semihosting.hpp"
 #include "stack_report.hpp"
 #include "systick.hpp"

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
 #include "halftruck/platform/controller_loop.hpp"
 #include "halftruck/platform/controller_platform.hpp"
 

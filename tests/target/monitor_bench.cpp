@@ -13,7 +13,7 @@
 
 #include "cortex_m_platform.hpp"
 #include "ecu_calibration.hpp"
-#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
 #include "halftruck/platform/controller_loop.hpp"
 #include "semihosting.hpp"
 #include "systick.hpp"

@@ -16,7 +16,7 @@
 #include "bus_scenario.hpp"
 #include "cortex_m_platform.hpp"
 #include "golden_vectors.hpp"
-#include "halftruck/platform/j1939_node.hpp"
+#include "halftruck/platform/can/j1939_node.hpp"
 #include "monitor_app.hpp"
 #include "semihosting.hpp"
 #include "stack_report.hpp"

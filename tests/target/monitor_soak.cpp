@@ -17,7 +17,7 @@
 #include <cstdint>
 
 #include "ecu_calibration.hpp"
-#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
 #include "semihosting.hpp"
 #include "stack_paint.hpp"
 #include "target_config.hpp"

@@ -5,10 +5,10 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "halftruck/comfort_limit_search.hpp"
-#include "halftruck/quantities.hpp"
-#include "halftruck/ride_simulation.hpp"
-#include "halftruck/run_length.hpp"
+#include "halftruck/limit/comfort_limit_search.hpp"
+#include "halftruck/model/ride_simulation.hpp"
+#include "halftruck/model/run_length.hpp"
+#include "halftruck/scalar/quantities.hpp"
 
 namespace halftruck::selftest {
 

@@ -9,9 +9,9 @@
 // of the roads an ECU does not drive (obstacles and profiles, RoadSource::
 // feature_at), whose long spans and unevenly spaced samples are still worked out
 // in double. A flat road and a route never reach it.
-#include "halftruck/frequency_weighting.hpp"
-#include "halftruck/ride_simulation.hpp"
-#include "halftruck/running_rms.hpp"
+#include "halftruck/comfort/frequency_weighting.hpp"
+#include "halftruck/comfort/running_rms.hpp"
+#include "halftruck/model/ride_simulation.hpp"
 #include "target_config.hpp"
 
 namespace halftruck {

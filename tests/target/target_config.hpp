@@ -2,7 +2,7 @@
 // scalar (HALFTRUCK_TARGET_SCALAR) and the CPU's name.
 #pragma once
 
-#include "halftruck/quantities.hpp"
+#include "halftruck/scalar/quantities.hpp"
 
 namespace halftruck::selftest {
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "map_builder.hpp"
-#include "map_image.hpp"
+#include "map/map_builder.hpp"
+#include "map/map_image.hpp"
 #include "monitor_app.hpp"
 #include "selftest_cases.hpp"
 

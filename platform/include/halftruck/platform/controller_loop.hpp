@@ -11,7 +11,7 @@
 
 #include <cstdint>
 
-#include "halftruck/comfort_monitor.hpp"
+#include "halftruck/monitor/comfort_monitor.hpp"
 #include "halftruck/platform/controller_platform.hpp"
 
 namespace halftruck {

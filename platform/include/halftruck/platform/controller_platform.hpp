@@ -10,8 +10,8 @@
 
 #include <cstdint>
 
-#include "halftruck/monitor_signals.hpp"
-#include "halftruck/platform/can_frame.hpp"
+#include "halftruck/monitor/monitor_signals.hpp"
+#include "halftruck/platform/can/can_frame.hpp"
 
 namespace halftruck {
 

@@ -1,0 +1,212 @@
+#include "lanes/batched_limit.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <queue>
+#include <set>
+#include <thread>
+#include <vector>
+
+#include "lanes/lane_runs.hpp"
+
+namespace halftruck::host {
+
+namespace {
+
+// How likely a verdict is, for choosing what to run ahead: a sweep speed is
+// mostly comfortable (the search climbs until one is not), a bisection speed
+// either way.
+constexpr double kSweepOverChance = 0.15;
+constexpr double kBisectionOverChance = 0.5;
+// The decision tree is looked at this many nodes deep, best first.
+constexpr int kTreeNodes = 256;
+
+// What every thread shares: the core's search, fed verdicts in its order, and
+// the runs done and running. Guarded by `mutex`.
+class Speculation {
+public:
+    Speculation(const SweepConfig& sweep, const SpeedBand& band) { search_.start(sweep, band); }
+
+    bool over() const { return search_.status() != LimitStatus::running; }
+
+    // A run's verdict; then the search takes every verdict it can.
+    void finish(double speed_kmh, const LaneOutcome& o) {
+        running_.erase(speed_kmh);
+        done_[speed_kmh] = o;
+        ++lane_runs_;
+        while (search_.status() == LimitStatus::running) {
+            const auto it = done_.find(search_.next_speed_kmh());
+            if (it == done_.end()) break;
+            const LaneOutcome& r = it->second;
+            if (r.failed) {  // ComfortLimitSearch::start_run: a run that cannot start
+                search_.fail();
+                break;
+            }
+            ++runs_;
+            steps_ += r.steps;
+            if (r.exceeded) over_front_x_m_ = r.over_front_x_m;
+            search_.report(r.exceeded, r.peak_rcl_db);
+        }
+        ++generation_;
+    }
+
+    // Up to `want` speeds to run next, likeliest first, none done or running;
+    // `reachable` the speeds the search may still ask for.
+    void plan(int want, std::vector<double>& picks, std::set<double>& reachable) const {
+        picks.clear();
+        reachable.clear();
+        struct Node {
+            double chance;
+            SpeedLimitSweep state;
+            bool operator<(const Node& o) const { return chance < o.chance; }
+        };
+        std::priority_queue<Node> open;
+        open.push({1.0, search_});
+        for (int n = 0; n < kTreeNodes && !open.empty(); ++n) {
+            const Node node = open.top();
+            open.pop();
+            if (node.state.status() != LimitStatus::running) continue;
+            const double v = node.state.next_speed_kmh();
+            reachable.insert(v);
+            const auto known = done_.find(v);
+            if (known != done_.end()) {
+                if (known->second.failed) continue;
+                Node next = node;
+                next.state.report(known->second.exceeded, known->second.peak_rcl_db);
+                open.push(next);
+                continue;
+            }
+            if (static_cast<int>(picks.size()) < want && running_.count(v) == 0 &&
+                std::find(picks.begin(), picks.end(), v) == picks.end())
+                picks.push_back(v);
+            const double p_over = node.state.bisecting() ? kBisectionOverChance : kSweepOverChance;
+            Node comfortable = node, over = node;
+            comfortable.chance *= 1.0 - p_over;
+            over.chance *= p_over;
+            comfortable.state.report(false, 0.0);
+            over.state.report(true, 0.0);
+            open.push(comfortable);
+            open.push(over);
+        }
+    }
+
+    void mark_running(double v) { running_.insert(v); }
+    void drop(double v) { running_.erase(v); }
+    std::uint64_t generation() const { return generation_.load(std::memory_order_relaxed); }
+
+    void result(BatchedLimit& out) const {
+        out.status = search_.status();
+        out.limit_kmh = search_.limit_kmh();
+        out.rcl_at_limit_db = search_.rcl_at_limit_db();
+        out.first_over_kmh = search_.first_over_kmh();
+        out.checked_from_kmh = search_.checked_from_kmh();
+        out.reached_top = search_.reached_top();
+        out.over_front_x_m = over_front_x_m_;
+        out.runs = runs_;
+        out.steps = steps_;
+        out.lane_runs = lane_runs_;
+    }
+
+    std::mutex mutex;
+    std::condition_variable changed;
+
+private:
+    SpeedLimitSweep search_{};
+    std::map<double, LaneOutcome> done_;
+    std::set<double> running_;
+    std::uint64_t runs_ = 0, steps_ = 0, lane_runs_ = 0;
+    double over_front_x_m_ = 0.0;
+    std::atomic<std::uint64_t> generation_{0};  // written under the mutex, read without it
+};
+
+// Steps between looks at what the other threads found (a lane no longer needed stops).
+constexpr std::uint64_t kStepsBetweenLooks = 512;
+
+template <typename S, int W>
+std::uint64_t work(Speculation& spec, LaneRuns<S, W>& lanes) {
+    std::uint64_t lane_steps = 0;
+    std::vector<double> picks;
+    std::set<double> reachable;
+    std::unique_lock<std::mutex> lock(spec.mutex);
+    while (!spec.over()) {
+        int free = 0;
+        for (int l = 0; l < W; ++l) free += lanes.active(l) ? 0 : 1;
+        spec.plan(free, picks, reachable);
+        for (int l = 0; l < W; ++l)
+            if (lanes.active(l) && reachable.count(lanes.speed_kmh(l)) == 0) {
+                spec.drop(lanes.speed_kmh(l));
+                lanes.stop(l);
+            }
+        std::size_t next = 0;
+        for (int l = 0; l < W && next < picks.size(); ++l) {
+            if (lanes.active(l)) continue;
+            const double v = picks[next++];
+            LaneOutcome failed;
+            if (lanes.start(l, v, failed))
+                spec.mark_running(v);
+            else
+                spec.finish(v, failed);
+        }
+        if (spec.over()) break;
+        const std::uint64_t seen = spec.generation();
+        if (!lanes.any_active()) {
+            spec.changed.wait(lock, [&] { return spec.over() || spec.generation() != seen; });
+            continue;
+        }
+        lock.unlock();
+        bool any_finished = false;
+        while (!any_finished && spec.generation() == seen) {
+            lane_steps += lanes.advance(kStepsBetweenLooks);
+            for (int l = 0; l < W; ++l) any_finished |= lanes.finished(l);
+            if (!lanes.any_active()) break;
+        }
+        lock.lock();
+        for (int l = 0; l < W; ++l)
+            if (lanes.finished(l)) spec.finish(lanes.speed_kmh(l), lanes.outcome(l));
+        spec.changed.notify_all();
+    }
+    spec.changed.notify_all();
+    return lane_steps;
+}
+
+}  // namespace
+
+template <typename S>
+bool batched_limit_search(const VehicleParams& params, const ModelFeatures& features,
+                          const RoadSource<S>& road, const LimitSearchConfig& config, const SpeedBand& band,
+                          unsigned threads, BatchedLimit& out) {
+    constexpr int W = kLaneWidth<S>;
+    // The lanes judge by the RCL; the MTVV's runs go to the core's search
+    // (docs/performance.md).
+    if (config.metric.metric != ComfortMetric::rcl) return false;
+    ComfortRunConfig run = config.run;
+    run.stop_at_limit = true;  // as ComfortLimitSearch::start
+    if (threads < 1) threads = 1;
+    std::vector<std::unique_ptr<LaneRuns<S, W>>> lanes;
+    for (unsigned t = 0; t < threads; ++t) {
+        lanes.push_back(std::make_unique<LaneRuns<S, W>>());
+        if (!lanes.back()->setup(params, features, road, run)) return false;
+    }
+    Speculation spec(config.sweep, band);
+    std::atomic<std::uint64_t> lane_steps{0};
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back([&, t] { lane_steps += work(spec, *lanes[t]); });
+    lane_steps += work(spec, *lanes[0]);
+    for (std::thread& t : pool) t.join();
+    spec.result(out);
+    out.lane_steps = lane_steps.load();
+    return true;
+}
+
+template bool batched_limit_search<double>(const VehicleParams&, const ModelFeatures&,
+                                           const RoadSource<double>&, const LimitSearchConfig&,
+                                           const SpeedBand&, unsigned, BatchedLimit&);
+template bool batched_limit_search<float>(const VehicleParams&, const ModelFeatures&,
+                                          const RoadSource<float>&, const LimitSearchConfig&,
+                                          const SpeedBand&, unsigned, BatchedLimit&);
+
+}  // namespace halftruck::host

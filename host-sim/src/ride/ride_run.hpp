@@ -1,0 +1,88 @@
+// One constant-speed run of the core over a host road, in the scalar asked for,
+// scored for comfort, with a callback per sample (t = 0 and after every step)
+// that sees the sample in double. The base of simulate, sweep and paper.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "halftruck/comfort/comfort_run.hpp"
+#include "halftruck/model/model_features.hpp"
+#include "halftruck/model/vehicle_params.hpp"
+#include "road/host_road.hpp"
+
+namespace halftruck::host {
+
+// The host's running-RMS window: up to 131 s at 1 ms.
+inline constexpr std::size_t kHostRmsCapacity = std::size_t{1} << 17;
+
+// The scalars the host can run the core in.
+enum class Scalar { double_precision, single_precision, fixed_point };
+const char* scalar_name(Scalar s);
+// "double", "float" or "fixed"; InputError naming the option otherwise.
+Scalar parse_scalar(const std::string& text);
+
+struct RideRunConfig {
+    VehicleParams params{};
+    ModelFeatures features = ModelFeatures::nonlinear();
+    double speed_kmh = 0.0;
+    double dt_s = 0.001;
+    double duration_s = -1.0;  // negative: the spec's default for the road
+    double tau_s = 1.0;        // running-RMS window
+    Scalar scalar = Scalar::double_precision;
+    ComfortMetric metric = ComfortMetric::rcl;  // what judges the run (a limit search, a sweep's class)
+    double limit_mps2 = kIsoComfortLimitMps2;   // the iso2631 metric's MTVV limit
+};
+
+// ISO 2631-1 on one sample: the Wk-weighted acceleration, its running RMS, and
+// the run's measures so far (whole_body_vibration.hpp). NaN where the step cannot
+// carry the weighting (a step of 5 ms or more: the 100 Hz band limit).
+struct IsoSample {
+    double weighted_acc_mps2 = __builtin_nan("");
+    double running_rms_mps2 = __builtin_nan("");
+    double aw_mps2 = __builtin_nan("");
+    double mtvv_mps2 = __builtin_nan("");
+    double vdv_mps175 = __builtin_nan("");
+    double crest_factor = __builtin_nan("");
+};
+
+// One sample of a run, whatever the scalar, in double.
+struct RideSample {
+    double t_s = 0.0;
+    double front_x_m = 0.0;
+    VehicleState<double> state{};
+    ModelEvaluation<double> eval{};
+    RoadPoint<double> road_front{};
+    RoadPoint<double> road_rear{};
+    double running_rcl_db = 0.0;
+    double peak_rcl_db = 0.0;     // so far
+    double overall_rcl_db = 0.0;  // so far
+    IsoSample iso{};
+    const VehicleParams* params = nullptr;
+};
+
+struct RideRunInfo {
+    std::uint64_t steps = 0;
+    double duration_s = 0.0;
+    double start_m = 0.0;
+    std::uint64_t saturations = 0;                     // fixed point: results that hit a format's rail
+    WeightingStatus iso_status = WeightingStatus::ok;  // why the ISO 2631-1 measures are missing
+};
+
+// Why a step gives no ISO 2631-1 measures, for messages ("" where it gives them).
+std::string iso_unavailable_reason(double dt_s);
+
+constexpr double kmh_to_mps(double kmh) {
+    return kmh / 3.6;
+}
+
+// The number of steps and the duration a run will take; InputError naming the
+// option or parameter when the configuration cannot run.
+RideRunInfo plan_ride(const HostRoad& road, const RideRunConfig& config);
+
+using SampleSink = std::function<void(const RideSample&)>;
+RideRunInfo run_ride(const HostRoad& road, const RideRunConfig& config, const SampleSink& on_sample);
+
+}  // namespace halftruck::host

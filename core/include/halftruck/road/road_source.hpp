@@ -6,10 +6,10 @@
 
 #include "halftruck/base/span.hpp"
 #include "halftruck/road/compact_route.hpp"
-#include "halftruck/scalar/road_position.hpp"
 #include "halftruck/road/route_grade.hpp"
 #include "halftruck/road/route_lookup.hpp"
 #include "halftruck/scalar/quantities.hpp"
+#include "halftruck/scalar/road_position.hpp"
 #include "halftruck/scalar/scalar_traits.hpp"
 
 namespace halftruck {

@@ -93,6 +93,7 @@ if(HALFTRUCK_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 
 add_subdirectory(host-sim)
+add_subdirectory(tests/static)
 if(HALFTRUCK_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

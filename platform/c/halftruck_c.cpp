@@ -27,8 +27,19 @@ static_assert(HALFTRUCK_METRIC_RCL == static_cast<int>(halftruck::ComfortMetric:
 // A monitor's storage once its object is constructed (the first init).
 constexpr std::uint32_t kConstructed = 0x48540131u;
 
+// The C type's storage holds the object (halftruck.h's union gives its size and
+// alignment): reached through reinterpret_cast and launder, as C++17 has it.
 Instance* constructed(halftruck_monitor* m) {
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast,cppcoreguidelines-pro-type-union-access)
     return m->magic == kConstructed ? std::launder(reinterpret_cast<Instance*>(m->storage.bytes)) : nullptr;
+}
+
+// The object made in that storage: placement new, nothing to own or free.
+Instance* construct(halftruck_monitor* m) {
+    // NOLINTNEXTLINE(cppcoreguidelines-owning-memory,cppcoreguidelines-pro-type-union-access)
+    Instance* instance = new (static_cast<void*>(m->storage.bytes)) Instance();
+    m->magic = kConstructed;
+    return instance;
 }
 
 void clear(halftruck_setup* setup, halftruck_status status) {
@@ -155,10 +166,7 @@ halftruck_status halftruck_monitor_init(halftruck_monitor* monitor, const halftr
     if (monitor == nullptr || vehicle == nullptr || route == nullptr || calibration == nullptr)
         return HALFTRUCK_NULL_ARGUMENT;
     Instance* m = constructed(monitor);
-    if (m == nullptr) {
-        m = ::new (static_cast<void*>(monitor->storage.bytes)) Instance();
-        monitor->magic = kConstructed;
-    }
+    if (m == nullptr) m = construct(monitor);
     m->route = to_core(*route);
     m->calibration = to_core(*calibration);
     const halftruck::MonitorSetup s = m->monitor.initialize(

@@ -8,6 +8,7 @@ namespace halftruck::platform {
 namespace {
 // MPS2 FPGA I/O: LED register, bit 0 drives the board's first user LED.
 volatile std::uint32_t& fpgaio_led() {
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): a memory-mapped register
     return *reinterpret_cast<volatile std::uint32_t*>(0x40028000u);
 }
 }  // namespace

@@ -18,7 +18,7 @@ inline constexpr std::uint32_t kStackPaint = 0x5AC3A55Cu;
 // Paints from the bottom of the stack up to the current stack pointer (the
 // words above it are the caller's frame). Called once, first thing at reset.
 __attribute__((always_inline)) inline void paint_stack() {
-    std::uint32_t* sp;
+    const std::uint32_t* sp;
     __asm__ volatile("mov %0, sp" : "=r"(sp));
     for (std::uint32_t* p = &_sstack; p < sp; ++p) *p = kStackPaint;
 }

@@ -7,10 +7,13 @@
 #include "semihosting.hpp"
 #include "stack_paint.hpp"
 
+// The linker script's symbols (mps2.ld, GNU ld's names): addresses, not variables.
+// NOLINTBEGIN(cppcoreguidelines-avoid-non-const-global-variables,bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp)
 extern "C" {
 extern std::uint32_t _sidata, _sdata, _edata, _sbss, _ebss;
 extern void (*__init_array_start[])();
 extern void (*__init_array_end[])();
+// NOLINTEND(cppcoreguidelines-avoid-non-const-global-variables,bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp)
 int main();
 void reset_handler();
 void systick_handler();
@@ -36,16 +39,21 @@ extern "C" void reset_handler() {
     for (std::uint32_t* dst = &_sbss; dst < &_ebss;) *dst++ = 0;
 #if defined(__ARM_FP)
     // CPACR: full access to coprocessors 10 and 11 (the FPU).
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): a memory-mapped register
     volatile std::uint32_t& cpacr = *reinterpret_cast<volatile std::uint32_t*>(0xE000ED88u);
     cpacr = cpacr | (0xFu << 20);
     __asm__ volatile("dsb\n isb" ::: "memory");
 #endif
+    // The linker's bounds, arrays of no known size: walked as pointers.
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-bounds-array-to-pointer-decay)
     for (auto f = __init_array_start; f < __init_array_end; ++f) (*f)();
     halftruck::platform::semihost_exit(main());
 }
 
 // Initial stack pointer, reset, then the fifteen system exceptions.
 __attribute__((section(".isr_vector"), used)) void (*const vector_table[16])() = {
+    // The hardware's table starts with the stack's top, an address.
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast)
     reinterpret_cast<void (*)()>(&_estack),
     reset_handler,
     fault_handler,

@@ -13,6 +13,7 @@ struct SysTickRegisters {
 };
 
 SysTickRegisters& syst() {
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): memory-mapped registers
     return *reinterpret_cast<SysTickRegisters*>(0xE000E010u);
 }
 
@@ -21,16 +22,20 @@ constexpr std::uint32_t kEnable = 1u << 0, kTickInterrupt = 1u << 1, kProcessorC
 // SCB ICSR: PENDSTSET says a SysTick exception is pending (the counter has
 // wrapped, the handler has not counted it yet).
 volatile std::uint32_t& icsr() {
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): a memory-mapped register
     return *reinterpret_cast<volatile std::uint32_t*>(0xE000ED04u);
 }
 constexpr std::uint32_t kSysTickPending = 1u << 26;
 
-// The tick count, two words kept by systick_handler (tick_count.hpp).
+// The tick count, two words kept by systick_handler (tick_count.hpp), and the
+// clock's set-up: an interrupt handler has no object to reach but these.
+// NOLINTBEGIN(cppcoreguidelines-avoid-non-const-global-variables)
 volatile std::uint32_t g_ticks_low = 0;
 volatile std::uint32_t g_ticks_high = 0;
 std::uint32_t g_counts_per_tick = 1;
 std::uint32_t g_counts_per_us = 1;
 std::uint32_t g_us_per_tick = 1;
+// NOLINTEND(cppcoreguidelines-avoid-non-const-global-variables)
 
 }  // namespace
 
@@ -76,9 +81,9 @@ std::uint64_t now_us() {
     // reads 0 or lies in the upper half of its range), that tick counts too.
     // The count is 64 bits, read whole (tick_count.hpp), so the microseconds
     // never fall back when its low word wraps.
-    std::uint64_t before, after;
-    std::uint32_t counter;
-    bool pending;
+    std::uint64_t before = 0, after = 0;
+    std::uint32_t counter = 0;
+    bool pending = false;
     do {
         before = ticks();
         counter = syst().cvr;

@@ -34,6 +34,9 @@ struct BusFrame {
     CanFrame frame;
 };
 
+// Final, and its base's destructor is protected: it cannot be deleted through a
+// pointer to its base, which is what the check guards against.
+// NOLINTNEXTLINE(cppcoreguidelines-virtual-class-destructor)
 class ReplayPlatform final : public ControllerPlatform {
 public:
     using Publish = std::function<void(const MonitorOutputs&)>;

@@ -97,6 +97,7 @@ public:
     // Its parts point at each other: the monitor stays where it was made.
     ComfortMonitor(const ComfortMonitor&) = delete;
     ComfortMonitor& operator=(const ComfortMonitor&) = delete;
+    ~ComfortMonitor() = default;
 
     // params are copied; route and calibration are caller-owned (flash) and
     // must outlive the monitor. A monitor that failed to initialise refuses to
@@ -169,6 +170,8 @@ public:
         monitor_us_ = 0;
         twin_ns_ = 0;
         // Whole nanoseconds: model_dt_s is at most the tick (1 s at most, calibration_range.hpp).
+        // Positive (checked): +0.5 rounds; the freestanding core has no lround.
+        // NOLINTNEXTLINE(bugprone-incorrect-roundings)
         dt_ns_ = static_cast<std::uint64_t>(cal.model_dt_s * 1e9 + 0.5);
         if (dt_ns_ == 0) dt_ns_ = 1;
         late_after_us_ = us_of(cal.tick_period_s + cal.late_tick_tolerance_s);
@@ -401,6 +404,7 @@ public:
             return 3.6 * hop_m / (static_cast<double>(worst) / spare * cal_->tick_period_s);
         };
         if (!cal_->search_speed_band) return keeps_up_to(ahead_.worst_steps());
+        // NOLINTNEXTLINE(cert-flp30-c): v - 1 is exact below 2^52: no drift in the count.
         for (double v = cal_->sweep.v_hi_kmh; v >= 1.0; v -= 1.0)
             if (keeps_up_to(ahead_.worst_steps_at(v)) >= v) return v;
         return 0.0;
@@ -527,7 +531,7 @@ private:
 
     static std::size_t entries(double n) {
         if (!(n >= 0.5) || n > 1e9) return 0;
-        return static_cast<std::size_t>(n + 0.5);
+        return static_cast<std::size_t>(n + 0.5);  // NOLINT(bugprone-incorrect-roundings): in [0.5, 1e9]
     }
 
     static double db_of(const RunningRms<T, RmsCapacity>& rms) {

@@ -139,6 +139,7 @@ public:
         if (!is_finite(entries) || config.block_samples < 1 || !(entries >= 0.5) ||
             !(entries < static_cast<double>(RmsCapacity) + 0.5))
             return ComfortRunStatus::window_not_fitting;
+        // NOLINTNEXTLINE(bugprone-incorrect-roundings): at least 0.5 and below the capacity (above).
         rms_.initialize(static_cast<std::size_t>(entries + 0.5), config.block_samples);
         if constexpr (Iso::kEnabled) {
             const std::size_t window_entries = rms_.window_entries();

@@ -62,7 +62,7 @@ public:
         if (d.speed_fault) {
             // Held as it was, until the hold time has run out.
             if (!(now_us - speed_fault_since_us_ < hold_us_)) speed_demand_ = false;
-        } else if (d.route_over) {
+        } else if (d.route_over) {  // NOLINT(bugprone-branch-clone): the order of the branches decides
             speed_demand_ = false;
         } else if (d.limit_known && d.speed_kmh > on_below) {
             speed_demand_ = true;

@@ -157,7 +157,7 @@ public:
     static std::uint64_t params_hash(const VehicleParams& p) {
         static_assert(sizeof p % sizeof(std::uint32_t) == 0, "the parameters are whole words");
         std::uint32_t words[sizeof p / sizeof(std::uint32_t)];
-        __builtin_memcpy(words, &p, sizeof p);
+        __builtin_memcpy(&words[0], &p, sizeof p);
         std::uint64_t h = 0xcbf29ce484222325u;
         for (std::uint32_t w : words) h = (h ^ w) * 0x100000001b3u;
         return h;

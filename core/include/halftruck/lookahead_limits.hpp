@@ -617,7 +617,7 @@ private:
     static std::size_t rounded_samples(double n) {
         if (!(n >= 1.0)) return 1;
         if (n > 1e9) return 1000000000;
-        return static_cast<std::size_t>(n + 0.5);
+        return static_cast<std::size_t>(n + 0.5);  // NOLINT(bugprone-incorrect-roundings): in [1, 1e9]
     }
     double sample_m(std::size_t i) const {
         return route_->begin_m + route_->spacing_m * static_cast<double>(i);
@@ -642,6 +642,7 @@ private:
         double total = 0.0;
         double lowest = s.v_hi_kmh;
         const double sweeps = (s.v_hi_kmh - s.v_lo_kmh) / s.sweep_step_kmh;
+        // NOLINTNEXTLINE(cert-flp30-c): i holds whole numbers, exact in double.
         for (double i = 0.0; i <= sweeps + 1e-9; i += 1.0) {
             const double v = s.v_lo_kmh + i * s.sweep_step_kmh;
             // The grid speeds the band's search tries: those inside it and one beyond each end.
@@ -651,6 +652,7 @@ private:
             total += run(v);
         }
         if (bisect)
+            // NOLINTNEXTLINE(cert-flp30-c): halving is exact, as the bisection's own.
             for (double gap = s.sweep_step_kmh; gap > s.resolution_kmh; gap *= 0.5) total += run(lowest);
         // The scans: the level check and the onset over the window, the clean
         // start's candidates over their run-ups.

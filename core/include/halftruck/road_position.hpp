@@ -116,6 +116,7 @@ L span_in(P span) {
 // A duration of at most 2 s in 2^-56 s: a step of 1 ms to 1e-17 of itself.
 inline std::uint64_t duration_units(double dt_s) {
     const double scaled = dt_s * 72057594037927936.0;  // 2^56
+    // NOLINTNEXTLINE(bugprone-incorrect-roundings): positive and bounded: +0.5 rounds.
     return scaled > 0.0 && scaled < 1.4e17 ? static_cast<std::uint64_t>(scaled + 0.5) : 0;
 }
 

@@ -21,6 +21,7 @@ namespace halftruck {
 inline std::int64_t threshold_256ths(const CompactRoute& r, double metres) {
     const double t = metres / r.quantum_m * 256.0;
     if (!(t > 0.0)) return 0;
+    // NOLINTNEXTLINE(bugprone-incorrect-roundings): positive and bounded: +0.5 rounds.
     return t > 1e12 ? std::int64_t{1000000000000} : static_cast<std::int64_t>(t + 0.5);
 }
 

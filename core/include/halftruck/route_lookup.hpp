@@ -40,10 +40,12 @@ public:
             spacing_units /= 2.0;
         }
         g.begin_ = RoadPosition(r.begin_m);
+        // NOLINTNEXTLINE(bugprone-incorrect-roundings): positive and below 2^32 (the loop above).
         g.spacing_ = static_cast<std::uint32_t>(spacing_units + 0.5);
         // The fast path's spacing with 16 more fraction bits, so that sample i is
         // within a unit of i times the spacing for any i: 2^32 < spacing_fine < 2^46.
         const double fine = r.spacing_m * RoadPosition::kUnitsPerM * 65536.0;
+        // NOLINTNEXTLINE(bugprone-incorrect-roundings): positive and bounded: +0.5 rounds.
         g.spacing_fine_ = fine < 7.0e13 ? static_cast<std::uint64_t>(fine + 0.5) : 0;
         g.fine_recip_ = g.spacing_fine_ > (std::uint64_t{1} << 32) ? ~std::uint64_t{0} / g.spacing_fine_ : 0;
         g.last_cell_ = r.count - 2;
@@ -376,8 +378,11 @@ public:
         RouteHeights h{};
         const double q = r.quantum_m * static_cast<double>(std::uint64_t{1} << (FL + 12));
         const double k = r.quantum_m / r.spacing_m * static_cast<double>(std::uint64_t{1} << (FC + 32));
+        // Both positive (a checked route) and bounded: +0.5 rounds.
+        // NOLINTBEGIN(bugprone-incorrect-roundings)
         h.quantum_ = q < 9.2e18 ? static_cast<std::int64_t>(q + 0.5) : INT64_MAX;
         h.slope_per_count_ = k < 9.2e18 ? static_cast<std::int64_t>(k + 0.5) : INT64_MAX;
+        // NOLINTEND(bugprone-incorrect-roundings)
         // The largest difference (Q20 counts) and step whose product stays in the
         // format, a millionth short of its end for the rounding of the scales
         // (held at 2^62: no difference is larger).

@@ -67,6 +67,7 @@ constexpr T abs_of(T a) {
 
 // True for a finite double: NaN fails both comparisons, infinities fail the bound.
 constexpr bool is_finite(double v) {
+    // cppcheck-suppress incorrectLogicOperator ; not always true: NaN fails it
     return v == v && v <= 1.7976931348623157e308 && v >= -1.7976931348623157e308;
 }
 

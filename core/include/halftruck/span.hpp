@@ -11,7 +11,9 @@ class Span {
 public:
     constexpr Span() = default;
     constexpr Span(T* data, std::size_t size) : data_(data), size_(size) {}
+    // Implicit on purpose, as std::span's: an array passes where a span is taken.
     template <std::size_t N>
+    // cppcheck-suppress noExplicitConstructor
     constexpr Span(T (&array)[N]) : data_(array), size_(N) {}
 
     constexpr T* data() const { return data_; }

@@ -131,6 +131,7 @@ public:
                 m.limit_raw = 0xfaff;
             else if (v >= 0.0)
                 m.limit_raw = static_cast<std::uint16_t>(v);  // rounded down
+            // cppcheck-suppress multiCondition ; not always true: NaN is neither
             else if (v < 0.0)
                 m.limit_raw = 0;
         }

@@ -29,6 +29,7 @@ template <typename Word>
 inline void advance_tick_count(Word& low, Word& high) {
     const std::uint32_t next = static_cast<std::uint32_t>(low) + 1u;
     low = next;
+    // cppcheck-suppress knownConditionTrueFalse ; it wraps, once in 2^32 ticks
     if (next == 0u) high = static_cast<std::uint32_t>(high) + 1u;
 }
 
@@ -39,6 +40,7 @@ inline std::uint64_t read_tick_count(const Word& low, const Word& high) {
         const std::uint32_t high_before = high;
         const std::uint32_t low_now = low;
         const std::uint32_t high_after = high;
+        // cppcheck-suppress knownConditionTrueFalse ; the handler may run between the reads
         if (high_before == high_after) return (static_cast<std::uint64_t>(high_after) << 32) | low_now;
     }
 }

@@ -11,6 +11,9 @@ HOST_PACKAGES=(cmake g++ make pkg-config libfftw3-dev libgtest-dev libgmock-dev 
 # for the footprint and stack-usage reports (scripts/lib/*.py).
 TARGET_PACKAGES=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm python3)
 
+# The static analysis of core/ and platform/ (scripts/lib/static_analysis.sh).
+ANALYSIS_PACKAGES=(clang-tidy cppcheck)
+
 # The libFuzzer targets need clang and its runtime.
 FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 

@@ -41,4 +41,9 @@ std::int32_t last(std::int32_t n) {
     return table[4] + total;
 }
 
+// expect clang-tidy: misc-no-recursion
+std::uint64_t factorial(std::uint64_t n) {
+    return n < 2 ? 1 : n * factorial(n - 1);
+}
+
 }  // namespace bad

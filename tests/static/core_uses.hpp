@@ -9,9 +9,9 @@
 #include <cstdint>
 
 #include "halftruck/halftruck.hpp"
+#include "halftruck/platform/can/j1939_node.hpp"
 #include "halftruck/platform/controller_loop.hpp"
 #include "halftruck/platform/controller_platform.hpp"
-#include "halftruck/platform/j1939_node.hpp"
 
 namespace halftruck::static_analysis {
 

@@ -19,14 +19,22 @@ from pathlib import Path
 NODE = re.compile(r'node: \{ title: "([^"]*)" label: "([^"]*)"')
 EDGE = re.compile(r'edge: \{ sourcename: "([^"]*)" targetname: "([^"]*)"')
 FRAME = re.compile(r'\\n(\d+) bytes \(([a-z,]+)\)$')
+# A link-time-optimised image's graph comes from its link (-dumpdir IMAGE.dir/lto/): a
+# function local to a partition is titled with the partition's temporary object
+# ("/tmp/ccX.ltrans0.o:systick_handler"), named apart by GCC where two clash (.lto_priv.N).
+LTRANS = re.compile(r'^[^"]*\.ltrans\d+\.o:')
 STEP = re.compile(r'model_step\(\)|RideSimulation<T>::step\(\)|::step\(\)')
 
 
 def read_graph(image_dir):
+    """The call graph of the .ci files under image_dir; of its lto/ folder alone where the image
+    was linked with LTO (the objects' own .ci files there are older builds')."""
     frames, names, qualifiers, edges = {}, {}, {}, {}
-    for ci in sorted(image_dir.rglob("*.ci")):
+    lto = image_dir / "lto"
+    for ci in sorted((lto if lto.is_dir() else image_dir).rglob("*.ci")):
         text = ci.read_text()
         for title, label in NODE.findall(text):
+            title = LTRANS.sub("", title)
             names.setdefault(title, label.split("\\n")[0])
             m = FRAME.search(label)
             if m:
@@ -34,7 +42,7 @@ def read_graph(image_dir):
                 qualifiers[title] = m.group(2)
                 names[title] = label.split("\\n")[0]
         for source, target in EDGE.findall(text):
-            edges.setdefault(source, set()).add(target)
+            edges.setdefault(LTRANS.sub("", source), set()).add(LTRANS.sub("", target))
     return frames, names, qualifiers, edges
 
 

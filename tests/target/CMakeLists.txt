@@ -82,9 +82,16 @@ check_ipo_supported(RESULT firmware_lto OUTPUT firmware_lto_why LANGUAGES C CXX)
 if(NOT firmware_lto)
   message(FATAL_ERROR "the firmware links with LTO, which this toolchain cannot: ${firmware_lto_why}")
 endif()
+# With LTO the code is generated at the link: its stack frames and call graph
+# (what stack_usage.py reads) come from there, into IMAGE.dir/lto/, emptied
+# before each link so that no older partition's graph is left in it.
 function(halftruck_firmware_build target)
   target_compile_options(${target} PRIVATE ${firmware_options})
   set_property(TARGET ${target} PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
+  set(dump ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${target}.dir/lto)
+  target_link_options(${target} PRIVATE -fstack-usage -fcallgraph-info=su -dumpdir ${dump}/)
+  add_custom_command(TARGET ${target} PRE_LINK COMMAND ${CMAKE_COMMAND} -E rm -rf ${dump}
+                     COMMAND ${CMAKE_COMMAND} -E make_directory ${dump})
 endfunction()
 halftruck_firmware_build(monitor_firmware)
 qemu_run_logged(qemu_firmware monitor_firmware)

@@ -3,12 +3,16 @@ include(GoogleTest)
 
 # Under ThreadSanitizer (preset host-tsan) only the tests of the code that runs
 # on threads: the map builder's window searches (host/map_builder_test.cpp),
-# the limit search's lanes on 1 to 3 threads (host/batched_limit_test.cpp) and
-# `halftruck map` run as a user runs it, on 1 to 3 threads (cli/map_cli_test.cpp).
+# the limit search's lanes on 1 to 3 threads (host/batched_limit_test.cpp),
+# the sweep's speeds on 1 to 3 threads (host/sweep_threads_test.cpp), and
+# `halftruck map` and `halftruck sweep` run as a user runs them, on 1 to 3
+# threads (cli/map_cli_test.cpp, cli/sweep_threads_cli_test.cpp).
 if(HALFTRUCK_TSAN)
   add_executable(thread_tests ${CMAKE_CURRENT_SOURCE_DIR}/host/map_builder_test.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/host/batched_limit_test.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/host/sweep_threads_test.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_cli_test.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_threads_cli_test.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_runner.cpp)
   target_link_libraries(thread_tests PRIVATE halftruck_host GTest::gtest_main)
   target_include_directories(thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)

@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <thread>
 
 #include "cli/command_line.hpp"
 #include "cli/commands.hpp"
@@ -34,6 +36,7 @@ std::vector<OptionSpec> sweep_options() {
          "draw the RCL and ISO 2631-1's MTVV and aw (as levels) against speed with both limits (gnuplot; PNG "
          "or SVG by the name)"},
         {"json", false, false, "", "print one JSON object instead of the table"},
+        {"threads", true, false, "N", "threads running the speeds (default: the machine's cores)"},
         {"help", false, false, "", "show this help"},
     };
     own.insert(own.end(), rest.begin(), rest.end());
@@ -57,6 +60,15 @@ double required(const ParsedOptions& options, const char* name) {
     return *v;
 }
 
+// --threads N, a whole 1 to 1024; the machine's cores without it.
+unsigned threads_from(const ParsedOptions& options) {
+    const auto threads = options.number("threads");
+    if (!threads) return std::max(1u, std::thread::hardware_concurrency());
+    if (!(*threads >= 1.0 && *threads <= 1024.0) || std::floor(*threads) != *threads)
+        throw InputError("sweep: --threads " + *options.value("threads") + ": expected a whole 1 to 1024");
+    return static_cast<unsigned>(*threads);
+}
+
 std::string class_of(double rcl_db) {
     return comfort_class_name(comfort_class_of_db(rcl_db));
 }
@@ -77,6 +89,7 @@ int sweep_command(const std::vector<std::string>& args) {
     const bool iso = config.metric == ComfortMetric::iso2631;
     const HostRoad road = road_from(options);
     for (const char* name : {"from-kmh", "to-kmh"}) require_plausible_speed(options, name);
+    const unsigned threads = threads_from(options);
     const auto speeds = sweep_speeds(required(options, "from-kmh"), required(options, "to-kmh"),
                                      required(options, "step-kmh"));
     if (config.scalar == Scalar::fixed_point) {
@@ -89,7 +102,7 @@ int sweep_command(const std::vector<std::string>& args) {
     if (const auto png = options.value("plot")) check_plot_target(*png);
     std::optional<OutputFile> csv;
     if (const auto out = options.value("out")) csv.emplace(*out);
-    const auto points = run_sweep(road, config, speeds, terminal_progress_bar("sweep"));
+    const auto points = run_sweep(road, config, speeds, terminal_progress_bar("sweep"), threads);
 
     if (csv) {
         csv->print(

@@ -9,9 +9,10 @@
 namespace halftruck::host {
 
 namespace {
-// One tool run is one thread: a plain counter, reset at the start of each run.
+// A run stays on one thread, and a sweep runs its speeds on several at once:
+// a counter per thread, reset at the start of each run.
 std::uint64_t& saturations() {
-    static std::uint64_t n = 0;
+    thread_local std::uint64_t n = 0;
     return n;
 }
 }  // namespace

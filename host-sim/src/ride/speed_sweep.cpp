@@ -2,8 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <mutex>
+#include <system_error>
+#include <thread>
 
 #include "cli/input_error.hpp"
 #include "io/input_text.hpp"
@@ -36,26 +42,71 @@ void plan_sweep(const HostRoad& road, const RideRunConfig& base, const std::vect
     }
 }
 
+namespace {
+
+SweepPoint run_one_speed(const HostRoad& road, const RideRunConfig& base, double speed_kmh) {
+    RideRunConfig config = base;
+    config.speed_kmh = speed_kmh;
+    SweepPoint point;
+    point.speed_kmh = speed_kmh;
+    const RideRunInfo info = run_ride(road, config, [&](const RideSample& s) {
+        point.peak_acc_mps2 = std::max(point.peak_acc_mps2, std::fabs(s.eval.comfort_acc_mps2));
+        point.peak_rcl_db = s.peak_rcl_db;
+        point.overall_rcl_db = s.overall_rcl_db;
+        point.iso = s.iso;
+    });
+    point.steps = info.steps;
+    point.saturations = info.saturations;
+    return point;
+}
+
+}  // namespace
+
 std::vector<SweepPoint> run_sweep(const HostRoad& road, const RideRunConfig& base,
-                                  const std::vector<double>& speeds, const SweepProgress& progress) {
+                                  const std::vector<double>& speeds, const SweepProgress& progress,
+                                  unsigned threads) {
     plan_sweep(road, base, speeds);  // a bad speed fails before the first run
-    std::vector<SweepPoint> points;
-    for (double v : speeds) {
-        RideRunConfig config = base;
-        config.speed_kmh = v;
-        SweepPoint point;
-        point.speed_kmh = v;
-        const RideRunInfo info = run_ride(road, config, [&](const RideSample& s) {
-            point.peak_acc_mps2 = std::max(point.peak_acc_mps2, std::fabs(s.eval.comfort_acc_mps2));
-            point.peak_rcl_db = s.peak_rcl_db;
-            point.overall_rcl_db = s.overall_rcl_db;
-            point.iso = s.iso;
-        });
-        point.steps = info.steps;
-        point.saturations = info.saturations;
-        points.push_back(point);
-        if (progress) progress(points.size(), speeds.size());
+    const std::size_t n = speeds.size();
+    std::vector<SweepPoint> points(n);
+    std::vector<std::exception_ptr> errors(n);
+    // Speeds are taken in order; after an error none is started, but every
+    // lower speed was taken already and finishes, so the first error by speed
+    // order is the one a run one speed after another would have met.
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    std::mutex progress_mutex;
+    std::size_t done = 0;
+    const auto worker = [&]() {
+        // `failed` is checked before a speed is taken, never after: a speed taken always runs.
+        while (!failed) {
+            const std::size_t i = next++;
+            if (i >= n) break;
+            try {
+                points[i] = run_one_speed(road, base, speeds[i]);
+                if (progress) {
+                    const std::lock_guard<std::mutex> lock(progress_mutex);
+                    progress(++done, n);
+                }
+            } catch (...) {
+                errors[i] = std::current_exception();
+                failed = true;
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    const std::size_t wanted = std::min<std::size_t>(std::max(threads, 1u), n);
+    pool.reserve(wanted);  // before any thread starts: emplace_back then throws only for the thread
+    for (std::size_t t = 1; t < wanted; ++t) {
+        try {
+            pool.emplace_back(worker);
+        } catch (const std::system_error&) {
+            break;  // no more threads to be had: the ones running share the speeds, the points are the same
+        }
     }
+    worker();
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(e);
     return points;
 }
 

@@ -27,11 +27,15 @@ std::vector<double> sweep_speeds(double from_kmh, double to_kmh, double step_kmh
 // Checks every speed's set-up (InputError naming the problem) without running.
 void plan_sweep(const HostRoad& road, const RideRunConfig& base, const std::vector<double>& speeds);
 
-// Called after each speed with (done, total).
+// Called after each speed with (done, total), from one thread at a time.
 using SweepProgress = std::function<void(std::size_t, std::size_t)>;
 
+// One run per speed on up to `threads` threads (0: one), each speed the core's
+// own run, so the points (in speed order) are the same for any thread count.
+// An error in a run is rethrown here, the lowest speed's first.
 std::vector<SweepPoint> run_sweep(const HostRoad& road, const RideRunConfig& base,
-                                  const std::vector<double>& speeds, const SweepProgress& progress = {});
+                                  const std::vector<double>& speeds, const SweepProgress& progress = {},
+                                  unsigned threads = 1);
 
 // A bar on stderr, drawn only when stderr is a terminal.
 SweepProgress terminal_progress_bar(const std::string& label);

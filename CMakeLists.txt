@@ -12,6 +12,19 @@ option(HALFTRUCK_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HALFTRUCK_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(HALFTRUCK_TSAN "Build the threaded code and its tests under ThreadSanitizer" OFF)
 option(HALFTRUCK_UNITY_BUILD "Compile the host library and the test suites in batches of 8 sources (unity build)" ON)
+# A static `halftruck` starts in about 1.7 ms of CPU, a dynamic one in about 10
+# (the loader's relocations and page faults; docs/performance.md). The
+# sanitizers' runtimes want a dynamic executable, so off under them.
+if(HALFTRUCK_SANITIZE OR HALFTRUCK_TSAN OR HALFTRUCK_FUZZ)
+  set(halftruck_static_default OFF)
+else()
+  set(halftruck_static_default ON)
+endif()
+option(HALFTRUCK_STATIC_TOOL "Link the halftruck tool statically (glibc, libstdc++, FFTW)" ${halftruck_static_default})
+if(HALFTRUCK_STATIC_TOOL AND (HALFTRUCK_SANITIZE OR HALFTRUCK_TSAN OR HALFTRUCK_FUZZ))
+  message(FATAL_ERROR "HALFTRUCK_STATIC_TOOL cannot be ON with a sanitizer (HALFTRUCK_SANITIZE, HALFTRUCK_TSAN, "
+                      "HALFTRUCK_FUZZ): their runtimes need a dynamically linked tool")
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

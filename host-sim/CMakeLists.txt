@@ -8,7 +8,22 @@ target_include_directories(halftruck_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
 # FFTW (Debian's libfftw3-dev), found through pkg-config: ISO 8608 roads by one inverse FFT.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
-target_link_libraries(halftruck_host PUBLIC halftruck_core halftruck_platform PRIVATE PkgConfig::FFTW3)
+target_link_libraries(halftruck_host PUBLIC halftruck_core halftruck_platform)
+if(HALFTRUCK_STATIC_TOOL)
+  # The static tool needs FFTW's archive (pkg-config's target names the shared
+  # library). Debian builds it position-independent, so the dynamically linked
+  # tests and benchmarks take it too.
+  find_library(HALFTRUCK_FFTW3_STATIC NAMES libfftw3.a HINTS ${FFTW3_LIBRARY_DIRS} ${FFTW3_STATIC_LIBRARY_DIRS})
+  if(NOT HALFTRUCK_FFTW3_STATIC)
+    message(FATAL_ERROR "HALFTRUCK_STATIC_TOOL: FFTW's static library libfftw3.a was not found (Debian: "
+                        "apt-get install libfftw3-dev); configure with -DHALFTRUCK_STATIC_TOOL=OFF for a "
+                        "dynamically linked tool")
+  endif()
+  target_include_directories(halftruck_host PRIVATE ${FFTW3_INCLUDE_DIRS})
+  target_link_libraries(halftruck_host PRIVATE ${HALFTRUCK_FFTW3_STATIC} m)
+else()
+  target_link_libraries(halftruck_host PRIVATE PkgConfig::FFTW3)
+endif()
 # Where `halftruck parity` finds the bundled Belgian-block track by default.
 target_compile_definitions(halftruck_host PRIVATE HALFTRUCK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
@@ -33,6 +48,12 @@ target_link_libraries(halftruck_host PUBLIC Threads::Threads)
 
 add_executable(halftruck src/cli/main.cpp)
 target_link_libraries(halftruck PRIVATE halftruck_host)
+if(HALFTRUCK_STATIC_TOOL)
+  # No dynamic loader at start (docs/performance.md, "the whole process"); the
+  # tool calls nothing of glibc that needs shared objects at run time (no
+  # getpwnam, dlopen or locales: the link would warn). -pthread for std::thread.
+  target_link_options(halftruck PRIVATE -static -pthread)
+endif()
 
 if(HALFTRUCK_BENCHMARKS)
   find_package(benchmark REQUIRED)

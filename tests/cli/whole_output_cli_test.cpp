@@ -242,14 +242,18 @@ TEST(WholeOutput, AFifoGetsTheWholeRunAndAPlotIsNotProbedIntoIt) {
 namespace halftruck::test {
 namespace {
 
-TEST(WholeOutput, CtrlCWhileGnuplotDrawsLeavesNoScratchFiles) {
-    // A gnuplot that never finishes (a script first on PATH), so that the
-    // interrupt comes while the plot's scratch directory exists, every time.
-    const std::string dir = fresh_dir("plot_interrupted");
+// Runs the tool with `args` (the plot's path last) against a gnuplot that never
+// finishes (a script first on PATH), interrupts it while the plot's scratch
+// directory exists, and checks that nothing is left: not the scratch files,
+// not the plot.
+void interrupt_while_drawing(const std::string& name, std::vector<std::string> args) {
+    const std::string dir = fresh_dir(name);
     std::filesystem::create_directories(dir + "/bin");
     std::filesystem::create_directories(dir + "/tmp");
     write_text(dir + "/bin/gnuplot", "#!/bin/sh\nexec sleep 60\n");
     std::filesystem::permissions(dir + "/bin/gnuplot", std::filesystem::perms::owner_all);
+    const std::string plot = dir + "/plot.png";
+    args.push_back(plot);
     const pid_t pid = ::fork();
     if (pid == 0) {
         ::setpgid(0, 0);  // the tool and its gnuplot in a group of their own, for the clean-up
@@ -257,9 +261,10 @@ TEST(WholeOutput, CtrlCWhileGnuplotDrawsLeavesNoScratchFiles) {
         ::setenv("PATH", (dir + "/bin:" + std::getenv("PATH")).c_str(), 1);
         ::setenv("TMPDIR", (dir + "/tmp").c_str(), 1);
         ::freopen("/dev/null", "w", stdout);
-        ::execl(HALFTRUCK_BIN, HALFTRUCK_BIN, "sweep", "--road", "half-sine:height=0.05,length=1",
-                "--from-kmh", "10", "--to-kmh", "30", "--step-kmh", "10", "--plot",
-                (dir + "/sweep.png").c_str(), static_cast<char*>(nullptr));
+        std::vector<char*> argv{const_cast<char*>(HALFTRUCK_BIN)};
+        for (std::string& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        ::execv(HALFTRUCK_BIN, argv.data());
         ::_exit(127);
     }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -268,16 +273,27 @@ TEST(WholeOutput, CtrlCWhileGnuplotDrawsLeavesNoScratchFiles) {
         drawing = !names_in(dir + "/tmp").empty();
         if (!drawing) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    EXPECT_TRUE(drawing) << "the plot's scratch directory never appeared in $TMPDIR";
+    EXPECT_TRUE(drawing) << name << ": the plot's scratch directory never appeared in $TMPDIR";
     std::this_thread::sleep_for(std::chrono::milliseconds(200));  // its files written, gnuplot started
     ::kill(pid, SIGINT);
     int status = 0;
     ::waitpid(pid, &status, 0);
     ::kill(-pid, SIGKILL);  // the stand-in gnuplot
-    ASSERT_TRUE(WIFSIGNALED(status));
-    EXPECT_EQ(WTERMSIG(status), SIGINT);
-    EXPECT_EQ(names_in(dir + "/tmp"), std::vector<std::string>{});
-    EXPECT_FALSE(std::filesystem::exists(dir + "/sweep.png"));
+    ASSERT_TRUE(WIFSIGNALED(status)) << name;
+    EXPECT_EQ(WTERMSIG(status), SIGINT) << name;
+    EXPECT_EQ(names_in(dir + "/tmp"), std::vector<std::string>{}) << name;
+    EXPECT_FALSE(std::filesystem::exists(plot)) << name;
+}
+
+TEST(WholeOutput, CtrlCWhileGnuplotDrawsLeavesNoScratchFiles) {
+    interrupt_while_drawing("plot_interrupted_sweep",
+                            {"sweep", "--road", "half-sine:height=0.05,length=1", "--from-kmh", "10",
+                             "--to-kmh", "30", "--step-kmh", "10", "--plot"});
+    // The map's and the IRI's plots, their data files (profile, limits, IRI) included.
+    interrupt_while_drawing("plot_interrupted_map",
+                            {"map", "--route-file", obstacle_route_csv(), "--truck", "damped", "--plot"});
+    interrupt_while_drawing("plot_interrupted_iri",
+                            {"road", "iri", obstacle_route_csv(), "--segment-m", "50", "--plot"});
 }
 
 }  // namespace

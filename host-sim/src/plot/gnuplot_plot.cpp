@@ -31,47 +31,19 @@ std::string shown(const std::string& text) {
     return out + "'";
 }
 
-// The temporary files of one plot, all named by us: the user's file names
-// never reach the script, only the titles shown, through shown().
-// In $TMPDIR (else /tmp); removed when the plot is done, and by the signal
-// handlers when the tool is interrupted (Ctrl-C while gnuplot draws).
-struct PlotFiles {
-    std::string dir, data, script, image, log;
-    std::vector<std::unique_ptr<RemovedOnSignal>> on_signal;
-    PlotFiles() {
-        const char* tmp = std::getenv("TMPDIR");
-        std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/halftruck-plot-XXXXXX";
-        if (::mkdtemp(pattern.data())) dir = pattern;
-        data = dir + "/data.txt";
-        script = dir + "/plot.gp";
-        image = dir + "/plot.out";
-        log = dir + "/gnuplot.log";
-        if (dir.empty()) return;
-        on_signal.push_back(std::make_unique<RemovedOnSignal>(dir, RemovedOnSignal::Kind::directory));
-        for (const std::string* f : {&data, &script, &image, &log})
-            on_signal.push_back(std::make_unique<RemovedOnSignal>(*f, RemovedOnSignal::Kind::file));
-    }
-    ~PlotFiles() {
-        for (const std::string* f : {&data, &script, &image, &log}) std::remove(f->c_str());
-        if (!dir.empty()) ::rmdir(dir.c_str());
-    }
-    PlotFiles(const PlotFiles&) = delete;
-    PlotFiles& operator=(const PlotFiles&) = delete;
-};
-
 // gnuplot on our script, without a shell, its output in the log. The exit
 // status, or -1 when it could not be run.
-int run_gnuplot(const PlotFiles& files) {
+int run_gnuplot(const std::string& script_path, const std::string& log_path) {
     const pid_t pid = ::fork();
     if (pid < 0) return -1;
     if (pid == 0) {
         const int in = ::open("/dev/null", O_RDONLY);
-        const int log = ::open(files.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
         if (in < 0 || log < 0) ::_exit(127);
         ::dup2(in, 0);
         ::dup2(log, 1);  // never onto our stdout: it may carry --json
         ::dup2(log, 2);
-        ::execlp("gnuplot", "gnuplot", files.script.c_str(), static_cast<char*>(nullptr));
+        ::execlp("gnuplot", "gnuplot", script_path.c_str(), static_cast<char*>(nullptr));
         ::_exit(127);
     }
     int status = 0;
@@ -103,6 +75,51 @@ bool read_whole(const std::string& path, std::string& bytes) {
 }
 
 }  // namespace
+
+PlotWorkspace::PlotWorkspace() {
+    const char* tmp = std::getenv("TMPDIR");
+    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/halftruck-plot-XXXXXX";
+    if (!::mkdtemp(pattern.data()))
+        throw InputError(std::string("cannot draw a plot: no temporary directory: ") + std::strerror(errno));
+    dir_ = pattern;
+    on_signal_.push_back(std::make_unique<RemovedOnSignal>(dir_, RemovedOnSignal::Kind::directory));
+    script_ = file("plot.gp");
+    image_ = file("plot.out");
+    log_ = file("gnuplot.log");
+}
+
+PlotWorkspace::~PlotWorkspace() {
+    for (const std::string& f : files_) std::remove(f.c_str());
+    ::rmdir(dir_.c_str());
+}
+
+std::string PlotWorkspace::file(const std::string& name) {
+    files_.push_back(dir_ + "/" + name);
+    on_signal_.push_back(std::make_unique<RemovedOnSignal>(files_.back(), RemovedOnSignal::Kind::file));
+    return files_.back();
+}
+
+void draw_plot(const PlotWorkspace& ws, const std::string& script, const std::string& path) {
+    const PlotFormat format = plot_format_of(path);
+    const std::string what = "cannot draw " + text::quote(path);
+    {
+        std::ofstream out(ws.script());
+        out << script << "unset output\n";  // closes the image before gnuplot exits
+        if (!out.flush()) throw InputError(what + ": cannot write its gnuplot script");
+    }
+    const int status = run_gnuplot(ws.script(), ws.log());
+    if (status != 0) {
+        const std::string complaint = first_complaint(ws.log());
+        throw InputError("gnuplot failed drawing " + text::quote(path) +
+                         (complaint.empty() ? "" : ": " + complaint));
+    }
+    // Only a plot gnuplot really wrote is copied to where the user asked.
+    std::string bytes;
+    if (!read_whole(ws.image(), bytes) || !is_plot_file(format, bytes))
+        throw InputError(what + ": gnuplot exited without writing a" +
+                         (format == PlotFormat::svg ? "n " : " ") + plot_format_name(format));
+    write_whole_file(path, bytes);
+}
 
 PlotFormat plot_format_of(const std::string& path) {
     const auto dot = path.find_last_of('.');
@@ -149,51 +166,34 @@ void check_plot_target(const std::string& png_path) {
 void write_plot(const PlotSpec& spec, const std::string& png_path) {
     check_plot_target(png_path);
     const PlotFormat format = plot_format_of(png_path);
-    const std::string what = "cannot draw " + text::quote(png_path);
-    const PlotFiles files;
-    if (files.dir.empty()) throw InputError(what + ": no temporary directory: " + std::strerror(errno));
+    PlotWorkspace ws;
+    const std::string data_path = ws.file("data.txt");
     {
-        std::ofstream data(files.data);
+        std::ofstream data(data_path);
         data.precision(10);
         for (const PlotSeries& s : spec.series) {
             for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
                 data << s.x[i] << ' ' << s.y[i] << '\n';
             data << "\n\n";  // a blank pair of lines separates gnuplot data sets
         }
-        if (!data.flush()) throw InputError(what + ": cannot write its data");
+        if (!data.flush())
+            throw InputError("cannot draw " + text::quote(png_path) + ": cannot write its data");
     }
     std::string script = plot_terminal(format, spec.width_px, spec.height_px);
-    script += "set output '" + files.image + "'\n";
+    script += "set output '" + ws.image() + "'\n";
     script += "set title " + shown(spec.title) + "\n";
     script += "set xlabel " + shown(spec.x_label) + "\nset ylabel " + shown(spec.y_label) + "\n";
     script += "set grid\nset key outside right top\n";
     script += "plot ";
     for (std::size_t i = 0; i < spec.series.size(); ++i) {
-        script += (i ? ", " : "") + std::string("'") + files.data + "' index " + std::to_string(i) +
-                  " with " + spec.series[i].style + " lw 2 title " + shown(spec.series[i].title);
+        script += (i ? ", " : "") + std::string("'") + data_path + "' index " + std::to_string(i) + " with " +
+                  spec.series[i].style + " lw 2 title " + shown(spec.series[i].title);
     }
     for (double y : spec.horizontal_lines)
         script += ", " + std::to_string(y) + " with lines dt 2 lw 2 lc rgb 'red' title " +
                   shown(spec.horizontal_label);
-    script += "\nunset output\n";  // closes the file before gnuplot exits
-    {
-        std::ofstream out(files.script);
-        out << script;
-        if (!out.flush()) throw InputError(what + ": cannot write its gnuplot script");
-    }
-
-    const int status = run_gnuplot(files);
-    if (status != 0) {
-        const std::string complaint = first_complaint(files.log);
-        throw InputError("gnuplot failed drawing " + text::quote(png_path) +
-                         (complaint.empty() ? "" : ": " + complaint));
-    }
-    // Only a plot gnuplot really wrote is copied to where the user asked.
-    std::string png;
-    if (!read_whole(files.image, png) || !is_plot_file(format, png))
-        throw InputError(what + ": gnuplot exited without writing a" +
-                         (format == PlotFormat::svg ? "n " : " ") + plot_format_name(format));
-    write_whole_file(png_path, png);
+    script += "\n";
+    draw_plot(ws, script, png_path);
 }
 
 std::string gnuplot_plain(const std::string& text) {

@@ -2,8 +2,12 @@
 // temporary file. Missing gnuplot is a clear error, never a silent no-plot.
 #pragma once
 
+#include <deque>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "io/whole_file.hpp"
 
 namespace halftruck::host {
 
@@ -47,6 +51,36 @@ void write_plot(const PlotSpec& spec, const std::string& path);
 void check_plot_target(const std::string& path);
 
 bool gnuplot_available();
+
+// The temporary files a plot is drawn through, in $TMPDIR (else /tmp), every
+// name ours (the user's file names never reach a gnuplot script): removed when
+// the plot is done, and by the signal handlers when the tool is interrupted
+// (Ctrl-C while gnuplot draws). InputError when no directory can be made.
+class PlotWorkspace {
+public:
+    PlotWorkspace();
+    ~PlotWorkspace();
+    PlotWorkspace(const PlotWorkspace&) = delete;
+    PlotWorkspace& operator=(const PlotWorkspace&) = delete;
+    // One more file in the workspace (a data file of the plot's), removed with the rest.
+    std::string file(const std::string& name);
+    const std::string& image() const { return image_; }  // where the script sets its output
+    const std::string& script() const { return script_; }
+    const std::string& log() const { return log_; }
+
+private:
+    std::string dir_, script_, image_, log_;
+    // A deque: the signal handlers hold each name's characters by address, and
+    // a deque's elements stay where they are as it grows.
+    std::deque<std::string> files_;
+    std::vector<std::unique_ptr<RemovedOnSignal>> on_signal_;
+};
+
+// Runs gnuplot on `script` (which must draw into ws.image()) without a shell,
+// then writes its image to `path` once it is a whole file of the format the
+// name asks for. InputError naming `path` and quoting gnuplot's first complaint
+// when gnuplot fails or writes no such file.
+void draw_plot(const PlotWorkspace& ws, const std::string& script, const std::string& path);
 
 // Printable ASCII but quotes and backslashes, at most 120 characters: safe
 // inside a gnuplot '...' string (a title naming the user's file).

@@ -1,9 +1,6 @@
 #include "plot/iri_plot.hpp"
 
-#include <stdlib.h>
-
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 
 #include "cli/input_error.hpp"
@@ -12,30 +9,12 @@
 
 namespace halftruck::host {
 
-namespace {
-
-struct ScratchDir {
-    std::string path;
-    ScratchDir() {
-        char name[] = "/tmp/halftruck-iri-XXXXXX";
-        if (::mkdtemp(name) == nullptr) throw InputError("cannot create a temporary directory for the plot");
-        path = name;
-    }
-    ~ScratchDir() {
-        std::error_code ignored;
-        std::filesystem::remove_all(path, ignored);
-    }
-};
-
-}  // namespace
-
 void write_iri_plot(const RoadProfile& profile, const IriResult& iri, const std::string& road_name,
                     const std::vector<LimitSegment>& limits, const std::string& plot_path) {
-    const ScratchDir dir;
     const PlotFormat format = plot_format_of(plot_path);
-    const std::string profile_data = dir.path + "/profile.dat", iri_data = dir.path + "/iri.dat";
-    const std::string limit_data = dir.path + "/limit.dat";
-    const std::string out_tmp = dir.path + "/iri.out", log_path = dir.path + "/gnuplot.log";
+    PlotWorkspace ws;
+    const std::string profile_data = ws.file("profile.dat"), iri_data = ws.file("iri.dat");
+    const std::string limit_data = ws.file("limit.dat");
     const auto& x = profile.distance_m;
     {
         std::ofstream out(profile_data);
@@ -57,7 +36,7 @@ void write_iri_plot(const RoadProfile& profile, const IriResult& iri, const std:
             out << s.from_m << ' ' << s.limit_kmh << '\n' << s.to_m << ' ' << s.limit_kmh << '\n';
     }
     std::string script = plot_terminal(format, 1400, limits.empty() ? 800 : 1100);
-    script += "set output '" + out_tmp + "'\n";
+    script += "set output '" + ws.image() + "'\n";
     char title[256];
     std::snprintf(title, sizeof title, "IRI of %s: %.2f m/km overall (ASTM E1926, 80 km/h)",
                   gnuplot_plain(road_name).c_str(), iri.iri_m_per_km);
@@ -76,22 +55,7 @@ void write_iri_plot(const RoadProfile& profile, const IriResult& iri, const std:
         script += "plot '" + limit_data + "' with lines lw 2 title 'comfort limit (map)'\n";
     }
     script += "unset multiplot\n";
-    std::FILE* pipe = ::popen(("gnuplot >'" + log_path + "' 2>&1").c_str(), "w");
-    if (!pipe) throw InputError("cannot draw " + gnuplot_plain(plot_path) + ": cannot start gnuplot");
-    std::fputs(script.c_str(), pipe);
-    const int status = ::pclose(pipe);
-    std::error_code error;
-    if (status != 0 || !std::filesystem::is_regular_file(out_tmp, error) || !is_plot_file(format, [&] {
-            const std::vector<std::uint8_t> bytes = read_binary_file(out_tmp);
-            return std::string(bytes.begin(), bytes.end());
-        }())) {
-        std::string complaint;
-        std::ifstream log(log_path);
-        std::getline(log, complaint);
-        throw InputError("gnuplot drew no plot for '" + gnuplot_plain(plot_path) + "'" +
-                         (complaint.empty() ? "" : ": " + gnuplot_plain(complaint)));
-    }
-    write_binary_file(plot_path, read_binary_file(out_tmp));
+    draw_plot(ws, script, plot_path);
 }
 
 }  // namespace halftruck::host

@@ -1,10 +1,6 @@
 #include "plot/map_plot.hpp"
 
-#include <stdlib.h>
-#include <unistd.h>
-
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 
 #include "cli/input_error.hpp"
@@ -13,29 +9,11 @@
 
 namespace halftruck::host {
 
-namespace {
-
-struct TempDir {
-    std::string path;
-    TempDir() {
-        char name[] = "/tmp/halftruck-map-XXXXXX";
-        if (::mkdtemp(name) == nullptr) throw InputError("cannot create a temporary directory for the plot");
-        path = name;
-    }
-    ~TempDir() {
-        std::error_code ignored;
-        std::filesystem::remove_all(path, ignored);
-    }
-};
-
-}  // namespace
-
 void write_map_plot(const RouteMap& map, const CompactRoute& route, const std::string& route_name,
                     const std::string& png_path) {
-    const TempDir dir;
-    const std::string profile_path = dir.path + "/profile.dat", limits_path = dir.path + "/limits.dat";
     const PlotFormat format = plot_format_of(png_path);
-    const std::string png_tmp = dir.path + "/map.out", log_path = dir.path + "/gnuplot.log";
+    PlotWorkspace ws;
+    const std::string profile_path = ws.file("profile.dat"), limits_path = ws.file("limits.dat");
     {
         std::ofstream out(profile_path);
         out.precision(10);
@@ -58,7 +36,7 @@ void write_map_plot(const RouteMap& map, const CompactRoute& route, const std::s
         }
     }
     std::string script = plot_terminal(format, 1400, 800);
-    script += "set output '" + png_tmp + "'\n";
+    script += "set output '" + ws.image() + "'\n";
     char judged[96];  // the measure the limits were searched by
     if (map.metric == ComfortMetric::iso2631)
         std::snprintf(judged, sizeof judged, "ISO 2631-1 MTVV at most %g m/s^2", map.threshold);
@@ -81,22 +59,7 @@ void write_map_plot(const RouteMap& map, const CompactRoute& route, const std::s
                   " with lines lw 2 title '" + title + "'";
     }
     script += "\nunset multiplot\n";
-    std::FILE* pipe = ::popen(("gnuplot >'" + log_path + "' 2>&1").c_str(), "w");
-    if (!pipe) throw InputError("cannot draw " + gnuplot_plain(png_path) + ": cannot start gnuplot");
-    std::fputs(script.c_str(), pipe);
-    const int status = ::pclose(pipe);
-    std::error_code error;
-    if (status != 0 || !std::filesystem::is_regular_file(png_tmp, error) || !is_plot_file(format, [&] {
-            const std::vector<std::uint8_t> bytes = read_binary_file(png_tmp);
-            return std::string(bytes.begin(), bytes.end());
-        }())) {
-        std::string complaint;
-        std::ifstream log(log_path);
-        std::getline(log, complaint);
-        throw InputError("gnuplot drew no plot for '" + gnuplot_plain(png_path) + "'" +
-                         (complaint.empty() ? "" : ": " + gnuplot_plain(complaint)));
-    }
-    write_binary_file(png_path, read_binary_file(png_tmp));
+    draw_plot(ws, script, png_path);
 }
 
 }  // namespace halftruck::host

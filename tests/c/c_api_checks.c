@@ -33,23 +33,31 @@ int check_identity(report_fn report, const char* expected_version, const char* e
     return failed;
 }
 
+/* What every drive must give, whatever it is judged by: a clean run that warns
+ * before the hump, within the ECU's budget, every tick naming the metric. */
+static int check_drive_common(report_fn report, const drive_result* r) {
+    int failed = 0;
+    CHECK(r->init_status == HALFTRUCK_OK);
+    CHECK(r->worst_step_status == HALFTRUCK_OK);
+    CHECK(r->warned_before_hump);
+    CHECK(r->fault_ticks == 0);
+    CHECK(r->max_steps_per_tick <= 25);
+    CHECK(r->outputs_metric_matched);
+    return failed;
+}
+
 /* The drive warns before the hump, within the tick's budget, with no fault.
  * The limit ahead when it warns is no lower than the hump's (25.3 km/h, less
  * the ECU search's 0.5 km/h resolution) and below the truck's 36 km/h less
  * the 2 km/h margin: the band search asks only about the speeds the truck
  * can reach, and a bound below them is answer enough to warn. */
 int check_drive(report_fn report) {
-    int failed = 0;
     drive_result r;
+    int failed;
     drive_run(&drive_monitor, HALFTRUCK_METRIC_RCL, &r);
-    CHECK(r.init_status == HALFTRUCK_OK);
-    CHECK(r.worst_step_status == HALFTRUCK_OK);
-    CHECK(r.warned_before_hump);
+    failed = check_drive_common(report, &r);
     CHECK(r.warning_on_x_m > 0.0);
     CHECK(r.limit_at_warning_kmh >= 25.3 - 0.5 && r.limit_at_warning_kmh <= 36.0 - 2.0);
-    CHECK(r.fault_ticks == 0);
-    CHECK(r.max_steps_per_tick <= 25);
-    CHECK(r.outputs_metric_matched);
     CHECK(r.max_predicted_wk_rms_mps2 == 0.0);
     return failed;
 }
@@ -64,16 +72,11 @@ int check_drive(report_fn report) {
  * 0.315 m/s^2. */
 #define ISO_HUMP_LIMIT_KMH 28.3
 int check_iso_drive(report_fn report) {
-    int failed = 0;
     drive_result r;
+    int failed;
     drive_run(&drive_monitor, HALFTRUCK_METRIC_ISO2631, &r);
-    CHECK(r.init_status == HALFTRUCK_OK);
-    CHECK(r.worst_step_status == HALFTRUCK_OK);
-    CHECK(r.warned_before_hump);
+    failed = check_drive_common(report, &r);
     CHECK(r.limit_at_warning_kmh >= ISO_HUMP_LIMIT_KMH - 0.5 && r.limit_at_warning_kmh < 36.0 + 2.0);
-    CHECK(r.fault_ticks == 0);
-    CHECK(r.max_steps_per_tick <= 25);
-    CHECK(r.outputs_metric_matched);
     CHECK(r.max_predicted_wk_rms_mps2 > 0.315);
     return failed;
 }

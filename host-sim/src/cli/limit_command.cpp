@@ -93,12 +93,7 @@ int limit_command(const std::vector<std::string>& args) {
     sweep.resolution_kmh = positive_or(options, "resolution-kmh", sweep.resolution_kmh);
     LimitSearchRun how;
     how.lanes = !options.has("scalar-search");
-    if (const auto threads = options.number("threads")) {
-        if (!(*threads >= 1.0 && *threads <= 1024.0) || std::floor(*threads) != *threads)
-            throw InputError("limit: --threads " + *options.value("threads") +
-                             ": expected a whole 1 to 1024");
-        how.threads = static_cast<unsigned>(*threads);
-    }
+    how.threads = threads_from(options);
     const LimitResult r = find_comfort_limit(road, config, sweep, how);
 
     if (options.has("json")) {

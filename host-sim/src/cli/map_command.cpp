@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
-#include <thread>
 
 #include "cli/command_line.hpp"
 #include "cli/commands.hpp"
@@ -161,14 +160,8 @@ MapBuildConfig build_config(const ParsedOptions& options, const std::string& row
             throw InputError("map: --cell-m " + *options.value("cell-m") + ": expected 0.01 to 1000 m");
         c.cell_mm = static_cast<std::uint32_t>(std::lround(*cell * 1000.0));
     }
-    const unsigned cores = std::thread::hardware_concurrency();
-    c.threads = cores ? cores : 1;
+    c.threads = threads_from(options);
     c.lanes = !options.has("scalar-search");
-    if (const auto threads = options.number("threads")) {
-        if (!(*threads >= 1.0 && *threads <= 1024.0) || std::floor(*threads) != *threads)
-            throw InputError("map: --threads " + *options.value("threads") + ": expected a whole 1 to 1024");
-        c.threads = static_cast<unsigned>(*threads);
-    }
     return c;
 }
 

@@ -1,7 +1,9 @@
 #include "cli/run_options.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "cli/input_error.hpp"
 #include "halftruck/model/half_truck_model.hpp"
@@ -213,6 +215,15 @@ double positive_or(const ParsedOptions& options, const std::string& name, double
         throw InputError(options.command + ": --" + name + " " + *options.value(name) +
                          ": must be greater than zero");
     return *v;
+}
+
+unsigned threads_from(const ParsedOptions& options) {
+    const auto threads = options.number("threads");
+    if (!threads) return std::max(1u, std::thread::hardware_concurrency());
+    if (!(*threads >= 1.0 && *threads <= 1024.0) || std::floor(*threads) != *threads)
+        throw InputError(options.command + ": --threads " + *options.value("threads") +
+                         ": expected a whole 1 to 1024");
+    return static_cast<unsigned>(*threads);
 }
 
 }  // namespace halftruck::host

@@ -57,4 +57,9 @@ void require_plausible_speed(const ParsedOptions& options, const std::string& na
 // Options for commands that sweep speeds (--from-kmh etc.) with their defaults.
 double positive_or(const ParsedOptions& options, const std::string& name, double fallback);
 
+// --threads N of the commands that run on several cores: a whole 1 to 1024
+// (InputError naming the command and the value otherwise); without it, the
+// machine's cores.
+unsigned threads_from(const ParsedOptions& options);
+
 }  // namespace halftruck::host

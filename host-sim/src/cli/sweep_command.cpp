@@ -2,7 +2,6 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
-#include <thread>
 
 #include "cli/command_line.hpp"
 #include "cli/commands.hpp"
@@ -58,15 +57,6 @@ double required(const ParsedOptions& options, const char* name) {
     const auto v = options.number(name);
     if (!v) throw InputError(std::string("sweep: --") + name + " is required");
     return *v;
-}
-
-// --threads N, a whole 1 to 1024; the machine's cores without it.
-unsigned threads_from(const ParsedOptions& options) {
-    const auto threads = options.number("threads");
-    if (!threads) return std::max(1u, std::thread::hardware_concurrency());
-    if (!(*threads >= 1.0 && *threads <= 1024.0) || std::floor(*threads) != *threads)
-        throw InputError("sweep: --threads " + *options.value("threads") + ": expected a whole 1 to 1024");
-    return static_cast<unsigned>(*threads);
 }
 
 std::string class_of(double rcl_db) {

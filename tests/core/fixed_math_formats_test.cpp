@@ -81,7 +81,7 @@ void check_log10_counting() {
         const bool counted = Saturations::count != before;
         if (exact < -T::kMax - bound) {
             // Beyond the format: on the lower rail, never wrapped to a positive value, and counted.
-            ASSERT_EQ(y.raw(), -T::kMaxRaw) << "Q" << T::kFracBits << " log10(" << x.to_double() << ")";
+            ASSERT_EQ(y.raw(), T::kMinRaw) << "Q" << T::kFracBits << " log10(" << x.to_double() << ")";
             ASSERT_TRUE(counted) << "Q" << T::kFracBits << " log10(" << x.to_double() << ")";
             ++expected_saturations;
         } else {
@@ -117,8 +117,8 @@ TEST(FixedMathFormats, Log10OfTheSmallestValueOfEachFormat) {
     // log10(2^-F): -5.1 in Q17 ... -9.03 in Q30, which Q28 (+-8) and Q30 (+-2) cannot hold.
     EXPECT_NEAR(ScalarTraits<Fixed<27>>::log10(Fixed<27>::from_raw(1)).to_double(), -27 * std::log10(2.0),
                 1e-7);
-    EXPECT_EQ(ScalarTraits<Fixed<28>>::log10(Fixed<28>::from_raw(1)).raw(), -INT32_MAX);
-    EXPECT_EQ(ScalarTraits<Fixed<30>>::log10(Fixed<30>::from_raw(1)).raw(), -INT32_MAX);
+    EXPECT_EQ(ScalarTraits<Fixed<28>>::log10(Fixed<28>::from_raw(1)).raw(), INT32_MIN);
+    EXPECT_EQ(ScalarTraits<Fixed<30>>::log10(Fixed<30>::from_raw(1)).raw(), INT32_MIN);
     EXPECT_NEAR(ScalarTraits<Fixed<30>>::log10(Fixed<30>::from_double(0.011)).to_double(), std::log10(0.011),
                 1e-8);
 }

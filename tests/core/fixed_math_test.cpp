@@ -80,8 +80,8 @@ TEST(FixedMath, Log10WithinItsBoundFromTheSmallestToTheLargestValue) {
 TEST(FixedMath, DomainErrorsSaturateInsteadOfMisbehaving) {
     using T = Fixed<16>;
     EXPECT_EQ(ScalarTraits<T>::sqrt(T::from_double(-1.0)).raw(), 0);
-    EXPECT_EQ(ScalarTraits<T>::log10(T()).raw(), -INT32_MAX);
-    EXPECT_EQ(ScalarTraits<T>::log10(T::from_double(-2.0)).raw(), -INT32_MAX);
+    EXPECT_EQ(ScalarTraits<T>::log10(T()).raw(), INT32_MIN);  // the lower rail
+    EXPECT_EQ(ScalarTraits<T>::log10(T::from_double(-2.0)).raw(), INT32_MIN);
 }
 
 }  // namespace

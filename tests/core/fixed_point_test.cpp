@@ -31,11 +31,12 @@ TEST(FixedPoint, ConversionRoundsToNearestTiesAwayFromZero) {
 
 TEST(FixedPoint, OutOfRangeConversionsSaturateOnTheRails) {
     EXPECT_EQ(Q16::from_double(1e9).raw(), INT32_MAX);
-    EXPECT_EQ(Q16::from_double(-1e9).raw(), -INT32_MAX);  // the range is symmetric
+    EXPECT_EQ(Q16::from_double(-1e9).raw(), INT32_MIN);  // the range is two's complement's, as q31_t
     EXPECT_TRUE(Q16::from_double(1e9).saturated());
     EXPECT_EQ(Q16::from_double(NAN).raw(), 0);
     EXPECT_EQ(Q16::from_double(HUGE_VAL).raw(), INT32_MAX);
-    EXPECT_EQ(Q16::from_raw(INT32_MIN).raw(), -INT32_MAX);  // never the asymmetric end
+    EXPECT_EQ(Q16::from_raw(INT32_MIN).raw(), INT32_MIN);
+    EXPECT_TRUE(Q16::from_raw(INT32_MIN).saturated());  // the lower rail
     EXPECT_FALSE(Q16::from_double(32767.0).saturated());
 }
 
@@ -66,23 +67,28 @@ TEST(FixedPoint, ArithmeticIsCorrectlyRoundedAgainstExactValues) {
 TEST(FixedPoint, OverflowSaturatesEveryOperation) {
     const Q16 big = Q16::from_double(30000.0), two = Q16::from_double(2.0);
     EXPECT_EQ((big + big).raw(), INT32_MAX);
-    EXPECT_EQ((-big - big).raw(), -INT32_MAX);
+    EXPECT_EQ((-big - big).raw(), INT32_MIN);
     EXPECT_EQ((big * two).raw(), INT32_MAX);
-    EXPECT_EQ((big * -two).raw(), -INT32_MAX);
+    EXPECT_EQ((big * -two).raw(), INT32_MIN);
     EXPECT_EQ((big / Q16::from_double(0.5)).raw(), INT32_MAX);
     EXPECT_EQ((big / Q16()).raw(), INT32_MAX);  // division by zero: the rail of the dividend's sign
-    EXPECT_EQ((-big / Q16()).raw(), -INT32_MAX);
+    EXPECT_EQ((-big / Q16()).raw(), INT32_MIN);
     EXPECT_EQ((Q16() / Q16()).raw(), 0);
     const Q16 rail = Q16::from_raw(INT32_MAX);
-    EXPECT_EQ((-rail).raw(), -INT32_MAX);  // negation never overflows
+    EXPECT_EQ((-rail).raw(), -INT32_MAX);
     EXPECT_EQ((rail * rail).raw(), INT32_MAX);
+    const Q16 lowest = Q16::from_raw(INT32_MIN);
+    EXPECT_EQ((-lowest).raw(), INT32_MAX);  // the one negation beyond the range
+    EXPECT_EQ((lowest * lowest).raw(), INT32_MAX);
+    EXPECT_EQ((lowest / Q16::from_double(-1.0)).raw(), INT32_MAX);
+    EXPECT_EQ((lowest / Q16::from_double(1.0)).raw(), INT32_MIN);
 }
 
 // Sums by a 32-bit add with an overflow test, products rounded and tested
 // before the shift: the results (and each saturation counted once) are those
 // of the 64-bit arithmetic they replaced, at the ends of the range too: a sum
-// of exactly -2^31 is beyond it (the range is symmetric), a rounded product of
-// exactly 2^31 - 1 inside.
+// or a product of exactly -2^31 is inside it (two's complement's range), as is
+// a rounded product of exactly 2^31 - 1; one more on either side is beyond.
 struct FixedTally {
     static inline int count = 0;
     static void add() { ++count; }
@@ -90,9 +96,11 @@ struct FixedTally {
 using CountedFixed = Fixed<16, CountSaturations<FixedTally>>;
 
 std::int32_t saturated_raw(std::int64_t v) {
-    return v > INT32_MAX                  ? INT32_MAX
-           : v < -std::int64_t{INT32_MAX} ? -INT32_MAX
-                                          : static_cast<std::int32_t>(v);
+    return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : static_cast<std::int32_t>(v);
+}
+
+bool beyond_range(std::int64_t v) {
+    return v > INT32_MAX || v < INT32_MIN;
 }
 
 TEST(FixedPoint, SumsAndProductsSaturateExactlyAtTheRangesEnds) {
@@ -105,6 +113,7 @@ TEST(FixedPoint, SumsAndProductsSaturateExactlyAtTheRangesEnds) {
                                   -(1 << 30),
                                   INT32_MAX,
                                   -INT32_MAX,
+                                  INT32_MIN,
                                   INT32_MAX - 1,
                                   -INT32_MAX + 1,
                                   (1 << 30) + 1,
@@ -119,7 +128,7 @@ TEST(FixedPoint, SumsAndProductsSaturateExactlyAtTheRangesEnds) {
                 FixedTally::count = 0;
                 const CountedFixed r = op == 0 ? a + b : a - b;
                 ASSERT_EQ(r.raw(), saturated_raw(exact)) << x << (op == 0 ? " + " : " - ") << y;
-                ASSERT_EQ(FixedTally::count, exact > INT32_MAX || exact < -std::int64_t{INT32_MAX} ? 1 : 0)
+                ASSERT_EQ(FixedTally::count, beyond_range(exact) ? 1 : 0)
                     << x << (op == 0 ? " + " : " - ") << y;
             }
         }
@@ -130,20 +139,33 @@ TEST(FixedPoint, SumsAndProductsSaturateExactlyAtTheRangesEnds) {
         const std::uint64_t half = std::uint64_t{1} << (shift - 1);
         const std::uint64_t top =
             shift < 33 ? (std::uint64_t{1} << (31 + shift)) - half : 0;  // rounds to 2^31
-        for (const std::uint64_t m : {top - 1, top, top + 1, std::uint64_t{1} << 62, std::uint64_t{12345}}) {
+        // top rounds to 2^31 (-2^31 for a negative value: the last in range), next to 2^31 + 1.
+        const std::uint64_t next = shift < 33 ? top + (std::uint64_t{1} << shift) : 0;
+        for (const std::uint64_t m :
+             {top - 1, top, top + 1, next, std::uint64_t{1} << 62, std::uint64_t{12345}}) {
             if (m == 0 || m > (std::uint64_t{1} << 62)) continue;
             for (const int sign : {1, -1}) {
                 const std::int64_t v = sign * static_cast<std::int64_t>(m);
-                const std::uint64_t rounded = (m + half) >> shift;
-                const std::int32_t expected = rounded > static_cast<std::uint64_t>(INT32_MAX)
-                                                  ? sign * INT32_MAX
-                                                  : sign * static_cast<std::int32_t>(rounded);
+                const std::int64_t rounded = sign * static_cast<std::int64_t>((m + half) >> shift);
                 FixedTally::count = 0;
-                ASSERT_EQ(CountedFixed::from_wide_raw(v, bits, "*").raw(), expected) << v << " in Q" << bits;
-                ASSERT_EQ(FixedTally::count, rounded > static_cast<std::uint64_t>(INT32_MAX) ? 1 : 0)
+                ASSERT_EQ(CountedFixed::from_wide_raw(v, bits, "*").raw(), saturated_raw(rounded))
                     << v << " in Q" << bits;
+                ASSERT_EQ(FixedTally::count, beyond_range(rounded) ? 1 : 0) << v << " in Q" << bits;
             }
         }
+    }
+    // -2^15 is Q16's last value: exact (rounded to it from within half an ulp), and then beyond.
+    for (const double v : {-32768.0, -32768.0 - 0.4 / 65536, -32768.0 - 0.5 / 65536, -32769.0}) {
+        FixedTally::count = 0;
+        ASSERT_EQ(CountedFixed::from_double(v).raw(), INT32_MIN) << v;
+        ASSERT_EQ(FixedTally::count, v <= -32768.0 - 0.5 / 65536 ? 1 : 0) << v;
+    }
+    // Widened (fewer fraction bits than Q16): -2^15 in Q0 is -2^31 exactly; one more is beyond.
+    for (const std::int64_t v : {std::int64_t{-32768}, std::int64_t{-32769}, std::int64_t{32767},
+                                 std::int64_t{32768}, -(std::int64_t{1} << 40)}) {
+        FixedTally::count = 0;
+        ASSERT_EQ(CountedFixed::from_wide_raw(v, 0, "convert").raw(), saturated_raw(v * 65536)) << v;
+        ASSERT_EQ(FixedTally::count, beyond_range(v * 65536) ? 1 : 0) << v;
     }
 }
 
@@ -152,8 +174,8 @@ TEST(FixedPoint, ExtremesOfEveryFormatStayDefined) {
     // a signed overflow or a shift of a negative value.
     const auto probe = [](auto zero) {
         using T = decltype(zero);
-        const T values[] = {T::from_raw(INT32_MAX), T::from_raw(-INT32_MAX), T::from_raw(1), T::from_raw(-1),
-                            T()};
+        const T values[] = {T::from_raw(INT32_MAX), T::from_raw(-INT32_MAX), T::from_raw(INT32_MIN),
+                            T::from_raw(1),         T::from_raw(-1),         T()};
         for (T a : values)
             for (T b : values) {
                 (void)(a + b), (void)(a - b), (void)(a * b), (void)(a / b), (void)(-a);

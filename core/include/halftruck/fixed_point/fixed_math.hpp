@@ -8,7 +8,7 @@
 //              1/8 rad a shorter series in 32-bit products, within 0.5 ulp + 2^-28)
 //   log10:     at most 0.5 ulp + 2^-26 (log2 by repeated squaring in Q30); where
 //              the result is beyond the format (inputs below 0.01 in Q30, below
-//              1e-8 in Q28) it saturates at -kMax through the overflow policy
+//              1e-8 in Q28) it saturates at kMinRaw through the overflow policy
 #pragma once
 
 #include <cstdint>
@@ -156,7 +156,7 @@ template <int F, typename O>
 Fixed<F, O> log10(Fixed<F, O> x) {
     if (x.raw() <= 0) {
         O::overflow("log10 of a value <= 0", x.to_double(), 0.0);
-        return Fixed<F, O>::from_raw(-Fixed<F, O>::kMaxRaw);
+        return Fixed<F, O>::from_raw(Fixed<F, O>::kMinRaw);
     }
     // x = 2^e m with m in [1, 2): e from the highest set bit, m in Q30.
     const auto r = static_cast<std::uint64_t>(x.raw());

@@ -1,8 +1,9 @@
 // A 64-bit fixed-point accumulator for sums of squares (the running RMS): a
 // second of squared accelerations at 1 kHz holds 10^3 to 10^5 times a single
-// square, more than 32 bits can carry with the resolution of one. Same rules as
-// Fixed: FracBits in the type, round to nearest, symmetric range, the overflow
-// policy of the family, and no operation with undefined behaviour.
+// square, more than 32 bits can carry with the resolution of one. Rules as
+// Fixed's: FracBits in the type, round to nearest, the overflow policy of the
+// family, no operation with undefined behaviour; its range stays symmetric
+// (it is no part of a model step, whose sums the two-sided range made cheaper).
 #pragma once
 
 #include <cstddef>

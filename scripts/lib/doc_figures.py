@@ -154,6 +154,10 @@ def ecu_figures(build, board, logs=None):
         "flat_small_angle": find(r"^model step, nonlinear but small angle, flat road:\s+(\d+)", b, "core_bench",
                                  int),
         "flat_linear": find(r"^model step, linear, flat road:\s+(\d+)", b, "core_bench", int),
+        # A truck whose struts mount below the CG and whose comfort point is off it: the products
+        # the spec's truck leaves out (exactly zero for it).
+        "flat_offsets": find(r"^model step, nonlinear, flat road, offsets from CG:\s+(\d+)", b, "core_bench",
+                             int),
         "scored_hump": find(r"^scored step \(model \+ running RMS\), hump:\s+(\d+)", b, "core_bench", int),
         # The hump's step with ISO 2631-1's Wk and its measures fed (issue 12's bar: at most 15 % more).
         "weighted_hump": find(r"^the same with ISO 2631-1's Wk and its measures:\s+(\d+)", b, "core_bench", int),
@@ -212,8 +216,10 @@ def ecu_figures(build, board, logs=None):
             "interrupt_b": frames["systick_handler"] if "systick_handler" in frames else None,
         }
     f["images"] = images
-    listed = subprocess.run(["ctest", "-N", "-R", "_has_no_heap_or_exceptions$"], cwd=build, capture_output=True,
-                            text=True).stdout
+    # Without the benchmark's image, which a build has only while ./scripts/bench ecu configures it
+    # with its data: the figure is the test build's, whatever ran in the build directory before.
+    listed = subprocess.run(["ctest", "-N", "-R", "_has_no_heap_or_exceptions$", "-E", "^monitor_bench_"],
+                            cwd=build, capture_output=True, text=True).stdout
     f["no_heap_tests"] = find(r"Total Tests: (\d+)", listed, "ctest -N", int)
     return f
 
@@ -468,6 +474,7 @@ def sections():
         f"(M4F) and {n(m3['images']['monitor_firmware']['painted_b'])} B (M3). Its route (100 m at 5 cm, 16-bit "
         f"counts) is {n(fw4['route_b'])} B of flash.")
     kinds = [("flat_nonlinear", "model step, non-linear, flat road"),
+             ("flat_offsets", "the same, struts mounted 0.3 m below the CG, comfort point at (2, 0.5) m"),
              ("flat_small_angle", "model step, non-linear but small angle, flat road"),
              ("flat_linear", "model step, linear, flat road"),
              ("hump", "model step, non-linear, 0.06 m × 10 m half-sine hump"),

@@ -143,6 +143,17 @@ int main() {
                                                               Position<TargetScalar>(graded.end_m()));
     const double graded_step = model_step_cost(ModelFeatures::nonlinear(), graded_whole, per_tick, 35.0);
     report("model step, nonlinear, the route on a 2 % grade:   ", graded_step);
+    // The figures above are for the spec's truck: struts mounted at the CG's
+    // height and the comfort point at the CG, whose products the model leaves
+    // out (exactly zero). A truck with both pays for them:
+    VehicleParams offsets = damped_example_truck();
+    offsets.front_mount_z_m = -0.3;
+    offsets.rear_mount_z_m = -0.3;
+    offsets.comfort_point_x_m = 2.0;
+    offsets.comfort_point_z_m = 0.5;
+    g_sim.initialize(offsets, ModelFeatures::nonlinear(), flat, 30.0 / 3.6, 0.001, 0.0);
+    report("model step, nonlinear, flat road, offsets from CG: ",
+           instructions_per_step(model_step, per_tick));
     ModelFeatures small_angle = ModelFeatures::nonlinear();
     small_angle.large_angle = false;
     report("model step, nonlinear but small angle, flat road:  ",

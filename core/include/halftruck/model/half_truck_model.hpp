@@ -17,6 +17,12 @@
 #include "halftruck/scalar/quantities.hpp"
 #include "halftruck/scalar/scalar_traits.hpp"
 
+#if defined(__arm__)
+#define HALFTRUCK_ARGUMENTS_AS_WRITTEN [[gnu::noipa]]
+#else
+#define HALFTRUCK_ARGUMENTS_AS_WRITTEN
+#endif
+
 namespace halftruck {
 
 // One axle's forces, each divided by the mass it is read against:
@@ -33,6 +39,21 @@ struct AxleForces {
     L tire_compression_m;   // e_i: <= 0 means the wheel is off the road
     L suspension_travel_m;  // d_i - d_i0, positive in compression
 };
+
+// The road under one wheel as the model reads it: its height and how fast it
+// rises under a wheel at the truck's speed (v r'(x), the tire damper's input).
+// A step evaluates the model twice at each place (Runge-Kutta's midpoint, and
+// the end that is the next step's start), so it works this out once a place.
+template <typename S>
+struct RoadUnderWheel {
+    typename Quantities<S>::length elevation_m;
+    typename Quantities<S>::velocity rise_mps;
+};
+
+template <typename S>
+RoadUnderWheel<S> under_wheel(const RoadPoint<S>& road, typename Quantities<S>::velocity speed_mps) {
+    return {road.elevation_m, mul<typename Quantities<S>::velocity>(speed_mps, road.slope)};
+}
 
 template <typename S>
 struct ModelEvaluation {
@@ -57,6 +78,7 @@ struct AxleCoefficients {
     typename Q::coefficient tire_c_per_wheel;  // c_ti / m_i
     typename Q::length static_tire_m;          // e_i0
     typename Q::coefficient body_per_wheel;    // M_s / m_i
+    bool mount_offset;  // h_i != 0 (the spec's default is 0: its products are left out)
 };
 
 template <typename S>
@@ -105,6 +127,7 @@ public:
         gravity_ = fold.template as<G>(p.gravity_mps2, "gravity_mps2");
         comfort_x_m_ = fold.template as<L>(p.comfort_point_x_m, "comfort_point_x_m");
         comfort_z_m_ = fold.template as<L>(p.comfort_point_z_m, "comfort_point_z_m");
+        comfort_at_cg_ = comfort_x_m_ == lit<L>(0.0) && comfort_z_m_ == lit<L>(0.0);
         if (!fold.check.ok()) return fold.check;
         ok_ = true;
         return check;
@@ -112,37 +135,20 @@ public:
 
     ModelEvaluation<S> evaluate(const VehicleState<S>& y, const RoadPoint<S>& road_front,
                                 const RoadPoint<S>& road_rear, V speed_mps) const {
-        R sin_theta = y.theta_rad;
-        R cos_theta = lit<R>(1.0);
-        if (features_.large_angle) sin_cos(y.theta_rad, sin_theta, cos_theta);
-        ModelEvaluation<S> out{};
-        L arm_front = front_.x_m;
-        L arm_rear = rear_.x_m;
-        out.front =
-            axle_forces(front_, y, y.zf_m, y.vzf_mps, road_front, speed_mps, sin_theta, cos_theta, arm_front);
-        out.rear =
-            axle_forces(rear_, y, y.zr_m, y.vzr_mps, road_rear, speed_mps, sin_theta, cos_theta, arm_rear);
+        return evaluated(y, under_wheel(road_front, speed_mps), under_wheel(road_rear, speed_mps), true);
+    }
+    ModelEvaluation<S> evaluate(const VehicleState<S>& y, const RoadUnderWheel<S>& front,
+                                const RoadUnderWheel<S>& rear) const {
+        return evaluated(y, front, rear, true);
+    }
 
-        StateRate<S>& r = out.rate;
-        r.z = y.vz_mps;
-        r.theta = y.vtheta_radps;
-        r.zf = y.vzf_mps;
-        r.zr = y.vzr_mps;
-        r.vz = out.front.suspension + out.rear.suspension - gravity_;
-        r.vtheta = mul<G>(body_per_inertia_,
-                          mul<G>(out.front.suspension, arm_front) + mul<G>(out.rear.suspension, arm_rear));
-        r.vzf = out.front.tire - mul<G>(front_.body_per_wheel, out.front.suspension) - gravity_;
-        r.vzr = out.rear.tire - mul<G>(rear_.body_per_wheel, out.rear.suspension) - gravity_;
-
-        if (features_.large_angle) {
-            const L lever = mul<L>(comfort_x_m_, cos_theta) - mul<L>(comfort_z_m_, sin_theta);
-            const L radial = mul<L>(comfort_x_m_, sin_theta) + mul<L>(comfort_z_m_, cos_theta);
-            const G centripetal = mul<G>(y.vtheta_radps, y.vtheta_radps);  // rad^2/s^2
-            out.comfort_acc_mps2 = r.vz + mul<G>(lever, r.vtheta) - mul<G>(radial, centripetal);
-        } else {
-            out.comfort_acc_mps2 = r.vz + mul<G>(comfort_x_m_, r.vtheta);
-        }
-        return out;
+    // The state's rate alone, for the Runge-Kutta stages inside a step: the
+    // forces and the comfort point's acceleration are read only at a step's
+    // ends, and a comfort point off the CG is 7 of the body's 12 products (250
+    // instructions a step on the M3). The rate is evaluate()'s, bit for bit.
+    StateRate<S> rate(const VehicleState<S>& y, const RoadUnderWheel<S>& front,
+                      const RoadUnderWheel<S>& rear) const {
+        return evaluated(y, front, rear, false).rate;
     }
 
     bool ok() const { return ok_; }
@@ -164,6 +170,45 @@ public:
     }
 
 private:
+    // One body of code for both (one copy in an ECU's flash); without the
+    // comfort point, its acceleration is the body's.
+    ModelEvaluation<S> evaluated(const VehicleState<S>& y, const RoadUnderWheel<S>& road_front,
+                                 const RoadUnderWheel<S>& road_rear, bool comfort_point) const {
+        R sin_theta = y.theta_rad;
+        R cos_theta = lit<R>(1.0);
+        if (features_.large_angle) sin_cos(y.theta_rad, sin_theta, cos_theta);
+        ModelEvaluation<S> out{};
+        L arm_front = front_.x_m;
+        L arm_rear = rear_.x_m;
+        out.front = axle_forces(front_, y, y.zf_m, y.vzf_mps, road_front, sin_theta, cos_theta, arm_front);
+        out.rear = axle_forces(rear_, y, y.zr_m, y.vzr_mps, road_rear, sin_theta, cos_theta, arm_rear);
+
+        StateRate<S>& r = out.rate;
+        r.z = y.vz_mps;
+        r.theta = y.vtheta_radps;
+        r.zf = y.vzf_mps;
+        r.zr = y.vzr_mps;
+        r.vz = out.front.suspension + out.rear.suspension - gravity_;
+        r.vtheta = mul<G>(body_per_inertia_,
+                          mul<G>(out.front.suspension, arm_front) + mul<G>(out.rear.suspension, arm_rear));
+        r.vzf = out.front.tire - mul<G>(front_.body_per_wheel, out.front.suspension) - gravity_;
+        r.vzr = out.rear.tire - mul<G>(rear_.body_per_wheel, out.rear.suspension) - gravity_;
+
+        // At the CG (the spec's default) the comfort point's acceleration is the
+        // body's: its products are all zero, and left out.
+        out.comfort_acc_mps2 = r.vz;
+        if (!comfort_point || comfort_at_cg_) return out;
+        if (features_.large_angle) {
+            const L lever = mul<L>(comfort_x_m_, cos_theta) - mul<L>(comfort_z_m_, sin_theta);
+            const L radial = mul<L>(comfort_x_m_, sin_theta) + mul<L>(comfort_z_m_, cos_theta);
+            const G centripetal = mul<G>(y.vtheta_radps, y.vtheta_radps);  // rad^2/s^2
+            out.comfort_acc_mps2 = r.vz + mul<G>(lever, r.vtheta) - mul<G>(radial, centripetal);
+        } else {
+            out.comfort_acc_mps2 = r.vz + mul<G>(comfort_x_m_, r.vtheta);
+        }
+        return out;
+    }
+
     // Converts the folded data into the model's quantities, remembering the
     // first value that does not fit (fixed point has a finite range).
     struct Folder {
@@ -190,6 +235,7 @@ private:
         AxleCoefficients<S> a{};
         a.x_m = fold.template as<L>(x_m, front ? "front_axle_x_m" : "rear_axle_x_m");
         a.mount_z_m = fold.template as<L>(mount_z_m, front ? "front_mount_z_m" : "rear_mount_z_m");
+        a.mount_offset = a.mount_z_m != lit<L>(0.0);
         a.spring_per_body =
             fold.template as<K>(stiffness / body, front ? "front_stiffness_npm" : "rear_stiffness_npm");
         a.damper = DamperLaw<S>::make(damping / body, p.damper_alpha_s_per_m, nonlinear_damper);
@@ -217,14 +263,24 @@ private:
         return a;
     }
 
-    AxleForces<S> axle_forces(const AxleCoefficients<S>& a, const VehicleState<S>& y, L wheel_z, V wheel_v,
-                              const RoadPoint<S>& road, V speed_mps, R sin_theta, R cos_theta, L& arm) const {
+    // Called twice an evaluation, on Arm with its arguments as written
+    // (noipa): left to itself GCC passes the features' flags one by one
+    // (IPA-SRA), 8 instructions more a call on the M3.
+    HALFTRUCK_ARGUMENTS_AS_WRITTEN AxleForces<S> axle_forces(const AxleCoefficients<S>& a,
+                                                             const VehicleState<S>& y, L wheel_z, V wheel_v,
+                                                             const RoadUnderWheel<S>& road, R sin_theta,
+                                                             R cos_theta, L& arm) const {
         // Mount point of the strut on the body (section 3) and the moment arm of its force.
         L mount_z = y.z_m + mul<L>(a.x_m, sin_theta);
         arm = a.x_m;
         if (features_.large_angle) {
-            mount_z = mount_z - mul<L>(a.mount_z_m, lit<R>(1.0) - cos_theta);
-            arm = mul<L>(a.x_m, cos_theta) - mul<L>(a.mount_z_m, sin_theta);
+            arm = mul<L>(a.x_m, cos_theta);
+            // A mount at the CG's height (h_i = 0) adds nothing: left out, the
+            // same values (a product with zero is exactly zero).
+            if (a.mount_offset) {
+                mount_z = mount_z - mul<L>(a.mount_z_m, lit<R>(1.0) - cos_theta);
+                arm = arm - mul<L>(a.mount_z_m, sin_theta);
+            }
         }
         const V mount_v = y.vz_mps + mul<V>(arm, y.vtheta_radps);
 
@@ -240,7 +296,7 @@ private:
         f.suspension = f.spring + f.damper + f.bump_stop;
 
         f.tire_compression_m = a.static_tire_m + road.elevation_m - wheel_z;
-        const V tire_rate = mul<V>(speed_mps, road.slope) - wheel_v;
+        const V tire_rate = road.rise_mps - wheel_v;
         f.tire = tire_force<S>(a.tire_k_per_wheel, a.tire_c_per_wheel, f.tire_compression_m, tire_rate,
                                features_.tire_liftoff);
         return f;
@@ -258,6 +314,7 @@ private:
     G gravity_ = lit<G>(0.0);
     L comfort_x_m_ = lit<L>(0.0);
     L comfort_z_m_ = lit<L>(0.0);
+    bool comfort_at_cg_ = true;  // comfort point (0, 0): its acceleration is the body's
 };
 
 }  // namespace halftruck

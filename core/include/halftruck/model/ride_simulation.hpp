@@ -122,9 +122,9 @@ public:
         // k4 and the next step's k1 the end.
         const Wheels mid = wheels_at(mid_x);
         const Wheels end = wheels_at(end_x);
-        const StateRate<S> k2 = evaluate(advanced(state_, k1, half_h_), mid).rate;
-        const StateRate<S> k3 = evaluate(advanced(state_, k2, half_h_), mid).rate;
-        const StateRate<S> k4 = evaluate(advanced(state_, k3, h_), end).rate;
+        const StateRate<S> k2 = rate(advanced(state_, k1, half_h_), mid);
+        const StateRate<S> k3 = rate(advanced(state_, k2, half_h_), mid);
+        const StateRate<S> k4 = rate(advanced(state_, k3, h_), end);
         state_ = rk4_combined(state_, sixth_h_, k1, k2, k3, k4);
         front_ = end_x;
         front_fraction_ = end_fraction;
@@ -162,8 +162,8 @@ private:
     }
 
     struct Wheels {
-        RoadPoint<S> front;
-        RoadPoint<S> rear;
+        RoadUnderWheel<S> front;
+        RoadUnderWheel<S> rear;
     };
     static P position(RoadPosition x) {
         P p;
@@ -172,10 +172,14 @@ private:
     }
     // Each wheel keeps its cell of a route from one lookup to the next.
     Wheels wheels_at(RoadPosition front) {
-        return {road_.at(position(front), front_cell_), road_.at(position(front - wheelbase_), rear_cell_)};
+        return {under_wheel(road_.at(position(front), front_cell_), speed_mps_),
+                under_wheel(road_.at(position(front - wheelbase_), rear_cell_), speed_mps_)};
     }
     ModelEvaluation<S> evaluate(const VehicleState<S>& y, const Wheels& road) const {
-        return model_.evaluate(y, road.front, road.rear, speed_mps_);
+        return model_.evaluate(y, road.front, road.rear);
+    }
+    StateRate<S> rate(const VehicleState<S>& y, const Wheels& road) const {
+        return model_.rate(y, road.front, road.rear);
     }
     // The evaluation at the state made in place (C++17's guaranteed elision: the
     // model writes its result into current_), not on the stack and then copied

@@ -65,7 +65,11 @@ typename Quantities<S>::accel bump_stop_force(typename Quantities<S>::stiffness 
                                               typename Quantities<S>::length clearance_m,
                                               typename Quantities<S>::length travel_m) {
     using L = typename Quantities<S>::length;
-    return mul<typename Quantities<S>::accel>(stiffness, max_of(lit<L>(0.0), travel_m - clearance_m));
+    using G = typename Quantities<S>::accel;
+    const L beyond = travel_m - clearance_m;
+    // Off its stop nearly always: then no product (it would be exactly zero).
+    if (!(beyond > lit<L>(0.0))) return lit<G>(0.0);
+    return mul<G>(stiffness, beyond);
 }
 
 }  // namespace halftruck

@@ -98,6 +98,13 @@ cppcheck_status=0
 "${CPPCHECK[@]}" -j 2 --suppressions-list=tools/cppcheck-suppressions.txt -Icore/include -Iplatform/include \
     -Iplatform/cortex-m -D__arm__ -D__ARM_FP=4 tests/static/core_float.cpp tests/static/core_fixed.cpp \
     platform/cortex-m/*.cpp || cppcheck_status=1
+# The C interface in the ECUs' scalars too (the M4F's float, the M3's fixed point):
+# the host's build is of the double one (its -DHALFTRUCK_C_SCALAR_DOUBLE above).
+for scalar in FLOAT FIXED; do
+    "${CPPCHECK[@]}" --suppressions-list=tools/cppcheck-suppressions.txt -Icore/include -Iplatform/include \
+        -Iplatform/c/include -Ibuild/host/platform/c/include -Iplatform/host "-DHALFTRUCK_C_SCALAR_$scalar" \
+        platform/c/halftruck_c.cpp || cppcheck_status=1
+done
 if [ "$cppcheck_status" -ne 0 ]; then
     echo "error: cppcheck found the above in core/ or platform/ (tools/cppcheck-suppressions.txt)" >&2
     status=1

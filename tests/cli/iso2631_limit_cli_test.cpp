@@ -74,6 +74,28 @@ TEST(Iso2631LimitCli, FloatAndFixedFindTheDoublesLimit) {
     }
 }
 
+// In SIMD lanes (the default in double and float) the search is the core's:
+// the same answer, level at the limit, first speed over, runs and steps as
+// `--scalar-search`, to the last digit printed; and it did run in lanes.
+TEST(Iso2631LimitCli, InLanesTheAnswerIsTheCoresSearchs) {
+    for (const char* scalar : {"double", "float"}) {
+        for (const std::string& road :
+             {kRoad, std::string("--truck paper --road half-sine:height=0.1,length=1 --to-kmh 40")}) {
+            SCOPED_TRACE(std::string(scalar) + ", " + road);
+            const std::string args = "limit " + road + " --metric iso2631 --scalar " + scalar + " --json";
+            const CliResult lanes = run_halftruck(args);
+            const CliResult core = run_halftruck(args + " --scalar-search");
+            ASSERT_EQ(lanes.exit_code, 0) << lanes.err;
+            ASSERT_EQ(core.exit_code, 0) << core.err;
+            for (const char* key : {"limit_kmh", "mtvv_at_limit_mps2", "first_over_kmh", "runs", "steps"})
+                EXPECT_EQ(json_number(lanes.out, key), json_number(core.out, key)) << key;
+            EXPECT_EQ(json_string(lanes.out, "status"), json_string(core.out, "status"));
+            EXPECT_GT(json_number(lanes.out, "lane_steps"), 0.0) << lanes.out;
+            EXPECT_EQ(json_number(core.out, "lane_steps"), 0.0) << core.out;
+        }
+    }
+}
+
 TEST(Iso2631LimitCli, BadMetricOptionsAreOneClearLine) {
     for (const std::string& bad :
          {std::string("--metric iso"), std::string("--limit-mps2 0.5"),

@@ -11,6 +11,9 @@
 // equal; the level at the limit within 1e-9 dB (a relative 1e-16 on a mean
 // square moves the level by 4e-16 dB; 1e-9 leaves room for the sums of squares
 // over a run and still shows a wrong run, which differs by 0.01 dB and more).
+// Judged by ISO 2631-1 the level is the MTVV, 0.1 to 0.3 m/s^2 at the limit:
+// 1e-9 m/s^2 is as loose there, and a run not weighted by Wk fails even the
+// verdicts.
 #include "lanes/batched_limit.hpp"
 
 #include <gtest/gtest.h>
@@ -39,15 +42,18 @@ struct Case {
 };
 
 template <typename S>
-void expect_same_as_core(const Case<S>& c, std::initializer_list<unsigned> thread_counts) {
+void expect_same_as_core(const Case<S>& c, std::initializer_list<unsigned> thread_counts,
+                         const MetricConfig& metric = MetricConfig{}) {
     LimitSearchConfig config;
     config.sweep = c.sweep;
+    config.metric = metric;
     auto core = std::make_unique<ComfortLimitSearch<S, kHostRmsCapacity>>();
     core->start(c.truck, c.features, c.road, config);
     while (core->run(UINT64_MAX) == LimitStatus::running) {
     }
     for (unsigned threads : thread_counts) {
-        SCOPED_TRACE(c.name + ", " + ScalarTraits<S>::name + ", " + std::to_string(threads) + " threads");
+        SCOPED_TRACE(c.name + ", " + ScalarTraits<S>::name + ", " + std::to_string(threads) + " threads" +
+                     (metric.metric == ComfortMetric::iso2631 ? ", ISO 2631-1" : ""));
         BatchedLimit lanes;
         ASSERT_TRUE(
             batched_limit_search<S>(c.truck, c.features, c.road, config, SpeedBand{}, threads, lanes));
@@ -121,6 +127,34 @@ TEST(BatchedLimit, DoubleLanesGiveTheCoresSearchOnEveryTestRoad) {
 TEST(BatchedLimit, FloatLanesGiveTheCoresSearchBitForBit) {
     std::vector<float> heights;
     for (const auto& c : cases<float>(heights)) expect_same_as_core(c, {1u, 3u});
+}
+
+// Judged by ISO 2631-1's MTVV (the map's and limit's --metric iso2631): each
+// lane weights its samples by Wk in the core's WeightingHistory before its
+// ring, as ComfortRun::start_weighted does; the same tolerances (above). The
+// limit of 0.315 m/s^2 (the metric's default) and a stricter one, so that the
+// searches stop at other speeds.
+TEST(BatchedLimit, LanesJudgedByIso2631GiveTheCoresSearchOnEveryTestRoad) {
+    for (const double limit_mps2 : {kIsoComfortLimitMps2, 0.1}) {
+        const MetricConfig iso{ComfortMetric::iso2631, limit_mps2};
+        std::vector<double> heights;
+        for (const auto& c : cases<double>(heights)) expect_same_as_core(c, {1u, 2u}, iso);
+        std::vector<float> float_heights;
+        for (const auto& c : cases<float>(float_heights)) expect_same_as_core(c, {1u, 3u}, iso);
+    }
+}
+
+TEST(BatchedLimit, AnIso2631LimitTheCoreRefusesIsLeftToTheCore) {
+    for (const double limit_mps2 : {0.0, -1.0, __builtin_nan("")}) {
+        LimitSearchConfig config;
+        config.metric = {ComfortMetric::iso2631, limit_mps2};
+        BatchedLimit out;
+        EXPECT_FALSE(batched_limit_search<double>(damped_example_truck(), ModelFeatures::nonlinear(),
+                                                  RoadSource<double>::half_sine(0.06, 10.0, 1.0), config,
+                                                  SpeedBand{}, 2, out))
+            << limit_mps2;
+        EXPECT_EQ(out.lane_steps, 0u);
+    }
 }
 
 TEST(BatchedLimit, ModelsTheLanesDoNotRunAreLeftToTheCore) {

@@ -183,8 +183,8 @@ TEST(MapBuild, SameMapOnOneThreadOrMany) {
 // --metric iso2631: every window's limit is what the search with the full ISO
 // 2631-1 measures (`halftruck limit --metric iso2631`'s: ComfortLimitSearch
 // with IsoCapacity > 0) finds on that window's road alone, exactly: the same
-// speeds, runs, steps and first speed over, in lanes (which hand the MTVV to
-// the core's search) and in the core's search alike. And the image says so.
+// speeds, runs, steps and first speed over, in lanes (each weighting its
+// samples by Wk) and in the core's search alike. And the image says so.
 TEST(MapBuild, Iso2631WindowsAreLimitMetricIso2631OnEachWindow) {
     const RouteTable t = flat_route(100.0);
     MapBuildConfig config;

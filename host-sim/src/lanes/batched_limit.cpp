@@ -49,7 +49,7 @@ public:
             ++runs_;
             steps_ += r.steps;
             if (r.exceeded) over_front_x_m_ = r.over_front_x_m;
-            search_.report(r.exceeded, r.peak_rcl_db);
+            search_.report(r.exceeded, r.peak_level);
         }
         ++generation_;
     }
@@ -76,7 +76,7 @@ public:
             if (known != done_.end()) {
                 if (known->second.failed) continue;
                 Node next = node;
-                next.state.report(known->second.exceeded, known->second.peak_rcl_db);
+                next.state.report(known->second.exceeded, known->second.peak_level);
                 open.push(next);
                 continue;
             }
@@ -180,16 +180,13 @@ bool batched_limit_search(const VehicleParams& params, const ModelFeatures& feat
                           const RoadSource<S>& road, const LimitSearchConfig& config, const SpeedBand& band,
                           unsigned threads, BatchedLimit& out) {
     constexpr int W = kLaneWidth<S>;
-    // The lanes judge by the RCL; the MTVV's runs go to the core's search
-    // (docs/performance.md).
-    if (config.metric.metric != ComfortMetric::rcl) return false;
     ComfortRunConfig run = config.run;
     run.stop_at_limit = true;  // as ComfortLimitSearch::start
     if (threads < 1) threads = 1;
     std::vector<std::unique_ptr<LaneRuns<S, W>>> lanes;
     for (unsigned t = 0; t < threads; ++t) {
         lanes.push_back(std::make_unique<LaneRuns<S, W>>());
-        if (!lanes.back()->setup(params, features, road, run)) return false;
+        if (!lanes.back()->setup(params, features, road, run, config.metric)) return false;
     }
     Speculation spec(config.sweep, band);
     std::atomic<std::uint64_t> lane_steps{0};

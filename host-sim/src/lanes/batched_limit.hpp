@@ -3,7 +3,8 @@
 // SpeedLimitSweep, fed the verdicts in its order, so the answer is the core's;
 // the lanes run ahead of it: the speeds it is likeliest to ask next (the next
 // sweep speeds, both halves of a bisection), each run once, any no longer
-// reachable dropped. Host only; double and float, judged by the RCL.
+// reachable dropped. Host only; double and float, judged by the RCL or by
+// ISO 2631-1's MTVV (LimitSearchConfig::metric).
 #pragma once
 
 #include <cstdint>

@@ -9,7 +9,8 @@ namespace halftruck::host {
 
 template <typename S, int W>
 bool LaneRuns<S, W>::setup(const VehicleParams& params, const ModelFeatures& features,
-                           const RoadSource<S>& road, const ComfortRunConfig& config) {
+                           const RoadSource<S>& road, const ComfortRunConfig& config,
+                           const MetricConfig& metric) {
     if (!core_.initialize(params, features).ok() || road.check() != RoadStatus::ok) return false;
     if (config.block_samples != 1 || !config.stop_at_limit || !is_finite(config.dt_s) || !(config.dt_s > 0.0))
         return false;
@@ -24,6 +25,16 @@ bool LaneRuns<S, W>::setup(const VehicleParams& params, const ModelFeatures& fea
     wheelbase_ = RoadPosition(wheelbase_m_);
     window_entries_ = static_cast<std::size_t>(entries + 0.5);
     limit_sum_ = lit<Sq>(mean_square_at_db(config.limit_db) * static_cast<double>(window_entries_));
+    weighted_ = metric.metric == ComfortMetric::iso2631;
+    if (weighted_) {
+        // As ComfortLimitSearch::start designs Wk for its weighted runs, and as
+        // ComfortRun::start_weighted refuses them: then the core's search runs.
+        if (!(wk_.dt_s() == config.dt_s)) wk_.design(kWeightingWk, config.dt_s);
+        if (!wk_.ready() || !(wk_.dt_s() == config.dt_s) || !is_finite(metric.limit_mps2) ||
+            !(metric.limit_mps2 > 0.0))
+            return false;
+        limit_sum_ = lit<Sq>(metric.limit_mps2 * metric.limit_mps2 * static_cast<double>(window_entries_));
+    }
     h_ = lit<S>(config.dt_s);
     half_h_ = lit<S>(0.5 * config.dt_s);
     sixth_h_ = lit<S>(config.dt_s / 6.0);
@@ -55,6 +66,7 @@ bool LaneRuns<S, W>::start(int l, double speed_kmh, LaneOutcome& failed) {
     lane.rear_cell = {};
     lane.steps = 0;
     lane.rms.initialize(window_entries_);
+    lane.wk.reset();
     lane.peak_sum = lit<Sq>(0.0);
     lane.exceeded = false;
     speed_[l] = lit<S>(speed_mps);
@@ -81,9 +93,10 @@ bool LaneRuns<S, W>::any_active() const {
     return false;
 }
 
-// ComfortRun::take_sample, judged by the RCL.
+// ComfortRun::take_sample, judged by the RCL or (weighted) by the MTVV.
 template <typename S, int W>
 [[gnu::always_inline]] inline void LaneRuns<S, W>::sample(Lane& lane, S acc) {
+    if (weighted_) acc = lane.wk.step(wk_, acc);
     lane.rms.push(acc);
     const Sq sum = lane.rms.sum_of_squares();
     if (sum > lane.peak_sum) lane.peak_sum = sum;
@@ -159,8 +172,12 @@ template <bool NL>
                 lane.outcome.failed = false;
                 lane.outcome.exceeded = lane.exceeded;
                 const double mean_square = as_double(lane.peak_sum) / static_cast<double>(window_entries_);
-                lane.outcome.peak_rcl_db =
-                    mean_square > 0.0 ? rcl_db_of_mean_square(mean_square) : -__builtin_huge_val();
+                // ComfortRun::peak_level: the MTVV of a weighted run, the RCL of another.
+                if (weighted_)
+                    lane.outcome.peak_level = __builtin_sqrt(mean_square);
+                else
+                    lane.outcome.peak_level =
+                        mean_square > 0.0 ? rcl_db_of_mean_square(mean_square) : -__builtin_huge_val();
                 lane.outcome.steps = lane.steps;
                 lane.outcome.over_front_x_m = static_cast<double>(position(lane.front));
                 any_finished = true;

@@ -1,9 +1,10 @@
 // W constant-speed comfort runs of one truck over one road, side by side in SIMD
 // lanes: each lane is a ComfortRun of the core (comfort_run.hpp) judged by the
-// RCL, stopping at its first sample over the limit, with its own speed. The
-// model steps in lanes (lane_model.hpp); where each wheel is, the road under it
-// and the running RMS stay per lane in the core's own code, so every lane's
-// verdict, peak and steps are the core's run's. Host only, double and float.
+// RCL, or by ISO 2631-1's MTVV through a Wk-weighted ring (start_weighted),
+// stopping at its first sample over the limit, with its own speed. The model
+// steps in lanes (lane_model.hpp); where each wheel is, the road under it, the
+// weighting and the running RMS stay per lane in the core's own code, so every
+// lane's verdict, peak and steps are the core's run's. Host only, double and float.
 #pragma once
 
 #include <array>
@@ -11,7 +12,9 @@
 #include <memory>
 #include <vector>
 
+#include "halftruck/comfort/comfort_metric.hpp"
 #include "halftruck/comfort/comfort_run.hpp"
+#include "halftruck/comfort/frequency_weighting.hpp"
 #include "halftruck/road/road_source.hpp"
 #include "lanes/lane_model.hpp"
 #include "ride/ride_run.hpp"
@@ -20,9 +23,9 @@ namespace halftruck::host {
 
 // What one finished run gives a limit search.
 struct LaneOutcome {
-    bool failed = false;    // the run could not start (ComfortRun::start not ok)
-    bool exceeded = false;  // its running RMS went over the limit
-    double peak_rcl_db = 0.0;
+    bool failed = false;      // the run could not start (ComfortRun::start not ok)
+    bool exceeded = false;    // its running RMS went over the limit
+    double peak_level = 0.0;  // its peak in its metric's unit: the RCL in dB, or the MTVV in m/s^2
     std::uint64_t steps = 0;
     double over_front_x_m = 0.0;  // the front axle where it went over (exceeded)
 };
@@ -64,11 +67,12 @@ public:
     static constexpr int kLanes = W;
     using P = Position<S>;
 
-    // False when the runs cannot be laned (a window that does not fit, an ISO
-    // metric, decimated blocks, a model neither fully linear nor fully
-    // non-linear): the caller runs the core's search instead.
+    // False when the runs cannot be laned (a window that does not fit,
+    // decimated blocks, a model neither fully linear nor fully non-linear, an
+    // ISO 2631-1 limit or step the core's weighted run would refuse): the
+    // caller runs the core's search instead.
     bool setup(const VehicleParams& params, const ModelFeatures& features, const RoadSource<S>& road,
-               const ComfortRunConfig& config);
+               const ComfortRunConfig& config, const MetricConfig& metric = MetricConfig{});
 
     // Starts a run at this speed in a free lane; false (and `failed`) when the
     // core's ComfortRun would not start it.
@@ -103,6 +107,7 @@ private:
         typename RoadSource<S>::WheelCache front_cell{}, rear_cell{};
         std::uint64_t steps = 0, total_steps = 0;
         LaneRms<S> rms;
+        WeightingHistory<S> wk{};  // the Wk filter's history (judged by ISO 2631-1)
         Sq peak_sum = 0;
         bool exceeded = false;
         LaneOutcome outcome{};
@@ -124,6 +129,8 @@ private:
     double wheelbase_m_ = 0.0;
     std::size_t window_entries_ = 1;
     Sq limit_sum_ = 0;
+    bool weighted_ = false;          // the ring holds Wk(acc), limit_sum_ is the MTVV's
+    WeightingCoefficients<S> wk_{};  // designed for the runs' step
     S h_ = 0, half_h_ = 0, sixth_h_ = 0;
     std::array<Lane, W> lane_{};
     LaneVectors<S, W> y_{}, k1_{};  // each lane's state and its rate there

@@ -24,6 +24,7 @@ LimitSearchConfig search_config(const RideRunConfig& base, const SweepConfig& sw
     config.sweep = sweep;
     config.run.dt_s = base.dt_s;
     config.run.tau_s = base.tau_s;
+    config.metric = MetricConfig{base.metric, base.limit_mps2};
     return config;
 }
 
@@ -36,6 +37,15 @@ double core_level_at(const HostRoad& road, const RideRunConfig& base, const Swee
                      double speed_kmh, double otherwise) {
     ComfortRunConfig run = search_config(base, sweep).run;
     run.stop_at_limit = true;
+    if (base.metric == ComfortMetric::iso2631) {
+        // As the core's search judged by ISO 2631-1 runs it (search_in below): the MTVV.
+        auto exact = std::make_unique<ComfortRun<T, Capacity, Capacity>>();
+        if (exact->start(base.params, base.features, road.source<T>(), speed_kmh, run,
+                         MetricConfig{base.metric, base.limit_mps2}) != ComfortRunStatus::ok)
+            return otherwise;
+        while (!exact->finished()) exact->advance(1000000);
+        return exact->peak_level();
+    }
     auto exact = std::make_unique<ComfortRun<T, Capacity>>();
     if (exact->start(base.params, base.features, road.source<T>(), speed_kmh, run) != ComfortRunStatus::ok)
         return otherwise;
@@ -76,17 +86,20 @@ bool search_in_lanes(const HostRoad& road, const RideRunConfig& base, const Swee
     return true;
 }
 
-// The RCL's searches run without the ISO 2631-1 measures (and their ring).
+// In lanes where they take the runs (double and float, by either metric: the
+// lanes weight by Wk as the core's weighted runs do, and give its verdicts);
+// otherwise the core's search, the RCL's without the ISO 2631-1 measures (and
+// their ring).
 template <typename T>
 LimitResult search_for_metric(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep,
                               const LimitSearchRun& how) {
-    if (base.metric == ComfortMetric::iso2631) return search_in<T, kHostRmsCapacity>(road, base, sweep);
     if constexpr (std::is_floating_point<T>::value) {
         LimitResult r;
         const unsigned threads =
             how.threads > 0 ? how.threads : std::max(1u, std::thread::hardware_concurrency());
         if (how.lanes && search_in_lanes<T>(road, base, sweep, threads, r)) return r;
     }
+    if (base.metric == ComfortMetric::iso2631) return search_in<T, kHostRmsCapacity>(road, base, sweep);
     return search_in<T, 0>(road, base, sweep);
 }
 

@@ -27,7 +27,7 @@ struct LimitResult {
 // or one at a time on one core, the core's own search (the reference). Both
 // give the same answer, runs and steps.
 struct LimitSearchRun {
-    bool lanes = true;     // double and float judged by the RCL; the rest is always the core's
+    bool lanes = true;     // double and float, by either metric; fixed point is always the core's
     unsigned threads = 0;  // 0: every core of the machine
 };
 

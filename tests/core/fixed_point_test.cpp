@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <random>
 
+#include "halftruck/scalar/quantities.hpp"
+
 namespace halftruck {
 namespace {
 
@@ -183,6 +185,10 @@ TEST(FixedPoint, ExtremesOfEveryFormatStayDefined) {
     };
     probe(Fixed<0>());
     probe(Fixed<16>());
+    // Between formats, the widest shift div takes (32 bits): -2^31 in Q0 over
+    // the least Q2 into Q30 is 2^63 before the saturation, which must stay defined.
+    EXPECT_EQ((div<Fixed<30>>(Fixed<0>::from_raw(INT32_MIN), Fixed<2>::from_raw(1))).raw(), INT32_MIN);
+    EXPECT_EQ((div<Fixed<30>>(Fixed<0>::from_raw(INT32_MIN), Fixed<2>::from_raw(-1))).raw(), INT32_MAX);
     probe(Fixed<24>());
     probe(Fixed<30>());
 }

@@ -103,9 +103,12 @@ Out div(Fixed<FA, O> a, Fixed<FB, O> b) {
     const auto mag = [](std::int32_t v) {
         return v < 0 ? static_cast<std::uint64_t>(-std::int64_t{v}) : static_cast<std::uint64_t>(v);
     };
-    const std::uint64_t num = mag(a.raw()) << shift;  // < 2^63
+    const std::uint64_t num = mag(a.raw()) << shift;  // <= 2^63 (2^31 << 32 for a = -2^31)
     const std::uint64_t den = mag(b.raw());
-    const std::uint64_t q = (num + den / 2) / den;
+    // Capped below 2^63 so that it converts and negates: a quotient that large
+    // is far beyond Out, which saturates it the same way.
+    const std::uint64_t quotient = (num + den / 2) / den;
+    const std::uint64_t q = quotient > std::uint64_t{INT64_MAX} ? std::uint64_t{INT64_MAX} : quotient;
     const std::int64_t signed_q = negative ? -static_cast<std::int64_t>(q) : static_cast<std::int64_t>(q);
     return Out::from_wide_raw(signed_q, Out::kFracBits, "/");
 }

@@ -414,7 +414,8 @@ def sections():
     s["perf-bench-machine"] = (
         f"Host figures measured with `./scripts/bench --write-docs` (Google Benchmark, optimised `host` build, "
         f"RelWithDebInfo, {bench['compiler']}) on {bench['date']}, {bench['cores']} cores of an {bench['cpu']} "
-        f"at a load average of {bench['load_average']:g} (other builds running); they move by 20 % and more from "
+        f"at a load average of {bench['load_average']:g}"
+        f"{' (other builds running)' if bench['load_average'] >= 1.5 else ''}; they move by 20 % and more from "
         "run to run on a shared machine, so no test checks them. The counts beside "
         "them (runs, model steps, windows) and every ECU figure are checked by the tests against a run "
         f"(docs/testing.md); `{REGENERATE}` writes them.")

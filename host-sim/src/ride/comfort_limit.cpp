@@ -35,22 +35,22 @@ LimitSearchConfig search_config(const RideRunConfig& base, const SweepConfig& sw
 template <typename T, std::size_t Capacity>
 double core_level_at(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep,
                      double speed_kmh, double otherwise) {
-    ComfortRunConfig run = search_config(base, sweep).run;
+    const LimitSearchConfig config = search_config(base, sweep);
+    ComfortRunConfig run = config.run;
     run.stop_at_limit = true;
-    if (base.metric == ComfortMetric::iso2631) {
+    const auto level = [&](auto& exact, ComfortRunStatus started) {
+        if (started != ComfortRunStatus::ok) return otherwise;
+        while (!exact.finished()) exact.advance(1000000);
+        return exact.peak_level();
+    };
+    if (config.metric.metric == ComfortMetric::iso2631) {
         // As the core's search judged by ISO 2631-1 runs it (search_in below): the MTVV.
         auto exact = std::make_unique<ComfortRun<T, Capacity, Capacity>>();
-        if (exact->start(base.params, base.features, road.source<T>(), speed_kmh, run,
-                         MetricConfig{base.metric, base.limit_mps2}) != ComfortRunStatus::ok)
-            return otherwise;
-        while (!exact->finished()) exact->advance(1000000);
-        return exact->peak_level();
+        return level(*exact, exact->start(base.params, base.features, road.source<T>(), speed_kmh, run,
+                                          config.metric));
     }
     auto exact = std::make_unique<ComfortRun<T, Capacity>>();
-    if (exact->start(base.params, base.features, road.source<T>(), speed_kmh, run) != ComfortRunStatus::ok)
-        return otherwise;
-    while (!exact->finished()) exact->advance(1000000);
-    return exact->peak_level();
+    return level(*exact, exact->start(base.params, base.features, road.source<T>(), speed_kmh, run));
 }
 
 // The search with its runs in lanes; false where they do not go in lanes.
@@ -152,11 +152,7 @@ LimitResult search_in(const HostRoad& road, const RideRunConfig& base, const Swe
     const auto started = std::chrono::steady_clock::now();
     auto search = std::make_unique<ComfortLimitSearch<T, kHostRmsCapacity, IsoCapacity>>();
     const LimitSearchConfig config = search_config(base, sweep);
-    if constexpr (IsoCapacity > 0)
-        search->start(base.params, base.features, road.source<T>(), config,
-                      MetricConfig{base.metric, base.limit_mps2});
-    else
-        search->start(base.params, base.features, road.source<T>(), config);
+    search->start(base.params, base.features, road.source<T>(), config);  // judged by config.metric
     // Slices of a million steps: the same answer as one call, as the core promises.
     while (search->run(1000000) == LimitStatus::running) {
     }

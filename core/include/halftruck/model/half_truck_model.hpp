@@ -78,7 +78,6 @@ struct AxleCoefficients {
     typename Q::coefficient tire_c_per_wheel;  // c_ti / m_i
     typename Q::length static_tire_m;          // e_i0
     typename Q::coefficient body_per_wheel;    // M_s / m_i
-    bool mount_offset;  // h_i != 0 (the spec's default is 0: its products are left out)
 };
 
 template <typename S>
@@ -127,7 +126,6 @@ public:
         gravity_ = fold.template as<G>(p.gravity_mps2, "gravity_mps2");
         comfort_x_m_ = fold.template as<L>(p.comfort_point_x_m, "comfort_point_x_m");
         comfort_z_m_ = fold.template as<L>(p.comfort_point_z_m, "comfort_point_z_m");
-        comfort_at_cg_ = comfort_x_m_ == lit<L>(0.0) && comfort_z_m_ == lit<L>(0.0);
         if (!fold.check.ok()) return fold.check;
         ok_ = true;
         return check;
@@ -197,7 +195,7 @@ private:
         // At the CG (the spec's default) the comfort point's acceleration is the
         // body's: its products are all zero, and left out.
         out.comfort_acc_mps2 = r.vz;
-        if (!comfort_point || comfort_at_cg_) return out;
+        if (!comfort_point || (comfort_x_m_ == lit<L>(0.0) && comfort_z_m_ == lit<L>(0.0))) return out;
         if (features_.large_angle) {
             const L lever = mul<L>(comfort_x_m_, cos_theta) - mul<L>(comfort_z_m_, sin_theta);
             const L radial = mul<L>(comfort_x_m_, sin_theta) + mul<L>(comfort_z_m_, cos_theta);
@@ -235,7 +233,6 @@ private:
         AxleCoefficients<S> a{};
         a.x_m = fold.template as<L>(x_m, front ? "front_axle_x_m" : "rear_axle_x_m");
         a.mount_z_m = fold.template as<L>(mount_z_m, front ? "front_mount_z_m" : "rear_mount_z_m");
-        a.mount_offset = a.mount_z_m != lit<L>(0.0);
         a.spring_per_body =
             fold.template as<K>(stiffness / body, front ? "front_stiffness_npm" : "rear_stiffness_npm");
         a.damper = DamperLaw<S>::make(damping / body, p.damper_alpha_s_per_m, nonlinear_damper);
@@ -277,7 +274,7 @@ private:
             arm = mul<L>(a.x_m, cos_theta);
             // A mount at the CG's height (h_i = 0) adds nothing: left out, the
             // same values (a product with zero is exactly zero).
-            if (a.mount_offset) {
+            if (a.mount_z_m != lit<L>(0.0)) {
                 mount_z = mount_z - mul<L>(a.mount_z_m, lit<R>(1.0) - cos_theta);
                 arm = arm - mul<L>(a.mount_z_m, sin_theta);
             }
@@ -314,7 +311,6 @@ private:
     G gravity_ = lit<G>(0.0);
     L comfort_x_m_ = lit<L>(0.0);
     L comfort_z_m_ = lit<L>(0.0);
-    bool comfort_at_cg_ = true;  // comfort point (0, 0): its acceleration is the body's
 };
 
 }  // namespace halftruck

@@ -13,6 +13,7 @@
 #include "halftruck/model/model_features.hpp"
 #include "halftruck/model/static_equilibrium.hpp"
 #include "halftruck/model/vehicle_params.hpp"
+#include "lanes/lane_trig.hpp"
 
 namespace halftruck::host {
 
@@ -95,62 +96,6 @@ template <typename S, int W>
 struct LaneRoad {
     alignas(64) S front_elevation[W], front_slope[W], rear_elevation[W], rear_slope[W];
 };
-
-// Sine and cosine of each lane's pitch. Float: the core's own polynomial
-// (quantities.hpp), so bit for bit the core's, lanes within pi/4 (the truck's
-// pitch) all at once, any other by the core's function. Double: libm's sin and
-// cos are not vector code; within pi/4 Cephes' minimax polynomials of sin and
-// cos (within an ulp or so of libm's correctly rounded result, 1e-16 of a
-// pitch), any other lane by libm. So a double lane's pitch may differ from the
-// core's in its last bit: its verdicts are the core's unless a run's peak lies
-// within about 1e-12 dB of the limit (tests/host/batched_limit_test.cpp).
-template <int W>
-[[gnu::always_inline]] inline void lane_sin_cos(const double* angle, double* s, double* c) {
-    bool small = true;
-    for (int l = 0; l < W; ++l) small &= angle[l] < 0.7853981633974483 && angle[l] > -0.7853981633974483;
-    if (!small) {
-        for (int l = 0; l < W; ++l) sin_cos(angle[l], s[l], c[l]);
-        return;
-    }
-    for (int l = 0; l < W; ++l) {
-        const double x = angle[l];
-        const double z = x * x;
-        const double ps =
-            ((((1.58962301576546568060e-10 * z - 2.50507477628578072866e-8) * z + 2.75573136213857245213e-6) *
-                  z -
-              1.98412698295895385996e-4) *
-                 z +
-             8.33333333332211858878e-3) *
-                z -
-            1.66666666666666307295e-1;
-        const double pc = ((((-1.13585365213876817300e-11 * z + 2.08757008419747316778e-9) * z -
-                             2.75573141792967388112e-7) *
-                                z +
-                            2.48015872888517045348e-5) *
-                               z -
-                           1.38888888888730564116e-3) *
-                              z +
-                          4.16666666666665929218e-2;
-        s[l] = x + x * z * ps;
-        c[l] = 1.0 - 0.5 * z + z * z * pc;
-    }
-}
-template <int W>
-[[gnu::always_inline]] inline void lane_sin_cos(const float* angle, float* s, float* c) {
-    bool small = true;
-    for (int l = 0; l < W; ++l) small &= angle[l] < 0.785398163f && angle[l] > -0.785398163f;
-    if (!small) {
-        for (int l = 0; l < W; ++l) sin_cos(angle[l], s[l], c[l]);
-        return;
-    }
-    for (int l = 0; l < W; ++l) {
-        const float a = angle[l];
-        const float z = a * a;
-        s[l] = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * a + a;
-        c[l] = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z -
-               0.5f * z + 1.0f;
-    }
-}
 
 // out = y + h k, every coordinate of every lane (vehicle_state.hpp's advanced()).
 template <typename S, int W>

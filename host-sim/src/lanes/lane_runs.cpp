@@ -20,6 +20,7 @@ bool LaneRuns<S, W>::setup(const VehicleParams& params, const ModelFeatures& fea
     model_ = LaneModel<S>::fold(params, features);
     if (!model_.lanes_run(nonlinear_)) return false;
     road_ = road;
+    lookup_.setup(road);
     config_ = config;
     wheelbase_m_ = params.wheelbase_m();
     wheelbase_ = RoadPosition(wheelbase_m_);
@@ -112,6 +113,8 @@ template <bool NL>
     RoadPosition end_x[W];
     std::uint32_t end_fraction[W];
     alignas(64) S acc[W];
+    alignas(64) P at[4][W];  // the wheels at the midpoint (front, rear) and the end
+    const bool together = lookup_.together();
     for (std::uint64_t n = 0; n < max_steps; ++n) {
         int running = 0;
         // Where each lane's wheels are at the midpoint and the end of the step,
@@ -119,11 +122,8 @@ template <bool NL>
         for (int l = 0; l < W; ++l) {
             Lane& lane = lane_[l];
             if (!lane.active) {
-                mid.front_elevation[l] = mid.front_slope[l] = mid.rear_elevation[l] = mid.rear_slope[l] =
-                    S(0);
-                end.front_elevation[l] = end.front_slope[l] = end.rear_elevation[l] = end.rear_slope[l] =
-                    S(0);
                 end_x[l] = lane.front;
+                at[0][l] = at[1][l] = at[2][l] = at[3][l] = position(lane.front);
                 continue;
             }
             ++running;
@@ -131,10 +131,15 @@ template <bool NL>
             end_fraction[l] = lane.fraction;
             const RoadPosition mid_x = advanced_by(lane.front, mid_fraction, lane.half_step_m);
             end_x[l] = advanced_by(lane.front, end_fraction[l], lane.step_m);
-            const RoadPoint<S> mf = road_.at(position(mid_x), lane.front_cell);
-            const RoadPoint<S> mr = road_.at(position(mid_x - wheelbase_), lane.rear_cell);
-            const RoadPoint<S> ef = road_.at(position(end_x[l]), lane.front_cell);
-            const RoadPoint<S> er = road_.at(position(end_x[l] - wheelbase_), lane.rear_cell);
+            at[0][l] = position(mid_x);
+            at[1][l] = position(mid_x - wheelbase_);
+            at[2][l] = position(end_x[l]);
+            at[3][l] = position(end_x[l] - wheelbase_);
+            if (together) continue;
+            const RoadPoint<S> mf = road_.at(at[0][l], lane.front_cell);
+            const RoadPoint<S> mr = road_.at(at[1][l], lane.rear_cell);
+            const RoadPoint<S> ef = road_.at(at[2][l], lane.front_cell);
+            const RoadPoint<S> er = road_.at(at[3][l], lane.rear_cell);
             mid.front_elevation[l] = mf.elevation_m;
             mid.front_slope[l] = mf.slope;
             mid.rear_elevation[l] = mr.elevation_m;
@@ -145,15 +150,36 @@ template <bool NL>
             end.rear_slope[l] = er.slope;
         }
         if (running == 0) break;
+        if (together) {
+            S* const elevation[4] = {mid.front_elevation, mid.rear_elevation, end.front_elevation,
+                                     end.rear_elevation};
+            S* const slope[4] = {mid.front_slope, mid.rear_slope, end.front_slope, end.rear_slope};
+            typename LaneRoadLookup<S, W>::Cells* const cells[4] = {&front_cells_, &rear_cells_,
+                                                                    &front_cells_, &rear_cells_};
+#pragma GCC unroll 1
+            for (int p = 0; p < 4; ++p) lookup_.at(at[p], elevation[p], slope[p], *cells[p]);
+        }
+        // An idle lane sees a flat road (and is set back to rest below).
+        for (int l = 0; l < W; ++l) {
+            if (lane_[l].active) continue;
+            mid.front_elevation[l] = mid.front_slope[l] = mid.rear_elevation[l] = mid.rear_slope[l] = S(0);
+            end.front_elevation[l] = end.front_slope[l] = end.rear_elevation[l] = end.rear_slope[l] = S(0);
+        }
         // The four stages in lanes; k1 is the last step's evaluation at its end.
-        lane_advanced(y_, k1_, half_h_, stage);
-        lane_evaluate<NL>(model_, stage, mid, speed_, k2, acc);
-        lane_advanced(y_, k2, half_h_, stage);
-        lane_evaluate<NL>(model_, stage, mid, speed_, k3, acc);
-        lane_advanced(y_, k3, h_, stage);
-        lane_evaluate<NL>(model_, stage, end, speed_, k4, acc);
-        lane_rk4(y_, sixth_h_, k1_, k2, k3, k4);
-        lane_evaluate<NL>(model_, y_, end, speed_, k1_, acc);
+        // One evaluation in the code, called four times: four inlined copies
+        // overflow the instruction cache (the model is some 5 KiB of vector code).
+        const LaneVectors<S, W>* const slope_in[3] = {&k1_, &k2, &k3};
+        LaneVectors<S, W>* const rate_out[4] = {&k2, &k3, &k4, &k1_};
+        const S stage_h[3] = {half_h_, half_h_, h_};
+        const LaneRoad<S, W>* const road_at[4] = {&mid, &mid, &end, &end};
+#pragma GCC unroll 1
+        for (int st = 0; st < 4; ++st) {
+            if (st < 3)
+                lane_advanced(y_, *slope_in[st], stage_h[st], stage);
+            else
+                lane_rk4(y_, sixth_h_, k1_, k2, k3, k4);
+            lane_evaluate<NL>(model_, st < 3 ? stage : y_, *road_at[st], speed_, *rate_out[st], acc);
+        }
         lane_steps += static_cast<std::uint64_t>(running);
         bool any_finished = false;
         for (int l = 0; l < W; ++l) {
@@ -194,7 +220,8 @@ enum class Isa { avx512f, avx2, sse2 };
 
 Isa machine_isa() {
     __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx512f")) return Isa::avx512f;
+    // DQ for the conversions between 64-bit integers (positions) and floating point.
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")) return Isa::avx512f;
     if (__builtin_cpu_supports("avx2")) return Isa::avx2;
     return Isa::sse2;
 }
@@ -202,7 +229,8 @@ Isa machine_isa() {
 const Isa kIsa = machine_isa();
 
 template <typename S, int W>
-[[gnu::target("avx512f")]] std::uint64_t advance_avx512(LaneRuns<S, W>& runs, std::uint64_t max_steps) {
+[[gnu::target("avx512f,avx512dq")]] std::uint64_t advance_avx512(LaneRuns<S, W>& runs,
+                                                                 std::uint64_t max_steps) {
     return runs.nonlinear() ? runs.template advance_lanes<true>(max_steps)
                             : runs.template advance_lanes<false>(max_steps);
 }

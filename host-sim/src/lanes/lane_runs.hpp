@@ -2,9 +2,10 @@
 // lanes: each lane is a ComfortRun of the core (comfort_run.hpp) judged by the
 // RCL, or by ISO 2631-1's MTVV through a Wk-weighted ring (start_weighted),
 // stopping at its first sample over the limit, with its own speed. The model
-// steps in lanes (lane_model.hpp); where each wheel is, the road under it, the
-// weighting and the running RMS stay per lane in the core's own code, so every
-// lane's verdict, peak and steps are the core's run's. Host only, double and float.
+// steps in lanes (lane_model.hpp), and so does the road under the wheels of
+// most roads (lane_road_lookup.hpp); where each wheel is, the weighting and the
+// running RMS stay per lane in the core's own code, so every lane's verdict,
+// peak and steps are the core's run's. Host only, double and float.
 #pragma once
 
 #include <array>
@@ -17,6 +18,7 @@
 #include "halftruck/comfort/frequency_weighting.hpp"
 #include "halftruck/road/road_source.hpp"
 #include "lanes/lane_model.hpp"
+#include "lanes/lane_road_lookup.hpp"
 #include "ride/ride_run.hpp"
 
 namespace halftruck::host {
@@ -124,6 +126,8 @@ private:
     LaneModel<S> model_{};
     bool nonlinear_ = true;
     RoadSource<S> road_ = RoadSource<S>::flat();
+    LaneRoadLookup<S, W> lookup_{};  // the road under every lane at once, where it can
+    typename LaneRoadLookup<S, W>::Cells front_cells_{}, rear_cells_{};
     ComfortRunConfig config_{};
     RoadPosition wheelbase_{};
     double wheelbase_m_ = 0.0;
@@ -141,7 +145,8 @@ private:
 extern template class LaneRuns<double, 8>;
 extern template class LaneRuns<float, 16>;
 
-// "avx512f", "avx2" or "sse2": the instruction set advance() runs on this machine.
+// "avx512f" (AVX-512 F with DQ), "avx2" or "sse2": the instruction set advance()
+// runs on this machine.
 const char* lane_instruction_set();
 
 }  // namespace halftruck::host

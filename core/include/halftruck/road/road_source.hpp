@@ -279,6 +279,22 @@ public:
         return kind_ == RoadKind::flat ? P(0) : start_m_ + length_m_;
     }
 
+    // What at() computes from, read only: for a host-side lookup of many wheels
+    // at once (host-sim's lanes) that does at()'s operations in at()'s order.
+    struct Shape {
+        L height_m = lit<L>(0.0);
+        C wavenumber = lit<C>(0.0), slope_scale = lit<C>(0.0);
+        L ramp_length = lit<L>(0.0);
+        P length_m = P(0), ramp_m = P(0), start_m = P(0);
+        Span<const double> distance_m{};
+        Span<const L> elevation_m{};
+        double inverse_spacing = 0.0, end_grade = 0.0;
+    };
+    Shape shape() const {
+        return {height_m_, wavenumber_, slope_scale_, ramp_length_,     length_m_, ramp_m_,
+                start_m_,  distance_m_, elevation_m_, inverse_spacing_, end_grade_};
+    }
+
     // Starts the truck at begin_m() (recorded roads) rather than before an obstacle.
     bool recorded() const { return kind_ == RoadKind::profile || kind_ == RoadKind::route; }
     RoadKind kind() const { return kind_; }

@@ -90,8 +90,15 @@ TEST(Iso2631LimitCli, InLanesTheAnswerIsTheCoresSearchs) {
             for (const char* key : {"limit_kmh", "mtvv_at_limit_mps2", "first_over_kmh", "runs", "steps"})
                 EXPECT_EQ(json_number(lanes.out, key), json_number(core.out, key)) << key;
             EXPECT_EQ(json_string(lanes.out, "status"), json_string(core.out, "status"));
-            EXPECT_GT(json_number(lanes.out, "lane_steps"), 0.0) << lanes.out;
+            // The batched search ran: in lanes, and (on two threads) the run it
+            // waits on first by the core beside them; a search of one run may be that alone.
+            EXPECT_GT(json_number(lanes.out, "lane_steps") + json_number(lanes.out, "core_steps"), 0.0)
+                << lanes.out;
+            if (json_number(lanes.out, "runs") > 1.0) {
+                EXPECT_GT(json_number(lanes.out, "lane_steps"), 0.0);
+            }
             EXPECT_EQ(json_number(core.out, "lane_steps"), 0.0) << core.out;
+            EXPECT_EQ(json_number(core.out, "core_steps"), 0.0) << core.out;
         }
     }
 }

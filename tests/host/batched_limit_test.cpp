@@ -4,8 +4,9 @@
 // over it, runs, model steps and place it went over, on 1 to 3 threads.
 //
 // Tolerances: float lanes do the core's float operations in its order, so
-// every figure is equal bit for bit. Double lanes take the pitch's sine and
-// cosine from a polynomial within about an ulp of libm's (lane_model.hpp), so
+// every figure is equal bit for bit. Double lanes take the pitch's and a
+// half-sine road's sine and cosine from polynomials within about an ulp of
+// libm's (lane_trig.hpp), so
 // a run's trajectory may differ from the core's by a few 1e-16 of itself: the
 // verdicts, and so every speed the search tries, its runs and steps, are
 // equal; the level at the limit within 1e-9 dB (a relative 1e-16 on a mean
@@ -70,7 +71,10 @@ void expect_same_as_core(const Case<S>& c, std::initializer_list<unsigned> threa
         else
             EXPECT_NEAR(lanes.rcl_at_limit_db, core->rcl_at_limit_db(), 1e-9);
         EXPECT_GE(lanes.lane_runs, lanes.runs);  // every run the search asked for, and those run ahead
-        EXPECT_GE(lanes.lane_steps, lanes.steps);
+        EXPECT_GE(lanes.lane_steps + lanes.core_steps, lanes.steps);
+        if (threads == 1) {
+            EXPECT_EQ(lanes.core_steps, 0u);  // one thread: the lanes must run ahead
+        }
     }
 }
 

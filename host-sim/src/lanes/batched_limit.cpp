@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "halftruck/comfort/comfort_run.hpp"
 #include "lanes/lane_runs.hpp"
 
 namespace halftruck::host {
@@ -20,7 +21,7 @@ namespace {
 // How likely a verdict is, for choosing what to run ahead: a sweep speed is
 // mostly comfortable (the search climbs until one is not), a bisection speed
 // either way.
-constexpr double kSweepOverChance = 0.15;
+constexpr double kSweepOverChance = 0.02;
 constexpr double kBisectionOverChance = 0.5;
 // The decision tree is looked at this many nodes deep, best first.
 constexpr int kTreeNodes = 256;
@@ -94,6 +95,18 @@ public:
         }
     }
 
+    // The search's first speed, its slowest and longest run, claimed (as
+    // running) for the core to run alone; once, whatever the threads' timing,
+    // so which runs are the core's and which a lane's never depends on it.
+    bool claim_first(double& v) {
+        if (first_claimed_ || search_.status() != LimitStatus::running) return false;
+        first_claimed_ = true;
+        v = search_.next_speed_kmh();
+        if (done_.count(v) != 0 || running_.count(v) != 0) return false;
+        running_.insert(v);
+        return true;
+    }
+
     void mark_running(double v) { running_.insert(v); }
     void drop(double v) { running_.erase(v); }
     std::uint64_t generation() const { return generation_.load(std::memory_order_relaxed); }
@@ -120,19 +133,87 @@ private:
     std::set<double> running_;
     std::uint64_t runs_ = 0, steps_ = 0, lane_runs_ = 0;
     double over_front_x_m_ = 0.0;
+    bool first_claimed_ = false;
     std::atomic<std::uint64_t> generation_{0};  // written under the mutex, read without it
 };
 
 // Steps between looks at what the other threads found (a lane no longer needed stops).
 constexpr std::uint64_t kStepsBetweenLooks = 512;
 
+// One run on the core alone (ComfortRun, as ComfortLimitSearch::start_run
+// starts it): the reference itself. A lane steps W runs in the time the core
+// steps three or four, so the search's first run, its slowest and longest,
+// which every verdict after it waits on, ends sooner here while the other
+// threads' lanes run ahead.
+template <typename S>
+class CoreRun {
+public:
+    CoreRun(const VehicleParams& params, const ModelFeatures& features, const RoadSource<S>& road,
+            const ComfortRunConfig& config, const MetricConfig& metric)
+        : params_(params), features_(features), road_(road), config_(config), metric_(metric) {
+        if (metric.metric == ComfortMetric::iso2631) wk_.design(kWeightingWk, config.dt_s);
+        // The ring as long as the window needs (as core_level_at sizes it): a
+        // run's ring is zeroed whole when it is made, and kHostRmsCapacity's
+        // 1 MiB costs page faults on the path everything waits on.
+        if (config.tau_s / config.dt_s < 4000.0)
+            short_ = std::make_unique<ComfortRun<S, kShortWindow>>();
+        else
+            long_ = std::make_unique<ComfortRun<S, kHostRmsCapacity>>();
+    }
+
+    LaneOutcome run(double speed_kmh) {
+        return short_ ? run_in(*short_, speed_kmh) : run_in(*long_, speed_kmh);
+    }
+
+private:
+    static constexpr std::size_t kShortWindow = 4096;
+
+    template <std::size_t Capacity>
+    LaneOutcome run_in(ComfortRun<S, Capacity>& run, double speed_kmh) {
+        const ComfortRunStatus status =
+            metric_.metric == ComfortMetric::iso2631
+                ? run.start_weighted(params_, features_, road_, speed_kmh, config_, wk_, metric_.limit_mps2)
+                : run.start(params_, features_, road_, speed_kmh, config_);
+        LaneOutcome o;
+        if (status != ComfortRunStatus::ok) {
+            o.failed = true;
+            return o;
+        }
+        while (!run.finished()) o.steps += run.advance(UINT64_MAX);
+        o.exceeded = run.exceeded();
+        o.peak_level = run.peak_level();
+        if (o.exceeded) o.over_front_x_m = static_cast<double>(run.simulation().front_x_m());
+        return o;
+    }
+
+    const VehicleParams& params_;
+    ModelFeatures features_;
+    RoadSource<S> road_;
+    ComfortRunConfig config_;
+    MetricConfig metric_;
+    WeightingCoefficients<S> wk_{};
+    std::unique_ptr<ComfortRun<S, kShortWindow>> short_;
+    std::unique_ptr<ComfortRun<S, kHostRmsCapacity>> long_;
+};
+
 template <typename S, int W>
-std::uint64_t work(Speculation& spec, LaneRuns<S, W>& lanes) {
+std::uint64_t work(Speculation& spec, LaneRuns<S, W>& lanes, CoreRun<S>* core,
+                   std::atomic<std::uint64_t>& core_steps) {
     std::uint64_t lane_steps = 0;
     std::vector<double> picks;
     std::set<double> reachable;
     std::unique_lock<std::mutex> lock(spec.mutex);
     while (!spec.over()) {
+        double waited_on = 0.0;
+        if (core != nullptr && spec.claim_first(waited_on)) {
+            lock.unlock();
+            const LaneOutcome o = core->run(waited_on);
+            core_steps += o.steps;
+            lock.lock();
+            spec.finish(waited_on, o);
+            spec.changed.notify_all();
+            continue;
+        }
         int free = 0;
         for (int l = 0; l < W; ++l) free += lanes.active(l) ? 0 : 1;
         spec.plan(free, picks, reachable);
@@ -188,14 +269,21 @@ bool batched_limit_search(const VehicleParams& params, const ModelFeatures& feat
         lanes.push_back(std::make_unique<LaneRuns<S, W>>());
         if (!lanes.back()->setup(params, features, road, run, config.metric)) return false;
     }
+    // On two threads and more the first thread to look takes the first run to
+    // the core (one CoreRun: it is claimed once) while the others' lanes run
+    // ahead; on one, the lanes must.
+    std::unique_ptr<CoreRun<S>> core;
+    if (threads > 1) core = std::make_unique<CoreRun<S>>(params, features, road, run, config.metric);
     Speculation spec(config.sweep, band);
-    std::atomic<std::uint64_t> lane_steps{0};
+    std::atomic<std::uint64_t> lane_steps{0}, core_steps{0};
     std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back([&, t] { lane_steps += work(spec, *lanes[t]); });
-    lane_steps += work(spec, *lanes[0]);
+    for (unsigned t = 1; t < threads; ++t)
+        pool.emplace_back([&, t] { lane_steps += work(spec, *lanes[t], core.get(), core_steps); });
+    lane_steps += work(spec, *lanes[0], core.get(), core_steps);
     for (std::thread& t : pool) t.join();
     spec.result(out);
     out.lane_steps = lane_steps.load();
+    out.core_steps = core_steps.load();
     return true;
 }
 

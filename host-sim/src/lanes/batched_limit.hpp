@@ -25,9 +25,12 @@ struct BatchedLimit {
     double over_front_x_m = 0.0;
     std::uint64_t runs = 0;   // the runs the core's search makes
     std::uint64_t steps = 0;  // and their model steps
-    // The work done: every run in a lane, the ones run ahead and not asked for included.
+    // The work done: every run, the ones run ahead and not asked for included
+    // (lane_runs), the steps in lanes and those of the runs the core ran alone
+    // (the search's first run, on two threads and more).
     std::uint64_t lane_runs = 0;
     std::uint64_t lane_steps = 0;
+    std::uint64_t core_steps = 0;
 };
 
 // The lanes per thread: one AVX-512 register of the scalar (8 doubles, 16 floats).

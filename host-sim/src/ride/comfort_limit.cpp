@@ -69,7 +69,7 @@ bool search_in_lanes(const HostRoad& road, const RideRunConfig& base, const Swee
     r.rcl_at_limit_db = b.rcl_at_limit_db;
     // The level at the limit from the core's own run of that speed, so that it
     // is the core's to the last bit (a double lane's pitch may differ from the
-    // core's in its last bit: lane_model.hpp): one run more, a few per cent.
+    // core's in its last bit: lane_trig.hpp): one run more, a few per cent.
     if (b.status != LimitStatus::invalid && b.status != LimitStatus::running) {
         const double entries = base.tau_s / base.dt_s;  // the window, as ComfortRun sizes it
         r.rcl_at_limit_db =
@@ -81,6 +81,7 @@ bool search_in_lanes(const HostRoad& road, const RideRunConfig& base, const Swee
     r.runs = b.runs;
     r.steps = b.steps;
     r.lane_steps = b.lane_steps;
+    r.core_steps = b.core_steps;
     r.threads = threads;
     r.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return true;

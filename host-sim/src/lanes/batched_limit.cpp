@@ -19,8 +19,10 @@ namespace halftruck::host {
 namespace {
 
 // How likely a verdict is, for choosing what to run ahead: a sweep speed is
-// mostly comfortable (the search climbs until one is not), a bisection speed
-// either way.
+// mostly comfortable (the search climbs dozens of 1 km/h speeds to its first
+// over: 0.02 ran 12 % fewer lane-steps on the hump and 8 % on the ISO road
+// than 0.15, the bisections of slow speeds no longer run ahead), a bisection
+// speed either way.
 constexpr double kSweepOverChance = 0.02;
 constexpr double kBisectionOverChance = 0.5;
 // The decision tree is looked at this many nodes deep, best first.

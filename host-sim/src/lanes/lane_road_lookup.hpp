@@ -1,6 +1,6 @@
 // The road under W wheels at once (host only): RoadSource::at() for each lane's
 // wheel, its operations in its order, written as selects over the lanes so the
-// compiler vectorises them (gathers for a profile's samples). Flat roads,
+// compiler vectorises them (a profile's samples from each wheel's kept cell). Flat roads,
 // half-sine and trapezoid obstacles, and evenly spaced profiles (the ISO 8608
 // roads, recorded surveys); a route or an unevenly spaced profile is left to
 // each lane's own at() (together() false). A half-sine's sine and cosine come
@@ -61,7 +61,8 @@ public:
     // wheels, one for the rear): a wheel moves millimetres a step, a cell is
     // centimetres, so most lookups find their cell here instead of gathering
     // it. The cell of a position is unique (d[k] <= x < d[k+1]), so the samples
-    // are the core's either way. Empty at first; kept across runs.
+    // are the core's either way. Empty at first; kept across runs of one road
+    // (a new road needs new cells).
     struct Cells {
         alignas(64) double d_lo[W], d_hi[W];
         alignas(64) L e_lo[W], e_hi[W];

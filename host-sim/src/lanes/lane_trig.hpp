@@ -94,8 +94,9 @@ template <int W>
     }
 }
 
-// Any finite angle of at most kLaneTrigTurns quarter turns (a road's phase);
-// a lane beyond (never on a road the lanes run) by the core's sin_cos.
+// Any angle within kLaneTrigTurns radians (a road's phase is at most pi), so
+// fewer than 2^20 quarter turns come off; a lane beyond, or NaN (never on a
+// road the lanes run), by the core's sin_cos.
 constexpr double kLaneTrigTurns = 1 << 20;
 
 template <int W>

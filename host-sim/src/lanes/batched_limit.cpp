@@ -154,11 +154,10 @@ public:
             const ComfortRunConfig& config, const MetricConfig& metric)
         : params_(params), features_(features), road_(road), config_(config), metric_(metric) {
         if (metric.metric == ComfortMetric::iso2631) wk_.design(kWeightingWk, config.dt_s);
-        // The ring as long as the window needs (as core_level_at sizes it): a
-        // run's ring is zeroed whole when it is made, and kHostRmsCapacity's
-        // 1 MiB costs page faults on the path everything waits on.
-        if (config.tau_s / config.dt_s < 4000.0)
-            short_ = std::make_unique<ComfortRun<S, kShortWindow>>();
+        // The ring as small as the window allows: this run is on the path
+        // everything waits on.
+        if (fits_short_rms(config.tau_s, config.dt_s))
+            short_ = std::make_unique<ComfortRun<S, kShortRmsCapacity>>();
         else
             long_ = std::make_unique<ComfortRun<S, kHostRmsCapacity>>();
     }
@@ -168,8 +167,6 @@ public:
     }
 
 private:
-    static constexpr std::size_t kShortWindow = 4096;
-
     template <std::size_t Capacity>
     LaneOutcome run_in(ComfortRun<S, Capacity>& run, double speed_kmh) {
         const ComfortRunStatus status =
@@ -194,7 +191,7 @@ private:
     ComfortRunConfig config_;
     MetricConfig metric_;
     WeightingCoefficients<S> wk_{};
-    std::unique_ptr<ComfortRun<S, kShortWindow>> short_;
+    std::unique_ptr<ComfortRun<S, kShortRmsCapacity>> short_;
     std::unique_ptr<ComfortRun<S, kHostRmsCapacity>> long_;
 };
 
@@ -206,13 +203,13 @@ std::uint64_t work(Speculation& spec, LaneRuns<S, W>& lanes, CoreRun<S>* core,
     std::set<double> reachable;
     std::unique_lock<std::mutex> lock(spec.mutex);
     while (!spec.over()) {
-        double waited_on = 0.0;
-        if (core != nullptr && spec.claim_first(waited_on)) {
+        double first = 0.0;
+        if (core != nullptr && spec.claim_first(first)) {
             lock.unlock();
-            const LaneOutcome o = core->run(waited_on);
+            const LaneOutcome o = core->run(first);
             core_steps += o.steps;
             lock.lock();
-            spec.finish(waited_on, o);
+            spec.finish(first, o);
             spec.changed.notify_all();
             continue;
         }

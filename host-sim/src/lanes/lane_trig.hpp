@@ -64,31 +64,19 @@ template <typename T>
 
 // Each lane's pitch: within pi/4 all lanes at once, else lane by lane in the
 // core's sin_cos (the truck's pitch never leaves it).
-template <int W>
-[[gnu::always_inline]] inline void lane_sin_cos(const double* angle, double* s, double* c) {
+template <int W, typename T>
+[[gnu::always_inline]] inline void lane_sin_cos(const T* angle, T* s, T* c) {
+    // pi/4 in T: in float the core's own bound (quantities.hpp's 0.785398163f).
+    constexpr T quarter_pi = static_cast<T>(0.78539816339744831);
+    static_assert(static_cast<float>(0.78539816339744831) == 0.785398163f, "the core's float bound");
     bool small = true;
-    for (int l = 0; l < W; ++l) small &= angle[l] < 0.7853981633974483 && angle[l] > -0.7853981633974483;
+    for (int l = 0; l < W; ++l) small &= angle[l] < quarter_pi && angle[l] > -quarter_pi;
     if (!small) {
         for (int l = 0; l < W; ++l) sin_cos(angle[l], s[l], c[l]);
         return;
     }
     for (int l = 0; l < W; ++l) {
-        const double x = angle[l];
-        const double z = x * x;
-        s[l] = lane_trig::sin_near(x, z);
-        c[l] = lane_trig::cos_near(z);
-    }
-}
-template <int W>
-[[gnu::always_inline]] inline void lane_sin_cos(const float* angle, float* s, float* c) {
-    bool small = true;
-    for (int l = 0; l < W; ++l) small &= angle[l] < 0.785398163f && angle[l] > -0.785398163f;
-    if (!small) {
-        for (int l = 0; l < W; ++l) sin_cos(angle[l], s[l], c[l]);
-        return;
-    }
-    for (int l = 0; l < W; ++l) {
-        const float z = angle[l] * angle[l];
+        const T z = angle[l] * angle[l];
         s[l] = lane_trig::sin_near(angle[l], z);
         c[l] = lane_trig::cos_near(z);
     }

@@ -17,6 +17,13 @@ namespace halftruck::host {
 
 // The host's running-RMS window: up to 131 s at 1 ms.
 inline constexpr std::size_t kHostRmsCapacity = std::size_t{1} << 17;
+// A smaller ring for a single run whose window fits it (every window up to 4 s
+// at 1 ms): a run's ring is zeroed whole when it is made, and kHostRmsCapacity's
+// 1 MiB costs page faults. The capacity does not change the sums.
+inline constexpr std::size_t kShortRmsCapacity = 4096;
+inline bool fits_short_rms(double tau_s, double dt_s) {
+    return tau_s / dt_s < 4000.0;  // the window's entries, as ComfortRun rounds them, with room
+}
 
 // The scalars the host can run the core in.
 enum class Scalar { double_precision, single_precision, fixed_point };

@@ -103,6 +103,20 @@ private:
     template <bool Fits>
     [[gnu::always_inline]] inline void half_sine(const P* x, L* elevation, C* slope) const {
         const Shape s = shape_;
+        // Most of a run is before or after the hump: with every wheel off it,
+        // the road is flat there and the sines are not needed.
+        int on = 0;
+        for (int l = 0; l < W; ++l) {
+            const P u = x[l] - s.start_m;
+            on |= either(u<P(0), u> s.length_m) ? 0 : 1;
+        }
+        if (on == 0) {
+            for (int l = 0; l < W; ++l) {
+                elevation[l] = lit<L>(0.0);
+                slope[l] = lit<C>(0.0);
+            }
+            return;
+        }
         alignas(64) R phase[W], sin_phase[W], cos_phase[W];
         for (int l = 0; l < W; ++l) {
             const P u = x[l] - s.start_m;

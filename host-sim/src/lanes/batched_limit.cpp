@@ -6,7 +6,6 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <queue>
 #include <set>
 #include <thread>
 #include <vector>
@@ -58,43 +57,50 @@ public:
     }
 
     // Up to `want` speeds to run next, likeliest first, none done or running;
-    // `reachable` the speeds the search may still ask for.
-    void plan(int want, std::vector<double>& picks, std::set<double>& reachable) const {
+    // `reachable` (sorted) the speeds the search may still ask for. Under the
+    // mutex (it works in scratch_).
+    void plan(int want, std::vector<double>& picks, std::vector<double>& reachable) {
         picks.clear();
         reachable.clear();
-        struct Node {
-            double chance;
-            SpeedLimitSweep state;
-            bool operator<(const Node& o) const { return chance < o.chance; }
+        std::vector<Node>& nodes = scratch_.nodes;
+        std::vector<Open>& open = scratch_.open;
+        nodes.clear();
+        open.clear();
+        const auto push = [&](double chance, const SpeedLimitSweep& state) {
+            nodes.push_back({chance, state});
+            open.push_back({chance, static_cast<std::uint32_t>(nodes.size() - 1)});
+            std::push_heap(open.begin(), open.end());
         };
-        std::priority_queue<Node> open;
-        open.push({1.0, search_});
+        push(1.0, search_);
         for (int n = 0; n < kTreeNodes && !open.empty(); ++n) {
-            const Node node = open.top();
-            open.pop();
-            if (node.state.status() != LimitStatus::running) continue;
-            const double v = node.state.next_speed_kmh();
-            reachable.insert(v);
+            std::pop_heap(open.begin(), open.end());
+            const Open top = open.back();
+            open.pop_back();
+            const double chance = top.chance;
+            const SpeedLimitSweep state = nodes[top.node].state;  // a copy: push() grows `nodes`
+            if (state.status() != LimitStatus::running) continue;
+            const double v = state.next_speed_kmh();
+            reachable.push_back(v);
             const auto known = done_.find(v);
             if (known != done_.end()) {
                 if (known->second.failed) continue;
-                Node next = node;
-                next.state.report(known->second.exceeded, known->second.peak_level);
-                open.push(next);
+                SpeedLimitSweep next = state;
+                next.report(known->second.exceeded, known->second.peak_level);
+                push(chance, next);
                 continue;
             }
             if (static_cast<int>(picks.size()) < want && running_.count(v) == 0 &&
                 std::find(picks.begin(), picks.end(), v) == picks.end())
                 picks.push_back(v);
-            const double p_over = node.state.bisecting() ? kBisectionOverChance : kSweepOverChance;
-            Node comfortable = node, over = node;
-            comfortable.chance *= 1.0 - p_over;
-            over.chance *= p_over;
-            comfortable.state.report(false, 0.0);
-            over.state.report(true, 0.0);
-            open.push(comfortable);
-            open.push(over);
+            const double p_over = state.bisecting() ? kBisectionOverChance : kSweepOverChance;
+            SpeedLimitSweep comfortable = state, over = state;
+            comfortable.report(false, 0.0);
+            over.report(true, 0.0);
+            push(chance * (1.0 - p_over), comfortable);
+            push(chance * p_over, over);
         }
+        std::sort(reachable.begin(), reachable.end());
+        reachable.erase(std::unique(reachable.begin(), reachable.end()), reachable.end());
     }
 
     // The search's first speed, its slowest and longest run, claimed (as
@@ -130,7 +136,28 @@ public:
     std::condition_variable changed;
 
 private:
+    // plan()'s tree: the nodes, and a heap of them by chance (of two as
+    // likely, the one made first), kept from one plan to the next so that a
+    // plan neither allocates nor moves whole searches about: a heap of
+    // searches and a std::set of speeds took twice as long, under the mutex.
+    struct Node {
+        double chance;
+        SpeedLimitSweep state;
+    };
+    struct Open {
+        double chance;
+        std::uint32_t node;
+        bool operator<(const Open& o) const {
+            return chance < o.chance || (chance == o.chance && node > o.node);
+        }
+    };
+    struct Scratch {
+        std::vector<Node> nodes;
+        std::vector<Open> open;
+    };
+
     SpeedLimitSweep search_{};
+    Scratch scratch_{};
     std::map<double, LaneOutcome> done_;
     std::set<double> running_;
     std::uint64_t runs_ = 0, steps_ = 0, lane_runs_ = 0;
@@ -199,8 +226,7 @@ template <typename S, int W>
 std::uint64_t work(Speculation& spec, LaneRuns<S, W>& lanes, CoreRun<S>* core,
                    std::atomic<std::uint64_t>& core_steps) {
     std::uint64_t lane_steps = 0;
-    std::vector<double> picks;
-    std::set<double> reachable;
+    std::vector<double> picks, reachable;
     std::unique_lock<std::mutex> lock(spec.mutex);
     while (!spec.over()) {
         double first = 0.0;
@@ -217,7 +243,8 @@ std::uint64_t work(Speculation& spec, LaneRuns<S, W>& lanes, CoreRun<S>* core,
         for (int l = 0; l < W; ++l) free += lanes.active(l) ? 0 : 1;
         spec.plan(free, picks, reachable);
         for (int l = 0; l < W; ++l)
-            if (lanes.active(l) && reachable.count(lanes.speed_kmh(l)) == 0) {
+            if (lanes.active(l) &&
+                !std::binary_search(reachable.begin(), reachable.end(), lanes.speed_kmh(l))) {
                 spec.drop(lanes.speed_kmh(l));
                 lanes.stop(l);
             }

@@ -11,6 +11,8 @@ option(HALFTRUCK_TESTS "Build the GoogleTest suites" ON)
 option(HALFTRUCK_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HALFTRUCK_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(HALFTRUCK_TSAN "Build the threaded code and its tests under ThreadSanitizer" OFF)
+set(HALFTRUCK_SANITIZE_DEBUG_INFO "-g1" CACHE STRING
+    "Debug information of the sanitizer builds: -g1 (line tables, what a report names) or -g (a debugger's)")
 option(HALFTRUCK_UNITY_BUILD "Compile the host library and the test suites in batches of 8 sources (unity build)" ON)
 # A static `halftruck` starts in about 1.7 ms of CPU, a dynamic one in about 10
 # (the loader's relocations and page faults; docs/performance.md). The
@@ -31,18 +33,24 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra -Werror -Wshadow -Wconversion -Wno-sign-conversion)
 if(HALFTRUCK_FUZZ)
   # Everything instrumented for coverage; only the fuzz targets link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      ${HALFTRUCK_SANITIZE_DEBUG_INFO})
   add_link_options(-fsanitize=address,undefined)
 elseif(HALFTRUCK_TSAN)
   # The map's window searches run on threads (map_builder.cpp): every access
   # they share is checked; -O1 as the sanitizer build, for its speed.
   # GCC 12 warns falsely of a std::optional<double> "maybe used uninitialized"
   # under -fsanitize=thread (the GCC 80635 family); the other builds keep the warning.
-  add_compile_options(-fsanitize=thread -O1 -g $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  add_compile_options(-fsanitize=thread -O1 ${HALFTRUCK_SANITIZE_DEBUG_INFO}
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=thread)
 elseif(HALFTRUCK_SANITIZE)
   # -O1: the sanitizers keep every check, and the parity runs (minutes at -O0) take one.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
+  # -g1 (after the build type's -g): line tables, which is all a sanitizer's
+  # report names (function, file, line), for a quarter less compile time than
+  # full debug information; -DHALFTRUCK_SANITIZE_DEBUG_INFO=-g for a debugger.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1
+                      ${HALFTRUCK_SANITIZE_DEBUG_INFO})
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,5 +1,6 @@
 #include "ride/ride_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -136,6 +137,22 @@ AxleForces<double> widened(const AxleForces<T>& f) {
 template <typename T>
 using HostRun = ComfortRun<T, kHostRmsCapacity, kHostRmsCapacity>;
 
+// ISO 2631-1's measures of the run so far (NaN where the step cannot carry them).
+template <typename Run>
+IsoSample iso_of(const Run& run) {
+    IsoSample iso;
+    if (run.iso_status() == WeightingStatus::ok) {
+        const auto& m = run.iso();
+        iso.weighted_acc_mps2 = as_double(m.weighted());
+        iso.running_rms_mps2 = m.running_rms_mps2();
+        iso.aw_mps2 = m.aw_mps2();
+        iso.mtvv_mps2 = m.mtvv_mps2();
+        iso.vdv_mps175 = m.vdv_mps175();
+        iso.crest_factor = m.crest_factor();
+    }
+    return iso;
+}
+
 template <typename T>
 RideSample sample_of(const HostRun<T>& run, const VehicleParams& params) {
     const auto d = [](auto v) { return as_double(v); };
@@ -154,24 +171,16 @@ RideSample sample_of(const HostRun<T>& run, const VehicleParams& params) {
     s.running_rcl_db = run.running_rcl_db();
     s.peak_rcl_db = run.peak_rcl_db();
     s.overall_rcl_db = run.overall_rcl_db();
-    if (run.iso_status() == WeightingStatus::ok) {
-        const auto& m = run.iso();
-        s.iso.weighted_acc_mps2 = d(m.weighted());
-        s.iso.running_rms_mps2 = m.running_rms_mps2();
-        s.iso.aw_mps2 = m.aw_mps2();
-        s.iso.mtvv_mps2 = m.mtvv_mps2();
-        s.iso.vdv_mps175 = m.vdv_mps175();
-        s.iso.crest_factor = m.crest_factor();
-    }
+    s.iso = iso_of(run);
     s.params = &params;
     return s;
 }
 
-template <typename T>
-void run_in(const HostRoad& road, const RideRunConfig& config, RideRunInfo& info,
-            const SampleSink& on_sample) {
-    // The running-RMS ring is 1 MiB: on the heap, not the stack.
-    auto run = std::make_unique<HostRun<T>>();
+// The run started as the configuration asks; InputError where it cannot start.
+template <typename T, typename Run = HostRun<T>>
+std::unique_ptr<Run> started_run(const HostRoad& road, const RideRunConfig& config, RideRunInfo& info) {
+    // A HostRun's rings are 1 MiB each: on the heap, not the stack.
+    auto run = std::make_unique<Run>();
     ComfortRunConfig run_config;
     run_config.dt_s = config.dt_s;
     run_config.tau_s = config.tau_s;
@@ -182,6 +191,13 @@ void run_in(const HostRoad& road, const RideRunConfig& config, RideRunInfo& info
     if (status == ComfortRunStatus::invalid_setup) throw InputError(setup_message(run->sim_setup(), config));
     if (status != ComfortRunStatus::ok) throw InputError("the run could not start (internal check failed)");
     info.iso_status = run->iso_status();
+    return run;
+}
+
+template <typename T>
+void run_in(const HostRoad& road, const RideRunConfig& config, RideRunInfo& info,
+            const SampleSink& on_sample) {
+    const auto run = started_run<T>(road, config, info);
     on_sample(sample_of(*run, config.params));
     while (!run->finished()) {
         run->advance(1);
@@ -190,7 +206,54 @@ void run_in(const HostRoad& road, const RideRunConfig& config, RideRunInfo& info
     info.saturations = HostSaturations::count();
 }
 
+// As run_in with a sink keeping the largest |comfort acceleration| and the
+// last sample's levels: std::max(peak, |a|) from 0, as a sweep's sink does.
+template <typename T, typename Run>
+void end_figures_in(const HostRoad& road, const RideRunConfig& config, RideEndFigures& end) {
+    const auto run = started_run<T, Run>(road, config, end.info);
+    const auto acc = [&] { return std::fabs(as_double(run->simulation().current().comfort_acc_mps2)); };
+    double peak = std::max(0.0, acc());
+    while (!run->finished()) {
+        run->advance(1);
+        peak = std::max(peak, acc());
+    }
+    end.peak_acc_mps2 = peak;
+    end.peak_rcl_db = run->peak_rcl_db();
+    end.overall_rcl_db = run->overall_rcl_db();
+    end.iso = iso_of(*run);
+    end.info.saturations = HostSaturations::count();
+}
+
+// The rings as short as the window allows (fits_short_rms): a run's rings are
+// zeroed whole when it is made, and a sweep makes one a speed.
+template <typename T>
+void end_figures_in(const HostRoad& road, const RideRunConfig& config, RideEndFigures& end) {
+    if (fits_short_rms(config.tau_s, config.dt_s))
+        end_figures_in<T, ComfortRun<T, kShortRmsCapacity, kShortRmsCapacity>>(road, config, end);
+    else
+        end_figures_in<T, HostRun<T>>(road, config, end);
+}
+
 }  // namespace
+
+RideEndFigures ride_end_figures(const HostRoad& road, const RideRunConfig& config) {
+    RideEndFigures end;
+    end.info = plan_ride(road, config);
+    HostSaturations::reset();
+    switch (config.scalar) {
+        case Scalar::single_precision:
+            end_figures_in<float>(road, config, end);
+            break;
+        case Scalar::fixed_point:
+            road.check_fits_fixed_point();
+            end_figures_in<HostFixed>(road, config, end);
+            break;
+        case Scalar::double_precision:
+            end_figures_in<double>(road, config, end);
+            break;
+    }
+    return end;
+}
 
 RideRunInfo run_ride(const HostRoad& road, const RideRunConfig& config, const SampleSink& on_sample) {
     RideRunInfo info = plan_ride(road, config);

@@ -92,4 +92,17 @@ RideRunInfo plan_ride(const HostRoad& road, const RideRunConfig& config);
 using SampleSink = std::function<void(const RideSample&)>;
 RideRunInfo run_ride(const HostRoad& road, const RideRunConfig& config, const SampleSink& on_sample);
 
+// What a run gives at its end, and the largest |comfort acceleration| of its
+// samples: run_ride's last sample and the largest of its samples, the same
+// values, without making a sample (three logarithms and the ISO 2631-1
+// measures) at every step. A sweep's point.
+struct RideEndFigures {
+    RideRunInfo info{};
+    double peak_acc_mps2 = 0.0;
+    double peak_rcl_db = 0.0;
+    double overall_rcl_db = 0.0;
+    IsoSample iso{};
+};
+RideEndFigures ride_end_figures(const HostRoad& road, const RideRunConfig& config);
+
 }  // namespace halftruck::host

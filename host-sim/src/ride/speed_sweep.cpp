@@ -47,16 +47,15 @@ namespace {
 SweepPoint run_one_speed(const HostRoad& road, const RideRunConfig& base, double speed_kmh) {
     RideRunConfig config = base;
     config.speed_kmh = speed_kmh;
+    const RideEndFigures end = ride_end_figures(road, config);
     SweepPoint point;
     point.speed_kmh = speed_kmh;
-    const RideRunInfo info = run_ride(road, config, [&](const RideSample& s) {
-        point.peak_acc_mps2 = std::max(point.peak_acc_mps2, std::fabs(s.eval.comfort_acc_mps2));
-        point.peak_rcl_db = s.peak_rcl_db;
-        point.overall_rcl_db = s.overall_rcl_db;
-        point.iso = s.iso;
-    });
-    point.steps = info.steps;
-    point.saturations = info.saturations;
+    point.peak_acc_mps2 = end.peak_acc_mps2;
+    point.peak_rcl_db = end.peak_rcl_db;
+    point.overall_rcl_db = end.overall_rcl_db;
+    point.iso = end.iso;
+    point.steps = end.info.steps;
+    point.saturations = end.info.saturations;
     return point;
 }
 

@@ -234,42 +234,43 @@ void end_figures_in(const HostRoad& road, const RideRunConfig& config, RideEndFi
         end_figures_in<T, HostRun<T>>(road, config, end);
 }
 
+// f(ScalarTag<T>{}) with T the scalar the configuration asks for, the
+// saturation count cleared first (a fixed-point road checked for its format).
+template <typename T>
+struct ScalarTag {
+    using type = T;
+};
+template <typename F>
+void in_scalar(const HostRoad& road, Scalar scalar, F&& f) {
+    HostSaturations::reset();
+    switch (scalar) {
+        case Scalar::single_precision:
+            f(ScalarTag<float>{});
+            return;
+        case Scalar::fixed_point:
+            road.check_fits_fixed_point();
+            f(ScalarTag<HostFixed>{});
+            return;
+        case Scalar::double_precision:
+            break;
+    }
+    f(ScalarTag<double>{});
+}
+
 }  // namespace
 
 RideEndFigures ride_end_figures(const HostRoad& road, const RideRunConfig& config) {
     RideEndFigures end;
     end.info = plan_ride(road, config);
-    HostSaturations::reset();
-    switch (config.scalar) {
-        case Scalar::single_precision:
-            end_figures_in<float>(road, config, end);
-            break;
-        case Scalar::fixed_point:
-            road.check_fits_fixed_point();
-            end_figures_in<HostFixed>(road, config, end);
-            break;
-        case Scalar::double_precision:
-            end_figures_in<double>(road, config, end);
-            break;
-    }
+    in_scalar(road, config.scalar,
+              [&](auto tag) { end_figures_in<typename decltype(tag)::type>(road, config, end); });
     return end;
 }
 
 RideRunInfo run_ride(const HostRoad& road, const RideRunConfig& config, const SampleSink& on_sample) {
     RideRunInfo info = plan_ride(road, config);
-    HostSaturations::reset();
-    switch (config.scalar) {
-        case Scalar::single_precision:
-            run_in<float>(road, config, info, on_sample);
-            break;
-        case Scalar::fixed_point:
-            road.check_fits_fixed_point();
-            run_in<HostFixed>(road, config, info, on_sample);
-            break;
-        case Scalar::double_precision:
-            run_in<double>(road, config, info, on_sample);
-            break;
-    }
+    in_scalar(road, config.scalar,
+              [&](auto tag) { run_in<typename decltype(tag)::type>(road, config, info, on_sample); });
     return info;
 }
 

@@ -181,16 +181,15 @@ public:
             const ComfortRunConfig& config, const MetricConfig& metric)
         : params_(params), features_(features), road_(road), config_(config), metric_(metric) {
         if (metric.metric == ComfortMetric::iso2631) wk_.design(kWeightingWk, config.dt_s);
-        // The ring as small as the window allows: this run is on the path
-        // everything waits on.
-        if (fits_short_rms(config.tau_s, config.dt_s))
-            short_ = std::make_unique<ComfortRun<S, kShortRmsCapacity>>();
-        else
-            long_ = std::make_unique<ComfortRun<S, kHostRmsCapacity>>();
     }
 
+    // Its ring as small as the window allows (with_rms_capacity): this run is
+    // on the path everything waits on.
     LaneOutcome run(double speed_kmh) {
-        return short_ ? run_in(*short_, speed_kmh) : run_in(*long_, speed_kmh);
+        return with_rms_capacity(config_.tau_s, config_.dt_s, [&](auto capacity) {
+            auto run = std::make_unique<ComfortRun<S, decltype(capacity)::value>>();
+            return run_in(*run, speed_kmh);
+        });
     }
 
 private:
@@ -218,8 +217,6 @@ private:
     ComfortRunConfig config_;
     MetricConfig metric_;
     WeightingCoefficients<S> wk_{};
-    std::unique_ptr<ComfortRun<S, kShortRmsCapacity>> short_;
-    std::unique_ptr<ComfortRun<S, kHostRmsCapacity>> long_;
 };
 
 template <typename S, int W>

@@ -60,6 +60,17 @@ template <typename T>
     c = q == 0 ? cr : q == 1 ? -sr : q == 2 ? -cr : sr;
 }
 
+// True when every lane's angle lies strictly within +-bound; otherwise (a NaN
+// too) every lane by the core's sin_cos, and false.
+template <int W, typename T>
+[[gnu::always_inline]] inline bool all_within_else_core(const T* angle, T bound, T* s, T* c) {
+    bool within = true;
+    for (int l = 0; l < W; ++l) within &= angle[l] < bound && angle[l] > -bound;
+    if (!within)
+        for (int l = 0; l < W; ++l) sin_cos(angle[l], s[l], c[l]);
+    return within;
+}
+
 }  // namespace lane_trig
 
 // Each lane's pitch: within pi/4 all lanes at once, else lane by lane in the
@@ -69,12 +80,7 @@ template <int W, typename T>
     // pi/4 in T: in float the core's own bound (quantities.hpp's 0.785398163f).
     constexpr T quarter_pi = static_cast<T>(0.78539816339744831);
     static_assert(static_cast<float>(0.78539816339744831) == 0.785398163f, "the core's float bound");
-    bool small = true;
-    for (int l = 0; l < W; ++l) small &= angle[l] < quarter_pi && angle[l] > -quarter_pi;
-    if (!small) {
-        for (int l = 0; l < W; ++l) sin_cos(angle[l], s[l], c[l]);
-        return;
-    }
+    if (!lane_trig::all_within_else_core<W>(angle, quarter_pi, s, c)) return;
     for (int l = 0; l < W; ++l) {
         const T z = angle[l] * angle[l];
         s[l] = lane_trig::sin_near(angle[l], z);
@@ -89,12 +95,7 @@ constexpr double kLaneTrigTurns = 1 << 20;
 
 template <int W>
 [[gnu::always_inline]] inline void lane_sin_cos_reduced(const double* angle, double* s, double* c) {
-    bool near = true;
-    for (int l = 0; l < W; ++l) near &= angle[l] < kLaneTrigTurns && angle[l] > -kLaneTrigTurns;
-    if (!near) {
-        for (int l = 0; l < W; ++l) sin_cos(angle[l], s[l], c[l]);
-        return;
-    }
+    if (!lane_trig::all_within_else_core<W>(angle, kLaneTrigTurns, s, c)) return;
     for (int l = 0; l < W; ++l) {
         const double x = angle[l];
         const double turns = x * 0.63661977236758134308;  // 2 / pi

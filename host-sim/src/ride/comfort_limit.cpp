@@ -30,7 +30,7 @@ LimitSearchConfig search_config(const RideRunConfig& base, const SweepConfig& sw
 
 // The peak level of the core's own run at this speed, as the search runs it
 // (stopping at the limit); `otherwise` if it does not start. Its ring as
-// small as the window allows (fits_short_rms).
+// small as the window allows (with_rms_capacity).
 template <typename T, std::size_t Capacity>
 double core_level_at(const HostRoad& road, const RideRunConfig& base, const SweepConfig& sweep,
                      double speed_kmh, double otherwise) {
@@ -70,10 +70,10 @@ bool search_in_lanes(const HostRoad& road, const RideRunConfig& base, const Swee
     // is the core's to the last bit (a double lane's pitch may differ from the
     // core's in its last bit: lane_trig.hpp): one run more, a few per cent.
     if (b.status != LimitStatus::invalid && b.status != LimitStatus::running) {
-        r.rcl_at_limit_db =
-            fits_short_rms(base.tau_s, base.dt_s)
-                ? core_level_at<T, kShortRmsCapacity>(road, base, sweep, b.limit_kmh, r.rcl_at_limit_db)
-                : core_level_at<T, kHostRmsCapacity>(road, base, sweep, b.limit_kmh, r.rcl_at_limit_db);
+        r.rcl_at_limit_db = with_rms_capacity(base.tau_s, base.dt_s, [&](auto capacity) {
+            return core_level_at<T, decltype(capacity)::value>(road, base, sweep, b.limit_kmh,
+                                                               r.rcl_at_limit_db);
+        });
     }
     r.first_over_kmh = b.first_over_kmh;
     r.runs = b.runs;

@@ -224,14 +224,14 @@ void end_figures_in(const HostRoad& road, const RideRunConfig& config, RideEndFi
     end.info.saturations = HostSaturations::count();
 }
 
-// The rings as short as the window allows (fits_short_rms): a run's rings are
-// zeroed whole when it is made, and a sweep makes one a speed.
+// The rings as short as the window allows (with_rms_capacity): a run's rings
+// are zeroed whole when it is made, and a sweep makes one a speed.
 template <typename T>
 void end_figures_in(const HostRoad& road, const RideRunConfig& config, RideEndFigures& end) {
-    if (fits_short_rms(config.tau_s, config.dt_s))
-        end_figures_in<T, ComfortRun<T, kShortRmsCapacity, kShortRmsCapacity>>(road, config, end);
-    else
-        end_figures_in<T, HostRun<T>>(road, config, end);
+    with_rms_capacity(config.tau_s, config.dt_s, [&](auto capacity) {
+        constexpr std::size_t kCapacity = decltype(capacity)::value;
+        end_figures_in<T, ComfortRun<T, kCapacity, kCapacity>>(road, config, end);
+    });
 }
 
 // f(ScalarTag<T>{}) with T the scalar the configuration asks for, the

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <type_traits>
 
 #include "halftruck/comfort/comfort_run.hpp"
 #include "halftruck/model/model_features.hpp"
@@ -23,6 +24,13 @@ inline constexpr std::size_t kHostRmsCapacity = std::size_t{1} << 17;
 inline constexpr std::size_t kShortRmsCapacity = 4096;
 inline bool fits_short_rms(double tau_s, double dt_s) {
     return tau_s / dt_s < 4000.0;  // the window's entries, as ComfortRun rounds them, with room
+}
+// f(std::integral_constant<std::size_t, C>{}) with C the ring capacity for a
+// run with this window: kShortRmsCapacity where it fits, kHostRmsCapacity else.
+template <typename F>
+decltype(auto) with_rms_capacity(double tau_s, double dt_s, F&& f) {
+    if (fits_short_rms(tau_s, dt_s)) return f(std::integral_constant<std::size_t, kShortRmsCapacity>{});
+    return f(std::integral_constant<std::size_t, kHostRmsCapacity>{});
 }
 
 // The scalars the host can run the core in.

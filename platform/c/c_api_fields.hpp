@@ -33,6 +33,7 @@
 #define HALFTRUCK_CALIBRATION_NUMBERS(X)                          \
     X(tick_period_s, tick_period_s)                               \
     X(model_dt_s, model_dt_s)                                     \
+    X(search_dt_s, search_dt_s)                                   \
     X(late_tick_tolerance_s, late_tick_tolerance_s)               \
     X(rms_tau_s, rms_tau_s)                                       \
     X(rms_block_samples, rms_block_samples)                       \

@@ -54,12 +54,7 @@ WindowLimits window_limits(const TestRoute& r, const MonitorCalibration& cal) {
     auto m = monitor_on(r, cal);
     EXPECT_TRUE(m->ready());
     const auto& ahead = m->lookahead();
-    LimitSearchConfig config;
-    config.sweep = cal.sweep;
-    config.run.dt_s = cal.model_dt_s;
-    config.run.tau_s = cal.rms_tau_s;
-    config.run.block_samples = cal.rms_block_samples;
-    config.run.limit_db = cal.limit_db;
+    const LimitSearchConfig& config = ahead.search_config();
     auto search = std::make_unique<ComfortLimitSearch<double, kEcuRmsCapacity>>();
     WindowLimits w;
     for (std::size_t k = 0; k < ahead.window_count(); ++k) {

@@ -49,6 +49,9 @@ std::vector<OptionSpec> replay_options() {
     table.push_back(
         {"run-start-steps", true, false, "N",
          "of those, what the search charges for a run's start (default 0; the Cortex-M3's is 3)"});
+    table.push_back({"search-dt", true, false, "S",
+                     "the search's integration step, s, up to 0.01 and a whole number of them in "
+                     "the twin's RMS block of 10 ms (default 0.001, the twin's; the Cortex-M3's 0.005)"});
     table.push_back(
         {"late-tick", true, true, "T:MS", "inject a late tick: the tick due at T s comes MS ms late"});
     for (auto& o : metric_options()) table.push_back(o);
@@ -309,6 +312,19 @@ int replay_command(const std::vector<std::string>& args) {
                              ": expected a whole number of steps from 0 to the budget, " +
                              text::format_number(most));
         config.calibration.search_run_start_steps = static_cast<std::uint32_t>(*start);
+    }
+    if (const auto dt = options.number("search-dt")) {
+        MonitorCalibration tried = config.calibration;
+        tried.search_dt_s = *dt;
+        if (!check_calibration(tried).ok())
+            throw InputError(
+                "replay: --search-dt " + text::format_number(*dt) + ": expected a step of at most " +
+                text::format_number(kMaxSearchDtS) + " s that divides the twin's RMS block of " +
+                text::format_number(config.calibration.rms_block_samples * config.calibration.model_dt_s) +
+                " s into whole steps" +
+                (config.calibration.metric == ComfortMetric::iso2631 ? ", and below 5 ms for --metric iso2631"
+                                                                     : ""));
+        config.calibration.search_dt_s = *dt;
     }
     for (const std::string& late : options.values("late-tick"))
         config.late_ticks.push_back(parse_late_tick(late));

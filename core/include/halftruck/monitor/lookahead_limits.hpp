@@ -84,9 +84,9 @@ public:
         features_ = features;
         route_ = &route;
         config_.sweep = cal.sweep;
-        config_.run.dt_s = cal.model_dt_s;
+        config_.run.dt_s = cal.search_dt_s;
         config_.run.tau_s = cal.rms_tau_s;
-        config_.run.block_samples = cal.rms_block_samples;
+        config_.run.block_samples = search_block_samples(cal);
         config_.run.limit_db = cal.limit_db;
         config_.run_start_steps = cal.search_run_start_steps;
         config_.metric = MetricConfig{cal.metric, cal.limit_mps2};
@@ -356,8 +356,11 @@ public:
         return k;
     }
     std::size_t oldest_window() const { return oldest_; }
+    // The calibration's search: its sweep, step (search_dt_s), ring block and
+    // metric, as work() runs each window.
+    const LimitSearchConfig& search_config() const { return config_; }
     // The search's Wk coefficients (the calibration's metric iso2631: designed
-    // by initialize() for the model's step; not ready otherwise).
+    // by initialize() for the search's step; not ready otherwise).
     const WeightingCoefficients<T>& weighting() const { return search_.weighting(); }
 
     // Window k searched alone, to its end, with the given search and config

@@ -20,6 +20,13 @@ struct MonitorCalibration {
     // as many steps per tick as the time since the last one holds.
     double tick_period_s = 0.001;
     double model_dt_s = 0.001;
+    // The look-ahead search's runs step at search_dt_s: each step costs the
+    // same instructions, so a longer one searches a window in fewer. Near the
+    // comfort limit the spec's Runge-Kutta changes a run's peak RCL by a few
+    // thousandths of a dB from 1 to 5 ms (docs/monitor.md). The search's ring
+    // is fed blocks as long in time as the twin's (rms_block_samples of
+    // model_dt_s), so those must be a whole number of search steps.
+    double search_dt_s = 0.001;
     double late_tick_tolerance_s = 0.0005;  // a tick more than this after its due time is late
 
     // Comfort estimator: the 1 s running RMS, fed block mean squares of 10 steps
@@ -117,6 +124,26 @@ struct MonitorCalibration {
     double recovery_s = 1.0;            // good inputs for this long clear a fault
 };
 
+// The longest search step check_calibration() takes: at 10 ms a run's peak
+// RCL near the limit is still within a hundredth of a dB of 1 ms's on the
+// bundled route's roads (docs/monitor.md). Longer steps were not measured.
+inline constexpr double kMaxSearchDtS = 0.01;
+
+// The search's ring block in search steps: the twin's block in time
+// (rms_block_samples * model_dt_s) over search_dt_s when that is a whole
+// number (to a part in 10^9, as decimal steps give), else 0.
+HALFTRUCK_SETUP constexpr std::uint32_t search_block_samples(const MonitorCalibration& c) {
+    if (!(c.search_dt_s > 0.0) || !(c.model_dt_s > 0.0)) return 0;
+    const double ratio = static_cast<double>(c.rms_block_samples) * c.model_dt_s / c.search_dt_s;
+    if (!(ratio >= 1.0 - 1e-9) || ratio > 100000.0) return 0;
+    // The whole number next to the ratio, below or above it.
+    const auto below = static_cast<std::uint32_t>(ratio);
+    const double tolerance = 1e-9 * ratio;
+    if (ratio - static_cast<double>(below) < tolerance) return below;
+    if (static_cast<double>(below) + 1.0 - ratio < tolerance) return below + 1;
+    return 0;
+}
+
 // The ECU's calibration: the defaults.
 inline constexpr MonitorCalibration kDefaultMonitorCalibration{};
 
@@ -134,10 +161,13 @@ HALFTRUCK_SETUP constexpr CalibrationCheck check_calibration(const MonitorCalibr
     if (!not_negative(c.late_tick_tolerance_s)) return {"late_tick_tolerance_s"};
     if (!positive(c.rms_tau_s)) return {"rms_tau_s"};
     if (c.rms_block_samples < 1 || c.rms_block_samples > 100000) return {"rms_block_samples"};
+    if (!positive(c.search_dt_s) || c.search_dt_s > kMaxSearchDtS || search_block_samples(c) == 0)
+        return {"search_dt_s"};
     if (!is_finite(c.limit_db)) return {"limit_db"};
     if (c.metric != ComfortMetric::rcl && c.metric != ComfortMetric::iso2631) return {"metric"};
     if (c.metric == ComfortMetric::iso2631 &&
-        (!(c.model_dt_s == c.tick_period_s) || !(c.model_dt_s * kWeightingWk.f2_hz < 0.5)))
+        (!(c.model_dt_s == c.tick_period_s) || !(c.model_dt_s * kWeightingWk.f2_hz < 0.5) ||
+         !(c.search_dt_s * kWeightingWk.f2_hz < 0.5)))
         return {"metric"};
     if (!positive(c.limit_mps2) || c.limit_mps2 > 100.0) return {"limit_mps2"};
     if (!not_negative(c.warning_margin_kmh)) return {"warning_margin_kmh"};

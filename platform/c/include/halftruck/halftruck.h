@@ -89,6 +89,8 @@ typedef struct halftruck_route {
 typedef struct halftruck_calibration {
     double tick_period_s;
     double model_dt_s;
+    double search_dt_s; /* the look-ahead search's step: a whole number of them in rms_block_samples *
+                           model_dt_s */
     double late_tick_tolerance_s;
     double rms_tau_s;
     uint32_t rms_block_samples;

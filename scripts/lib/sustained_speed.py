@@ -2,7 +2,7 @@
 """The highest cruise speed at which the on-board look-ahead keeps up on a route.
 
 usage: sustained_speed.py HALFTRUCK ROUTE --scalar S --budget-steps N [--refine-steps N] [--run-start-steps N]
-                          [--truck T] [--json OUT.json]
+                          [--search-dt S] [--truck T] [--json OUT.json]
 
 The drive is the ECU benchmark's (tests/target/monitor_bench.cpp): 10 s standing,
 1.5 m/s^2 up to the cruise speed, held to the route's end. It keeps up at a speed
@@ -45,6 +45,8 @@ def keeps_up(args, route_length_m, cruise_kmh, tmp):
         cmd += ["--refine-steps", str(args.refine_steps)]
     if args.run_start_steps:
         cmd += ["--run-start-steps", str(args.run_start_steps)]
+    if args.search_dt is not None:
+        cmd += ["--search-dt", repr(args.search_dt)]
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     return json.loads(out)["seconds_limit_not_ready_moving"] == 0
 
@@ -57,6 +59,7 @@ def main():
     p.add_argument("--budget-steps", type=int, required=True)
     p.add_argument("--refine-steps", type=int)
     p.add_argument("--run-start-steps", type=int, default=0)
+    p.add_argument("--search-dt", type=float, help="the search's step, s (default: the twin's 1 ms)")
     p.add_argument("--truck", default="damped")
     p.add_argument("--json")
     p.add_argument("--figure", action="store_true", help="also print 'figure search_sustained_kmh N'")

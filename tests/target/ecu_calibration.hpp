@@ -17,6 +17,11 @@ namespace halftruck::selftest {
 // both parts) is charged as 3 of the M3's steps (about 5 000 each), so that its
 // worst tick is its budget's; on the M4F it would be 8 of 20 steps, and its
 // worst tick fits without (docs/ecu.md).
+// The search steps 5 ms (the twin 1 ms): a window's search in a fifth of the
+// steps, its limits within the bisection's 0.31 km/h of 1 ms's on the bundled
+// route, and the look-ahead keeps up at every cruise to 91 km/h on either
+// part (docs/ecu.md, "The sustained speed").
+inline constexpr double kEcuSearchDtS = 0.005;
 #if defined(HALFTRUCK_TARGET_SCALAR_FIXED)
 inline constexpr std::uint32_t kEcuBudgetSteps = 8;
 inline constexpr std::uint32_t kEcuRunStartSteps = 3;
@@ -30,6 +35,7 @@ inline constexpr MonitorCalibration ecu_calibration() {
     c.budget_steps_per_tick = kEcuBudgetSteps;
     c.refine_steps_per_tick = 0;
     c.search_run_start_steps = kEcuRunStartSteps;
+    c.search_dt_s = kEcuSearchDtS;
     return c;
 }
 inline constexpr MonitorCalibration kEcuCalibration = ecu_calibration();

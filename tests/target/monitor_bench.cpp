@@ -202,6 +202,7 @@ int main() {
     figure("ram_bytes", static_cast<std::int64_t>(sizeof(Monitor)));
     figure("budget_steps_per_tick", kEcuCalibration.budget_steps_per_tick);
     figure("run_start_steps", kEcuCalibration.search_run_start_steps);
+    figure("search_dt_us", static_cast<std::int64_t>(kEcuCalibration.search_dt_s * 1e6 + 0.5));
     semihost_write(ok ? "PASS\n" : "FAILED\n");
     return ok ? 0 : 1;
 }

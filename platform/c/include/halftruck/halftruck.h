@@ -5,6 +5,7 @@
  *     halftruck_calibration cal;
  *     halftruck_calibration_defaults(&cal);
  *     cal.budget_steps_per_tick = 25;            // the part's budget (docs/ecu.md)
+ *     cal.search_dt_s = 0.005;                   // the search's step (docs/monitor.md)
  *     halftruck_vehicle truck;
  *     halftruck_vehicle_damped_example(&truck);
  *     if (halftruck_monitor_init(&monitor, &truck, &route, &cal, &setup) != HALFTRUCK_OK) ...

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <string>
 
 #include "cli/command_line.hpp"
 #include "cli/commands.hpp"
@@ -50,8 +51,8 @@ std::vector<OptionSpec> replay_options() {
         {"run-start-steps", true, false, "N",
          "of those, what the search charges for a run's start (default 0; the Cortex-M3's is 3)"});
     table.push_back({"search-dt", true, false, "S",
-                     "the search's integration step, s, up to 0.01 and a whole number of them in "
-                     "the twin's RMS block of 10 ms (default 0.001, the twin's; the Cortex-M3's 0.005)"});
+                     "the search's integration step, s: up to 0.01, a whole number of them in the "
+                     "twin's RMS block (10 ms at 1 kHz; default 0.001, the twin's; the ECUs' 0.005)"});
     table.push_back(
         {"late-tick", true, true, "T:MS", "inject a late tick: the tick due at T s comes MS ms late"});
     for (auto& o : metric_options()) table.push_back(o);
@@ -316,7 +317,9 @@ int replay_command(const std::vector<std::string>& args) {
     if (const auto dt = options.number("search-dt")) {
         MonitorCalibration tried = config.calibration;
         tried.search_dt_s = *dt;
-        if (!check_calibration(tried).ok())
+        // The step's own checks; any other field is the monitor's set-up's to name.
+        const char* refused = check_calibration(tried).field;
+        if (refused != nullptr && (std::string(refused) == "search_dt_s" || std::string(refused) == "metric"))
             throw InputError(
                 "replay: --search-dt " + text::format_number(*dt) + ": expected a step of at most " +
                 text::format_number(kMaxSearchDtS) + " s that divides the twin's RMS block of " +

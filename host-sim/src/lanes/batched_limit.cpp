@@ -7,11 +7,11 @@
 #include <memory>
 #include <mutex>
 #include <set>
-#include <thread>
 #include <vector>
 
 #include "halftruck/comfort/comfort_run.hpp"
 #include "lanes/lane_runs.hpp"
+#include "threads/spread_thread.hpp"
 
 namespace halftruck::host {
 
@@ -299,11 +299,12 @@ bool batched_limit_search(const VehicleParams& params, const ModelFeatures& feat
     if (threads > 1) core = std::make_unique<CoreRun<S>>(params, features, road, run, config.metric);
     Speculation spec(config.sweep, band);
     std::atomic<std::uint64_t> lane_steps{0}, core_steps{0};
-    std::vector<std::thread> pool;
+    std::vector<SpreadThread> pool;
+    pool.reserve(threads);
     for (unsigned t = 1; t < threads; ++t)
-        pool.emplace_back([&, t] { lane_steps += work(spec, *lanes[t], core.get(), core_steps); });
+        pool.emplace_back(t, [&, t] { lane_steps += work(spec, *lanes[t], core.get(), core_steps); });
     lane_steps += work(spec, *lanes[0], core.get(), core_steps);
-    for (std::thread& t : pool) t.join();
+    for (SpreadThread& t : pool) t.join();
     spec.result(out);
     out.lane_steps = lane_steps.load();
     out.core_steps = core_steps.load();

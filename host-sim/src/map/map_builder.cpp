@@ -5,12 +5,12 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <thread>
 
 #include "cli/input_error.hpp"
 #include "io/input_text.hpp"
 #include "lanes/lane_limit_search.hpp"
 #include "ride/ride_run.hpp"
+#include "threads/spread_thread.hpp"
 
 namespace halftruck::host {
 
@@ -144,10 +144,11 @@ RouteMap build_route_map(const CompactRoute& route, const MapBuildConfig& config
         }
     };
     const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(config.threads, tasks.size()));
-    std::vector<std::thread> pool;
-    for (unsigned i = 1; i < threads; ++i) pool.emplace_back(worker);
+    std::vector<SpreadThread> pool;
+    pool.reserve(threads);
+    for (unsigned i = 1; i < threads; ++i) pool.emplace_back(i, worker);
     worker();
-    for (std::thread& t : pool) t.join();
+    for (SpreadThread& t : pool) t.join();
 
     for (std::size_t p = 0; p < map.payloads.size(); ++p) {
         PayloadMap& pm = map.payloads[p];

@@ -9,10 +9,10 @@
 #include <exception>
 #include <mutex>
 #include <system_error>
-#include <thread>
 
 #include "cli/input_error.hpp"
 #include "io/input_text.hpp"
+#include "threads/spread_thread.hpp"
 
 namespace halftruck::host {
 
@@ -92,18 +92,18 @@ std::vector<SweepPoint> run_sweep(const HostRoad& road, const RideRunConfig& bas
             }
         }
     };
-    std::vector<std::thread> pool;
+    std::vector<SpreadThread> pool;
     const std::size_t wanted = std::min<std::size_t>(std::max(threads, 1u), n);
     pool.reserve(wanted);  // before any thread starts: emplace_back then throws only for the thread
     for (std::size_t t = 1; t < wanted; ++t) {
         try {
-            pool.emplace_back(worker);
+            pool.emplace_back(static_cast<unsigned>(t), worker);
         } catch (const std::system_error&) {
             break;  // no more threads to be had: the ones running share the speeds, the points are the same
         }
     }
     worker();
-    for (std::thread& t : pool) t.join();
+    for (SpreadThread& t : pool) t.join();
     for (const std::exception_ptr& e : errors)
         if (e) std::rethrow_exception(e);
     return points;

@@ -11,6 +11,7 @@ if(HALFTRUCK_TSAN)
   add_executable(thread_tests ${CMAKE_CURRENT_SOURCE_DIR}/host/map_builder_test.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/host/batched_limit_test.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/host/sweep_threads_test.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/host/spread_thread_test.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_cli_test.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_threads_cli_test.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_runner.cpp)

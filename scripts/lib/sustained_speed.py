@@ -2,7 +2,7 @@
 """The highest cruise speed at which the on-board look-ahead keeps up on a route.
 
 usage: sustained_speed.py HALFTRUCK ROUTE --scalar S --budget-steps N [--refine-steps N] [--run-start-steps N]
-                          [--search-dt S] [--truck T] [--json OUT.json]
+                          [--search-dt S] [--metric rcl|iso2631] [--truck T] [--json OUT.json]
 
 The drive is the ECU benchmark's (tests/target/monitor_bench.cpp): 10 s standing,
 1.5 m/s^2 up to the cruise speed, held to the route's end. It keeps up at a speed
@@ -47,6 +47,8 @@ def keeps_up(args, route_length_m, cruise_kmh, tmp):
         cmd += ["--run-start-steps", str(args.run_start_steps)]
     if args.search_dt is not None:
         cmd += ["--search-dt", repr(args.search_dt)]
+    if args.metric:
+        cmd += ["--metric", args.metric]
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     return json.loads(out)["seconds_limit_not_ready_moving"] == 0
 
@@ -60,6 +62,7 @@ def main():
     p.add_argument("--refine-steps", type=int)
     p.add_argument("--run-start-steps", type=int, default=0)
     p.add_argument("--search-dt", type=float, help="the search's step, s (default: the twin's 1 ms)")
+    p.add_argument("--metric", choices=["rcl", "iso2631"], help="what comfort is judged by (default rcl)")
     p.add_argument("--truck", default="damped")
     p.add_argument("--json")
     p.add_argument("--figure", action="store_true", help="also print 'figure search_sustained_kmh N'")

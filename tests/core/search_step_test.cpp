@@ -115,6 +115,26 @@ TYPED_TEST(SearchStepLimits, FiveMillisecondsKeepEveryWindowsLimitInAFifthOfTheS
     EXPECT_LT(coarse.steps, fine.steps / 5 + fine.steps / 100) << fine.steps << " at 1 ms";
 }
 
+TYPED_TEST(SearchStepLimits, JudgedByIso2631TwoAndAHalfMillisecondsKeepEveryWindowsLimit) {
+    // The Wk filter runs at the search's step: 2.5 ms (400 Hz) is the longest
+    // that divides the 10 ms block below 5 ms.
+    const TestRoute r(400.0, features);
+    MonitorCalibration fine_cal = with_search_step(0.001), coarse_cal = with_search_step(0.0025);
+    fine_cal.metric = coarse_cal.metric = ComfortMetric::iso2631;
+    const Windows fine = windows_of<TypeParam>(r, fine_cal);
+    const Windows coarse = windows_of<TypeParam>(r, coarse_cal);
+    ASSERT_EQ(fine.limits.size(), coarse.limits.size());
+    int found = 0;
+    for (std::size_t k = 0; k < fine.limits.size(); ++k) {
+        EXPECT_EQ(fine.limits[k].status, coarse.limits[k].status) << "window " << k;
+        // As at 5 ms for the RCL: at most the bisection's last halving.
+        EXPECT_NEAR(fine.limits[k].limit_kmh, coarse.limits[k].limit_kmh, 0.3125 + 1e-9) << "window " << k;
+        if (fine.limits[k].status == LimitStatus::found) ++found;
+    }
+    EXPECT_GE(found, 6);
+    EXPECT_LT(coarse.steps, fine.steps * 2 / 5 + fine.steps / 100) << fine.steps << " at 1 ms";
+}
+
 // The ticks where the warning comes on and goes off.
 std::vector<std::size_t> warning_edges(const std::vector<MonitorOutputs>& log) {
     std::vector<std::size_t> edges;

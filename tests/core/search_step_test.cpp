@@ -94,45 +94,38 @@ class SearchStepLimits : public ::testing::Test {};
 using Scalars = ::testing::Types<double, float, FixedScalar<>>;
 TYPED_TEST_SUITE(SearchStepLimits, Scalars);
 
-TYPED_TEST(SearchStepLimits, FiveMillisecondsKeepEveryWindowsLimitInAFifthOfTheSteps) {
+// Every window of the features' route searched alone with the search at
+// 1 ms and at `dt_s`, judged by `metric`: the same status and the limit within
+// the last halving of the calibration's bisection (10 km/h over 5 halvings:
+// 0.3125 km/h), since near the limit a run's level moves by a few thousandths
+// of a dB, and every run 1 ms / dt_s of the steps (each rounded up to a whole step).
+template <typename T>
+void expect_same_windows_in_fewer_steps(double dt_s, ComfortMetric metric) {
     const TestRoute r(400.0, features);
-    const Windows fine = windows_of<TypeParam>(r, with_search_step(0.001));
-    const Windows coarse = windows_of<TypeParam>(r, with_search_step(0.005));
+    MonitorCalibration fine_cal = with_search_step(0.001), coarse_cal = with_search_step(dt_s);
+    fine_cal.metric = coarse_cal.metric = metric;
+    const Windows fine = windows_of<T>(r, fine_cal);
+    const Windows coarse = windows_of<T>(r, coarse_cal);
     ASSERT_EQ(fine.limits.size(), coarse.limits.size());
     int found = 0;
     for (std::size_t k = 0; k < fine.limits.size(); ++k) {
-        const WindowLimit& a = fine.limits[k];
-        const WindowLimit& b = coarse.limits[k];
-        EXPECT_EQ(a.status, b.status) << "window " << k;
-        // Near 113 dB a run's peak RCL moves by a few thousandths of a dB from 1
-        // to 5 ms: it can flip at most the last halving of the calibration's
-        // bisection (10 km/h over 5 halvings: 0.3125 km/h).
-        EXPECT_NEAR(a.limit_kmh, b.limit_kmh, 0.3125 + 1e-9) << "window " << k;
-        if (a.status == LimitStatus::found) ++found;
+        EXPECT_EQ(fine.limits[k].status, coarse.limits[k].status) << "window " << k;
+        EXPECT_NEAR(fine.limits[k].limit_kmh, coarse.limits[k].limit_kmh, 0.3125 + 1e-9) << "window " << k;
+        if (fine.limits[k].status == LimitStatus::found) ++found;
     }
     EXPECT_GE(found, 6) << "the hump, the bump and the plateau, two windows each";
-    // Every run a fifth of the steps (each rounded up to a whole step).
-    EXPECT_LT(coarse.steps, fine.steps / 5 + fine.steps / 100) << fine.steps << " at 1 ms";
+    const auto share = static_cast<std::uint64_t>(static_cast<double>(fine.steps) * 0.001 / dt_s);
+    EXPECT_LT(coarse.steps, share + fine.steps / 100) << fine.steps << " at 1 ms";
+}
+
+TYPED_TEST(SearchStepLimits, FiveMillisecondsKeepEveryWindowsLimitInAFifthOfTheSteps) {
+    expect_same_windows_in_fewer_steps<TypeParam>(0.005, ComfortMetric::rcl);
 }
 
 TYPED_TEST(SearchStepLimits, JudgedByIso2631TwoAndAHalfMillisecondsKeepEveryWindowsLimit) {
     // The Wk filter runs at the search's step: 2.5 ms (400 Hz) is the longest
     // that divides the 10 ms block below 5 ms.
-    const TestRoute r(400.0, features);
-    MonitorCalibration fine_cal = with_search_step(0.001), coarse_cal = with_search_step(0.0025);
-    fine_cal.metric = coarse_cal.metric = ComfortMetric::iso2631;
-    const Windows fine = windows_of<TypeParam>(r, fine_cal);
-    const Windows coarse = windows_of<TypeParam>(r, coarse_cal);
-    ASSERT_EQ(fine.limits.size(), coarse.limits.size());
-    int found = 0;
-    for (std::size_t k = 0; k < fine.limits.size(); ++k) {
-        EXPECT_EQ(fine.limits[k].status, coarse.limits[k].status) << "window " << k;
-        // As at 5 ms for the RCL: at most the bisection's last halving.
-        EXPECT_NEAR(fine.limits[k].limit_kmh, coarse.limits[k].limit_kmh, 0.3125 + 1e-9) << "window " << k;
-        if (fine.limits[k].status == LimitStatus::found) ++found;
-    }
-    EXPECT_GE(found, 6);
-    EXPECT_LT(coarse.steps, fine.steps * 2 / 5 + fine.steps / 100) << fine.steps << " at 1 ms";
+    expect_same_windows_in_fewer_steps<TypeParam>(0.0025, ComfortMetric::iso2631);
 }
 
 // The ticks where the warning comes on and goes off.

@@ -325,8 +325,11 @@ int replay_command(const std::vector<std::string>& args) {
                 text::format_number(kMaxSearchDtS) + " s that divides the twin's RMS block of " +
                 text::format_number(config.calibration.rms_block_samples * config.calibration.model_dt_s) +
                 " s into whole steps" +
-                (config.calibration.metric == ComfortMetric::iso2631 ? ", and below 5 ms for --metric iso2631"
-                                                                     : ""));
+                (config.calibration.metric == ComfortMetric::iso2631
+                     ? ", and below " + text::format_number(500.0 / kWeightingWk.f2_hz) +
+                           " ms for --metric iso2631 (the Wk band's edge below the search's Nyquist "
+                           "frequency)"
+                     : ""));
         config.calibration.search_dt_s = *dt;
     }
     for (const std::string& late : options.values("late-tick"))

@@ -71,7 +71,10 @@ void expect_same_as_core(const Case<S>& c, std::initializer_list<unsigned> threa
         else
             EXPECT_NEAR(lanes.rcl_at_limit_db, core->rcl_at_limit_db(), 1e-9);
         EXPECT_GE(lanes.lane_runs, lanes.runs);  // every run the search asked for, and those run ahead
-        EXPECT_GE(lanes.lane_steps + lanes.core_steps, lanes.steps);
+        // Every step of the runs asked for was run, but those of runs that had
+        // settled (settled_tail.hpp), which steps counts as the core ran them.
+        EXPECT_GE(lanes.lane_steps + lanes.core_steps + lanes.settled_steps, lanes.steps);
+        EXPECT_LE(lanes.settled_steps, lanes.steps);
         if (threads == 1) {
             EXPECT_EQ(lanes.core_steps, 0u);  // one thread: the lanes must run ahead
         }

@@ -121,6 +121,7 @@ int limit_command(const std::vector<std::string>& args) {
         report.add("elapsed_s", r.elapsed_s);
         report.add("lane_steps", r.lane_steps);
         report.add("core_steps", r.core_steps);
+        report.add("settled_steps", r.settled_steps);
         report.add("threads", static_cast<std::uint64_t>(r.threads));
         report.add("model", model_name(config.features));
         report.add("scalar", scalar_name(config.scalar));

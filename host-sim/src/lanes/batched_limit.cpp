@@ -11,6 +11,7 @@
 
 #include "halftruck/comfort/comfort_run.hpp"
 #include "lanes/lane_runs.hpp"
+#include "lanes/settled_run.hpp"
 #include "threads/spread_thread.hpp"
 
 namespace halftruck::host {
@@ -50,6 +51,7 @@ public:
             }
             ++runs_;
             steps_ += r.steps;
+            settled_steps_ += r.settled_steps;
             if (r.exceeded) over_front_x_m_ = r.over_front_x_m;
             search_.report(r.exceeded, r.peak_level);
         }
@@ -129,6 +131,7 @@ public:
         out.over_front_x_m = over_front_x_m_;
         out.runs = runs_;
         out.steps = steps_;
+        out.settled_steps = settled_steps_;
         out.lane_runs = lane_runs_;
     }
 
@@ -160,7 +163,7 @@ private:
     Scratch scratch_{};
     std::map<double, LaneOutcome> done_;
     std::set<double> running_;
-    std::uint64_t runs_ = 0, steps_ = 0, lane_runs_ = 0;
+    std::uint64_t runs_ = 0, steps_ = 0, settled_steps_ = 0, lane_runs_ = 0;
     double over_front_x_m_ = 0.0;
     bool first_claimed_ = false;
     std::atomic<std::uint64_t> generation_{0};  // written under the mutex, read without it
@@ -178,8 +181,13 @@ template <typename S>
 class CoreRun {
 public:
     CoreRun(const VehicleParams& params, const ModelFeatures& features, const RoadSource<S>& road,
-            const ComfortRunConfig& config, const MetricConfig& metric)
-        : params_(params), features_(features), road_(road), config_(config), metric_(metric) {
+            const ComfortRunConfig& config, const MetricConfig& metric, bool settle)
+        : params_(params),
+          features_(features),
+          road_(road),
+          config_(config),
+          metric_(metric),
+          settled_(params, features, road, config.dt_s, metric.metric == ComfortMetric::iso2631, settle) {
         if (metric.metric == ComfortMetric::iso2631) wk_.design(kWeightingWk, config.dt_s);
     }
 
@@ -204,7 +212,8 @@ private:
             o.failed = true;
             return o;
         }
-        while (!run.finished()) o.steps += run.advance(UINT64_MAX);
+        o.settled_steps = settled_.finish(run);
+        o.steps = run.steps_done() + o.settled_steps;
         o.exceeded = run.exceeded();
         o.peak_level = run.peak_level();
         if (o.exceeded) o.over_front_x_m = static_cast<double>(run.simulation().front_x_m());
@@ -217,6 +226,7 @@ private:
     ComfortRunConfig config_;
     MetricConfig metric_;
     WeightingCoefficients<S> wk_{};
+    SettledRun<S> settled_;
 };
 
 template <typename S, int W>
@@ -230,7 +240,7 @@ std::uint64_t work(Speculation& spec, LaneRuns<S, W>& lanes, CoreRun<S>* core,
         if (core != nullptr && spec.claim_first(first)) {
             lock.unlock();
             const LaneOutcome o = core->run(first);
-            core_steps += o.steps;
+            core_steps += o.steps - o.settled_steps;
             lock.lock();
             spec.finish(first, o);
             spec.changed.notify_all();
@@ -282,7 +292,7 @@ std::uint64_t work(Speculation& spec, LaneRuns<S, W>& lanes, CoreRun<S>* core,
 template <typename S>
 bool batched_limit_search(const VehicleParams& params, const ModelFeatures& features,
                           const RoadSource<S>& road, const LimitSearchConfig& config, const SpeedBand& band,
-                          unsigned threads, BatchedLimit& out) {
+                          unsigned threads, BatchedLimit& out, bool settle) {
     constexpr int W = kLaneWidth<S>;
     ComfortRunConfig run = config.run;
     run.stop_at_limit = true;  // as ComfortLimitSearch::start
@@ -291,12 +301,13 @@ bool batched_limit_search(const VehicleParams& params, const ModelFeatures& feat
     for (unsigned t = 0; t < threads; ++t) {
         lanes.push_back(std::make_unique<LaneRuns<S, W>>());
         if (!lanes.back()->setup(params, features, road, run, config.metric)) return false;
+        lanes.back()->allow_settling(settle);
     }
     // On two threads and more the first thread to look takes the first run to
     // the core (one CoreRun: it is claimed once) while the others' lanes run
     // ahead; on one, the lanes must.
     std::unique_ptr<CoreRun<S>> core;
-    if (threads > 1) core = std::make_unique<CoreRun<S>>(params, features, road, run, config.metric);
+    if (threads > 1) core = std::make_unique<CoreRun<S>>(params, features, road, run, config.metric, settle);
     Speculation spec(config.sweep, band);
     std::atomic<std::uint64_t> lane_steps{0}, core_steps{0};
     std::vector<SpreadThread> pool;
@@ -313,9 +324,9 @@ bool batched_limit_search(const VehicleParams& params, const ModelFeatures& feat
 
 template bool batched_limit_search<double>(const VehicleParams&, const ModelFeatures&,
                                            const RoadSource<double>&, const LimitSearchConfig&,
-                                           const SpeedBand&, unsigned, BatchedLimit&);
+                                           const SpeedBand&, unsigned, BatchedLimit&, bool);
 template bool batched_limit_search<float>(const VehicleParams&, const ModelFeatures&,
                                           const RoadSource<float>&, const LimitSearchConfig&,
-                                          const SpeedBand&, unsigned, BatchedLimit&);
+                                          const SpeedBand&, unsigned, BatchedLimit&, bool);
 
 }  // namespace halftruck::host

@@ -25,6 +25,9 @@ struct BatchedLimit {
     double over_front_x_m = 0.0;
     std::uint64_t runs = 0;   // the runs the core's search makes
     std::uint64_t steps = 0;  // and their model steps
+    // Of those steps, the ones not run: their runs had settled, and neither
+    // verdict nor peak could change (settled_tail.hpp).
+    std::uint64_t settled_steps = 0;
     // The work done: every run, the ones run ahead and not asked for included
     // (lane_runs), the steps in lanes and those of the runs the core ran alone
     // (the search's first run, on two threads and more).
@@ -39,16 +42,17 @@ constexpr int kLaneWidth = sizeof(S) == 8 ? 8 : 16;
 
 // False, with nothing run, when the runs cannot go in lanes (a window or step
 // the lanes do not take): run the core's search instead. threads >= 1.
+// `settle` false runs every run to its end (for measuring what settling saves).
 template <typename S>
 bool batched_limit_search(const VehicleParams& params, const ModelFeatures& features,
                           const RoadSource<S>& road, const LimitSearchConfig& config, const SpeedBand& band,
-                          unsigned threads, BatchedLimit& out);
+                          unsigned threads, BatchedLimit& out, bool settle = true);
 
 extern template bool batched_limit_search<double>(const VehicleParams&, const ModelFeatures&,
                                                   const RoadSource<double>&, const LimitSearchConfig&,
-                                                  const SpeedBand&, unsigned, BatchedLimit&);
+                                                  const SpeedBand&, unsigned, BatchedLimit&, bool);
 extern template bool batched_limit_search<float>(const VehicleParams&, const ModelFeatures&,
                                                  const RoadSource<float>&, const LimitSearchConfig&,
-                                                 const SpeedBand&, unsigned, BatchedLimit&);
+                                                 const SpeedBand&, unsigned, BatchedLimit&, bool);
 
 }  // namespace halftruck::host

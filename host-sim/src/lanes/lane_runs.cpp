@@ -2,6 +2,8 @@
 // as in the scalar build, so every lane is the core's run bit for bit.
 #include "lanes/lane_runs.hpp"
 
+#include <limits>
+
 #include "halftruck/comfort/ride_comfort.hpp"
 #include "halftruck/model/run_length.hpp"
 
@@ -37,6 +39,9 @@ bool LaneRuns<S, W>::setup(const VehicleParams& params, const ModelFeatures& fea
             return false;
         limit_sum_ = lit<Sq>(metric.limit_mps2 * metric.limit_mps2 * static_cast<double>(window_entries_));
     }
+    can_settle_ =
+        !weighted_ && tail_.setup(params, features) && SettledTail::level_from(road, level_from_m_, level_m_);
+    settle_ = can_settle_;
     h_ = lit<S>(config.dt_s);
     half_h_ = lit<S>(0.5 * config.dt_s);
     sixth_h_ = lit<S>(config.dt_s / 6.0);
@@ -71,6 +76,9 @@ bool LaneRuns<S, W>::start(int l, double speed_kmh, LaneOutcome& failed) {
     lane.wk.reset();
     lane.peak_sum = lit<Sq>(0.0);
     lane.exceeded = false;
+    lane.level_from_steps = settle_ ? SettledTail::level_from_steps(level_from_m_, wheelbase_m_, start_m,
+                                                                    config_.dt_s, speed_mps, kMaxRunSteps)
+                                    : UINT64_MAX;
     speed_[l] = lit<S>(speed_mps);
     // At rest in equilibrium: the core's own evaluation of the first sample.
     const VehicleState<S> rest{};
@@ -103,6 +111,26 @@ template <typename S, int W>
     const Sq sum = lane.rms.sum_of_squares();
     if (sum > lane.peak_sum) lane.peak_sum = sum;
     if (sum > limit_sum_) lane.exceeded = true;
+}
+
+// SettledTail::settled for this lane's run now.
+template <typename S, int W>
+bool LaneRuns<S, W>::settled(int l) const {
+    const Lane& lane = lane_[l];
+    TailState y;
+    y.z_m = static_cast<double>(y_.v[0][l]);
+    y.theta_rad = static_cast<double>(y_.v[1][l]);
+    y.zf_m = static_cast<double>(y_.v[2][l]);
+    y.zr_m = static_cast<double>(y_.v[3][l]);
+    y.vz_mps = static_cast<double>(y_.v[4][l]);
+    y.vtheta_radps = static_cast<double>(y_.v[5][l]);
+    y.vzf_mps = static_cast<double>(y_.v[6][l]);
+    y.vzr_mps = static_cast<double>(y_.v[7][l]);
+    const std::uint64_t left = lane.total_steps - lane.steps;
+    const std::uint64_t future = left < window_entries_ ? left : window_entries_;
+    return tail_.settled(as_double(lane.rms.sum_of_squares()), as_double(lane.peak_sum),
+                         tail_.energy_j(y, level_m_), future, window_entries_,
+                         static_cast<double>(std::numeric_limits<S>::epsilon()));
 }
 
 template <typename S, int W>
@@ -193,7 +221,11 @@ template <bool NL>
             lane.fraction = end_fraction[l];
             ++lane.steps;
             sample(lane, acc[l]);
-            if (lane.steps >= lane.total_steps || lane.exceeded) {
+            bool settled_now = false;
+            if (settle_ && lane.steps >= lane.level_from_steps && lane.steps % SettledTail::kLookEvery == 0 &&
+                lane.steps < lane.total_steps && !lane.exceeded)
+                settled_now = settled(l);
+            if (lane.steps >= lane.total_steps || lane.exceeded || settled_now) {
                 lane.active = false;
                 lane.finished = true;
                 lane.outcome.failed = false;
@@ -205,7 +237,8 @@ template <bool NL>
                 else
                     lane.outcome.peak_level =
                         mean_square > 0.0 ? rcl_db_of_mean_square(mean_square) : -__builtin_huge_val();
-                lane.outcome.steps = lane.steps;
+                lane.outcome.steps = settled_now ? lane.total_steps : lane.steps;
+                lane.outcome.settled_steps = settled_now ? lane.total_steps - lane.steps : 0;
                 lane.outcome.over_front_x_m = static_cast<double>(position(lane.front));
                 any_finished = true;
             }

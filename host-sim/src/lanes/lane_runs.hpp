@@ -19,17 +19,19 @@
 #include "halftruck/road/road_source.hpp"
 #include "lanes/lane_model.hpp"
 #include "lanes/lane_road_lookup.hpp"
+#include "lanes/settled_tail.hpp"
 #include "ride/ride_run.hpp"
 
 namespace halftruck::host {
 
 // What one finished run gives a limit search.
 struct LaneOutcome {
-    bool failed = false;      // the run could not start (ComfortRun::start not ok)
-    bool exceeded = false;    // its running RMS went over the limit
-    double peak_level = 0.0;  // its peak in its metric's unit: the RCL in dB, or the MTVV in m/s^2
-    std::uint64_t steps = 0;
-    double over_front_x_m = 0.0;  // the front axle where it went over (exceeded)
+    bool failed = false;              // the run could not start (ComfortRun::start not ok)
+    bool exceeded = false;            // its running RMS went over the limit
+    double peak_level = 0.0;          // its peak in its metric's unit: the RCL in dB, or the MTVV in m/s^2
+    std::uint64_t steps = 0;          // the core's run's: a settled run's whole length
+    double over_front_x_m = 0.0;      // the front axle where it went over (exceeded)
+    std::uint64_t settled_steps = 0;  // of `steps`, those not run: the run had settled (settled_tail.hpp)
 };
 
 // RunningRms (running_rms.hpp) of one lane, blocks of one sample, its ring
@@ -90,6 +92,9 @@ public:
     // machine's vector width (AVX-512, AVX2 or SSE2: lane_runs.cpp).
     std::uint64_t advance(std::uint64_t max_steps);
     bool finished(int lane) const { return lane_[lane].finished; }
+    // Runs judged by the RCL end once settled (settled_tail.hpp) unless this
+    // is false; set before start().
+    void allow_settling(bool on) { settle_ = on && can_settle_; }
     const LaneOutcome& outcome(int lane) const { return lane_[lane].outcome; }
 
     // The loop advance() dispatches to (public for the dispatch only).
@@ -112,10 +117,12 @@ private:
         WeightingHistory<S> wk{};  // the Wk filter's history (judged by ISO 2631-1)
         Sq peak_sum = 0;
         bool exceeded = false;
+        std::uint64_t level_from_steps = UINT64_MAX;  // from this step both wheels are on level road for good
         LaneOutcome outcome{};
     };
 
     [[gnu::always_inline]] inline void sample(Lane& lane, S acc);
+    bool settled(int l) const;
     static P position(RoadPosition x) {
         P p;
         as_position(x, p);
@@ -133,7 +140,11 @@ private:
     double wheelbase_m_ = 0.0;
     std::size_t window_entries_ = 1;
     Sq limit_sum_ = 0;
-    bool weighted_ = false;          // the ring holds Wk(acc), limit_sum_ is the MTVV's
+    bool weighted_ = false;  // the ring holds Wk(acc), limit_sum_ is the MTVV's
+    SettledTail tail_{};
+    bool can_settle_ = false;  // judged by the RCL, a truck and a road the bound holds for
+    bool settle_ = false;      // runs end once settled
+    double level_from_m_ = 0.0, level_m_ = 0.0;
     WeightingCoefficients<S> wk_{};  // designed for the runs' step
     S h_ = 0, half_h_ = 0, sixth_h_ = 0;
     std::array<Lane, W> lane_{};

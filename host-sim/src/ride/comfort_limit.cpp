@@ -12,6 +12,7 @@
 #include "halftruck/monitor/calibration_range.hpp"
 #include "io/input_text.hpp"
 #include "lanes/batched_limit.hpp"
+#include "lanes/settled_run.hpp"
 #include "ride/host_fixed.hpp"
 
 namespace halftruck::host {
@@ -37,9 +38,12 @@ double core_level_at(const HostRoad& road, const RideRunConfig& base, const Swee
     const LimitSearchConfig config = search_config(base, sweep);
     ComfortRunConfig run = config.run;
     run.stop_at_limit = true;
+    // Ended once settled: its peak is then the whole run's (settled_run.hpp).
+    const SettledRun<T> settled(base.params, base.features, road.source<T>(), run.dt_s,
+                                config.metric.metric == ComfortMetric::iso2631, true);
     const auto level = [&](auto& exact, ComfortRunStatus started) {
         if (started != ComfortRunStatus::ok) return otherwise;
-        while (!exact.finished()) exact.advance(1000000);
+        settled.finish(exact);
         return exact.peak_level();
     };
     if (config.metric.metric == ComfortMetric::iso2631) {
@@ -79,6 +83,7 @@ bool search_in_lanes(const HostRoad& road, const RideRunConfig& base, const Swee
     r.runs = b.runs;
     r.steps = b.steps;
     r.lane_steps = b.lane_steps;
+    r.settled_steps = b.settled_steps;
     r.core_steps = b.core_steps;
     r.threads = threads;
     r.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -17,9 +17,10 @@ struct LimitResult {
     double first_over_kmh = 0.0;
     std::uint64_t runs = 0;
     std::uint64_t steps = 0;
-    std::uint64_t saturations = 0;  // fixed point only
-    std::uint64_t lane_steps = 0;   // the steps run in lanes, those run ahead included (0: no lanes)
-    std::uint64_t core_steps = 0;   // beside the lanes, the steps of runs the core ran alone
+    std::uint64_t saturations = 0;    // fixed point only
+    std::uint64_t lane_steps = 0;     // the steps run in lanes, those run ahead included (0: no lanes)
+    std::uint64_t core_steps = 0;     // beside the lanes, the steps of runs the core ran alone
+    std::uint64_t settled_steps = 0;  // of `steps`, those not run: their runs had settled (lanes only)
     unsigned threads = 1;
     double elapsed_s = 0.0;
 };

@@ -152,7 +152,7 @@ TEST(SettledTail, ALargeAngleTruckWithMountsOffTheCgHeightIsNeverSettled) {
     EXPECT_FALSE(tail.usable());
 }
 
-TEST(SettledTail, ARunWithNoPeakYetNeverSettles) {
+TEST(SettledTail, ARunWithNoPeakYetOrAStateGoneBadNeverSettles) {
     SettledTail tail;
     ASSERT_TRUE(tail.setup(damped_example_truck(), ModelFeatures::nonlinear()));
     EXPECT_FALSE(tail.settled(0.0, 0.0, 0.0, 1000, 1000, 1e-16));
@@ -160,6 +160,12 @@ TEST(SettledTail, ARunWithNoPeakYetNeverSettles) {
     // A window still over its peak's share, or energy enough to reach it, does not.
     EXPECT_FALSE(tail.settled(1.0, 1.0, 0.0, 1000, 1000, 1e-16));
     EXPECT_FALSE(tail.settled(0.5, 1.0, 1.0, 1000, 1000, 1e-16));
+    // A NaN in the state (so in its energy or its window's sum) or an infinite energy.
+    EXPECT_FALSE(tail.settled(0.0, 1.0, __builtin_nan(""), 1000, 1000, 1e-16));
+    EXPECT_FALSE(tail.settled(__builtin_nan(""), 1.0, 0.0, 1000, 1000, 1e-16));
+    EXPECT_FALSE(tail.settled(0.0, 1.0, HUGE_VAL, 1000, 1000, 1e-16));
+    const TailState bad{__builtin_nan(""), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    EXPECT_FALSE(tail.settled(0.0, 1.0, tail.energy_j(bad, 0.0), 1000, 1000, 1e-16));
 }
 
 // The search with settling and without: the same answer, runs and steps,

@@ -87,14 +87,16 @@ public:
     // axle's force beyond its static load, F_i = (S_i - S_i0) + D_i + B_i, at
     // g_i = 1/M + r_p |a_i| / I. Each share of E bounds a part: a spring term
     // of E_s its travel by sqrt(2 E_s / k) (the term is at least k x^2 / 2), a
-    // stop term of E_b its force by sqrt(2 k_b E_b), the kinetic energy K the
+    // stop term of E_b its force by sqrt(2 k_b E_b) (none where the travel
+    // that E allows stays within the clearance), the kinetic energy K the
     // damper's speed by sqrt(2 K r_i), r_i = 1/m_i + 1/M + a_i^2/I. The parts
     // linear in those roots sum to at most sqrt(E * sum of their weights^2)
     // (Cauchy-Schwarz, the shares adding up to at most E); what is left, the
     // non-linear damper's alpha d'^2 and the pitch rate's theta'^2, is at most
     // linear in E.
     double acc_square_bound(double energy_j) const {
-        if (!(energy_j > 0.0)) return 0.0;
+        if (std::isnan(energy_j)) return HUGE_VAL;  // a state gone bad never settles
+        if (!(energy_j > 0.0)) return 0.0;          // at rest (or a rounding below it)
         double weights_squared = 0.0, kinetic_weight = 0.0, quadratic = 0.0;
         for (const Axle& a : axle_) {
             const double g =
@@ -107,7 +109,9 @@ public:
                     : a.spring_npm;
             const double spring = g * slope * std::sqrt(2.0 / a.spring_npm);
             weights_squared += spring * spring;
-            if (f_.bump_stop) weights_squared += g * g * 2.0 * a.bump_npm;
+            // A stop beyond the spring's reach never presses: in the tail,
+            // where E is joules, the 8 cm clearance takes some 1 400 J.
+            if (f_.bump_stop && travel > a.clearance_m) weights_squared += g * g * 2.0 * a.bump_npm;
             kinetic_weight += g * a.damping_nspm * std::sqrt(2.0 * a.rate_per_energy);
             // The rebound's c alpha d'^2, the larger side of the law.
             if (f_.damper)

@@ -16,12 +16,18 @@ struct SpreadThread::State {
     bool restore = false;  // started on one CPU: let it run on every allowed one again
     pthread_t thread{};
     bool joinable = false;
+    int first_cpu = -1;
+    int first_allowed_cpus = 0;
 };
 
 namespace {
 
 void* run(void* arg) {
     auto* s = static_cast<SpreadThread::State*>(arg);
+    s->first_cpu = sched_getcpu();
+    cpu_set_t start;
+    CPU_ZERO(&start);
+    if (sched_getaffinity(0, sizeof start, &start) == 0) s->first_allowed_cpus = CPU_COUNT(&start);
     if (s->restore) sched_setaffinity(0, sizeof s->allowed, &s->allowed);
     try {
         s->body();
@@ -79,6 +85,14 @@ SpreadThread::SpreadThread(SpreadThread&& other) noexcept = default;
 
 SpreadThread::~SpreadThread() {
     join();
+}
+
+int SpreadThread::first_cpu() const {
+    return state_ ? state_->first_cpu : -1;
+}
+
+int SpreadThread::first_allowed_cpus() const {
+    return state_ ? state_->first_allowed_cpus : 0;
 }
 
 void SpreadThread::join() {

@@ -28,6 +28,13 @@ public:
     ~SpreadThread();  // joins
 
     void join();
+    // The CPU the thread's first instruction ran on (before it allowed itself
+    // every CPU again, after which the scheduler may move it at once); -1
+    // until it has run. Read after join().
+    int first_cpu() const;
+    // How many CPUs it was allowed at its first instruction: 1 when it was
+    // placed, before it allowed itself every CPU again. Read after join().
+    int first_allowed_cpus() const;
 
     struct State;
 

@@ -24,26 +24,24 @@
 namespace halftruck::host {
 namespace {
 
+template <typename S>
 struct TailCase {
     std::string name;
     VehicleParams truck;
     ModelFeatures features;
-    RoadSource<double> road;
+    RoadSource<S> road;
     double speed_kmh;
 };
 
-TailState tail_state_of(const VehicleState<double>& v) {
-    return {v.z_m, v.theta_rad, v.zf_m, v.zr_m, v.vz_mps, v.vtheta_radps, v.vzf_mps, v.vzr_mps};
-}
-
 // The smallest ratio of the bound to the largest later square over the tail.
-double smallest_bound_ratio(const TailCase& c) {
+template <typename S>
+double smallest_bound_ratio(const TailCase<S>& c) {
     SettledTail tail;
     EXPECT_TRUE(tail.setup(c.truck, c.features));
     double level_from_m = 0.0, level_m = 0.0;
     EXPECT_TRUE(SettledTail::level_from(c.road, level_from_m, level_m));
     const double dt = 0.001, speed_mps = c.speed_kmh / 3.6, start_m = default_start_m(c.road);
-    RideSimulation<double> sim;
+    RideSimulation<S> sim;
     EXPECT_TRUE(sim.initialize(c.truck, c.features, c.road, speed_mps, dt, start_m).ok());
     const std::uint64_t from = SettledTail::level_from_steps(level_from_m, c.truck.wheelbase_m(), start_m, dt,
                                                              speed_mps, kMaxRunSteps);
@@ -54,8 +52,8 @@ double smallest_bound_ratio(const TailCase& c) {
         sim.step();
         if (n < from) continue;
         EXPECT_GE(static_cast<double>(sim.rear_x_m()), level_from_m) << c.name << ": the level road's start";
-        bound.push_back(tail.acc_square_bound(tail.energy_j(tail_state_of(sim.state()), level_m)));
-        const double acc = sim.current().comfort_acc_mps2;
+        bound.push_back(tail.acc_square_bound(tail.energy_j(tail_state(sim.state()), level_m)));
+        const auto acc = static_cast<double>(sim.current().comfort_acc_mps2);
         square.push_back(acc * acc);
     }
     double later = 0.0, smallest = HUGE_VAL;
@@ -67,7 +65,9 @@ double smallest_bound_ratio(const TailCase& c) {
     return smallest;
 }
 
-std::vector<TailCase> tail_cases() {
+template <typename S>
+std::vector<TailCase<S>> tail_cases() {
+    const auto h = [](double m) { return lit<typename Quantities<S>::length>(m); };
     const VehicleParams damped = damped_example_truck(), paper = paper_truck();
     const ModelFeatures nl = ModelFeatures::nonlinear(), linear = ModelFeatures::linear();
     VehicleParams off_cg = damped;  // a seat ahead of and above the CG
@@ -78,30 +78,40 @@ std::vector<TailCase> tail_cases() {
     mounts.rear_mount_z_m = -0.2;
     ModelFeatures small_angle = nl;
     small_angle.large_angle = false;
-    const RoadSource<double> hump = RoadSource<double>::half_sine(0.06, 10.0, 1.0);
-    std::vector<TailCase> cases;
+    const RoadSource<S> hump = RoadSource<S>::half_sine(h(0.06), 10.0, 1.0);
+    std::vector<TailCase<S>> cases;
     for (double v : {5.0, 15.0, 25.0, 40.0, 90.0})
         cases.push_back({"damped truck, hump 0.06 x 10 m, " + std::to_string(static_cast<int>(v)) + " km/h",
                          damped, nl, hump, v});
     cases.push_back({"paper truck (under 1 % damped), the hump at 25 km/h", paper, nl, hump, 25.0});
     cases.push_back({"paper truck, half-sine 0.1 x 1 m at 30 km/h: wheels off the road", paper, nl,
-                     RoadSource<double>::half_sine(0.1, 1.0, 1.0), 30.0});
+                     RoadSource<S>::half_sine(h(0.1), 1.0, 1.0), 30.0});
     cases.push_back({"damped truck, half-sine 0.25 x 2 m at 40 km/h: bump stops and lift-off", damped, nl,
-                     RoadSource<double>::half_sine(0.25, 2.0, 1.0), 40.0});
+                     RoadSource<S>::half_sine(h(0.25), 2.0, 1.0), 40.0});
     cases.push_back({"linear model, the hump at 25 km/h", damped, linear, hump, 25.0});
     cases.push_back({"a comfort point 2.5 m ahead, 1 m up, the hump at 25 km/h", off_cg, nl, hump, 25.0});
     cases.push_back(
         {"small angles, mounts off the CG's height, the hump at 25 km/h", mounts, small_angle, hump, 25.0});
     cases.push_back({"damped truck, trapezoid 0.1 x 3 m at 60 km/h", damped, nl,
-                     RoadSource<double>::trapezoid(0.1, 3.0, 1.0, 1.0), 60.0});
+                     RoadSource<S>::trapezoid(h(0.1), 3.0, 1.0, 1.0), 60.0});
     return cases;
 }
 
 TEST(SettledTail, BoundsEveryLaterAccelerationOnceTheRoadIsLevel) {
-    for (const TailCase& c : tail_cases()) {
+    for (const TailCase<double>& c : tail_cases<double>()) {
         const double ratio = smallest_bound_ratio(c);
         EXPECT_GE(ratio, 1.0) << c.name;
         std::printf("  %-80s bound / later max >= %.1f\n", c.name.c_str(), ratio);
+    }
+}
+
+// The float lanes' and float core runs' trajectories are float's: the bound,
+// worked out in double from their state, holds for them too.
+TEST(SettledTail, BoundsEveryLaterAccelerationOfAFloatRun) {
+    for (const TailCase<float>& c : tail_cases<float>()) {
+        const double ratio = smallest_bound_ratio(c);
+        EXPECT_GE(ratio, 1.0) << c.name << ", float";
+        std::printf("  %-80s float: >= %.1f\n", c.name.c_str(), ratio);
     }
 }
 
@@ -117,8 +127,8 @@ TEST(SettledTail, ARoadThatEndsHigherIsLevelAtItsLastHeight) {
     EXPECT_EQ(from_m, 30.0);
     EXPECT_EQ(level_m, 0.05);
     const double ratio =
-        smallest_bound_ratio({"damped truck, 5 cm step up at 30 km/h", damped_example_truck(),
-                              ModelFeatures::nonlinear(), step_up, 30.0});
+        smallest_bound_ratio(TailCase<double>{"damped truck, 5 cm step up at 30 km/h", damped_example_truck(),
+                                              ModelFeatures::nonlinear(), step_up, 30.0});
     EXPECT_GE(ratio, 1.0);
     // At rest on the higher road the truck has no energy left above it.
     SettledTail tail;

@@ -47,11 +47,7 @@ public:
 private:
     template <std::size_t Capacity, std::size_t IsoCapacity>
     bool settled(const ComfortRun<S, Capacity, IsoCapacity>& run) const {
-        const VehicleState<S>& v = run.simulation().state();
-        const TailState y{static_cast<double>(v.z_m),     static_cast<double>(v.theta_rad),
-                          static_cast<double>(v.zf_m),    static_cast<double>(v.zr_m),
-                          static_cast<double>(v.vz_mps),  static_cast<double>(v.vtheta_radps),
-                          static_cast<double>(v.vzf_mps), static_cast<double>(v.vzr_mps)};
+        const TailState y = tail_state(run.simulation().state());
         const std::uint64_t window = run.running_rms().window_entries();
         const std::uint64_t left = run.total_steps() - run.steps_done();
         // The peak sum back from the peak's level, a part in 10^12 low for the

@@ -9,12 +9,13 @@
 // Bregman term per spring, stop and tire, each at most E. From E follow the
 // largest spring travel, damper speed and bump-stop force the truck can still
 // reach, and so the largest comfort-point acceleration A(E) from now on.
-// A run whose running sum of squares, plus A(E)^2 for every sample its window
-// can still take, stays under its peak so far has its peak, and so its
+// A run whose running sum of squares, plus kMargin A(E)^2 for every sample its
+// window can still take, stays under its peak so far has its peak, and so its
 // verdict: its remaining steps need not be run. Host only (the lanes, the
-// limit search's core run); a margin covers what the continuous argument does
-// not: Runge-Kutta's step and the scalar's rounding (tests/host/
-// settled_tail_test.cpp checks the bound against every later sample).
+// limit search's core runs: settled_run.hpp); the margin covers what the
+// continuous argument does not: Runge-Kutta's step and the scalar's rounding
+// (tests/host/settled_tail_test.cpp checks the bound against every later
+// sample).
 #pragma once
 
 #include <cmath>
@@ -23,6 +24,7 @@
 #include "halftruck/model/model_features.hpp"
 #include "halftruck/model/static_equilibrium.hpp"
 #include "halftruck/model/vehicle_params.hpp"
+#include "halftruck/model/vehicle_state.hpp"
 #include "halftruck/road/road_source.hpp"
 
 namespace halftruck::host {
@@ -33,11 +35,20 @@ struct TailState {
     double vz_mps, vtheta_radps, vzf_mps, vzr_mps;
 };
 
+template <typename S>
+TailState tail_state(const VehicleState<S>& v) {
+    return {static_cast<double>(v.z_m),     static_cast<double>(v.theta_rad),
+            static_cast<double>(v.zf_m),    static_cast<double>(v.zr_m),
+            static_cast<double>(v.vz_mps),  static_cast<double>(v.vtheta_radps),
+            static_cast<double>(v.vzf_mps), static_cast<double>(v.vzr_mps)};
+}
+
 class SettledTail {
 public:
     // A^2 is taken this many times over for the step's and the scalar's
-    // departures from the continuous argument: the test finds the bound at
-    // least 10 times the largest later square on every run it makes.
+    // departures from the continuous argument: without it the test finds the
+    // bound at least 1.6 times the largest later square on every run it makes
+    // (the paper truck's; the damped truck's 3.6).
     static constexpr double kMargin = 2.0;
     // A run is looked at this often, in steps: its bound costs a few dozen
     // operations and three square roots.

@@ -61,11 +61,13 @@ def main():
         assert core["limit_kmh"] == lanes["limit_kmh"] and core["steps"] == lanes["steps"], (core, lanes)
         figures["limit"][name] = {
             "limit_kmh": lanes["limit_kmh"], "steps": lanes["steps"], "lane_steps": lanes["lane_steps"],
+            "settled_steps": lanes["settled_steps"],
             "threads": lanes["threads"], "core_search_wall_s": core_wall, "core_search_cpu_s": core_cpu,
             "lanes_wall_s": lanes_wall, "lanes_cpu_s": lanes_cpu, "speed_up": core_wall / lanes_wall}
         print(f"limit, {name}: {lanes['limit_kmh']} km/h; whole process {core_wall * 1e3:.0f} ms one speed at "
               f"a time (--scalar-search), {lanes_wall * 1e3:.0f} ms in lanes on {lanes['threads']} threads: "
-              f"{core_wall / lanes_wall:.1f}x ({lanes['lane_steps']} lane steps for the search's {lanes['steps']})")
+              f"{core_wall / lanes_wall:.1f}x ({lanes['lane_steps']} lane steps for the search's {lanes['steps']}, "
+              f"{lanes['settled_steps']} of them not run: settled)")
 
     route = os.path.join(REPO, "data/routes/demo_route.csv")
     map_wall, map_cpu, map_out = timed([halftruck, "map", "--route-file", route, "--truck", "damped", "--json"], 2)

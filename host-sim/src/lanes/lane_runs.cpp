@@ -126,10 +126,8 @@ bool LaneRuns<S, W>::settled(int l) const {
     y.vtheta_radps = static_cast<double>(y_.v[5][l]);
     y.vzf_mps = static_cast<double>(y_.v[6][l]);
     y.vzr_mps = static_cast<double>(y_.v[7][l]);
-    const std::uint64_t left = lane.total_steps - lane.steps;
-    const std::uint64_t future = left < window_entries_ ? left : window_entries_;
     return tail_.settled(as_double(lane.rms.sum_of_squares()), as_double(lane.peak_sum),
-                         tail_.energy_j(y, level_m_), future, window_entries_,
+                         tail_.energy_j(y, level_m_), lane.total_steps - lane.steps, window_entries_,
                          static_cast<double>(std::numeric_limits<S>::epsilon()));
 }
 

@@ -8,7 +8,6 @@
 #include <limits>
 
 #include "halftruck/comfort/comfort_run.hpp"
-#include "halftruck/comfort/ride_comfort.hpp"
 #include "halftruck/model/run_length.hpp"
 #include "lanes/settled_tail.hpp"
 
@@ -47,16 +46,10 @@ public:
 private:
     template <std::size_t Capacity, std::size_t IsoCapacity>
     bool settled(const ComfortRun<S, Capacity, IsoCapacity>& run) const {
-        const TailState y = tail_state(run.simulation().state());
-        const std::uint64_t window = run.running_rms().window_entries();
-        const std::uint64_t left = run.total_steps() - run.steps_done();
-        // The peak sum back from the peak's level, a part in 10^12 low for the
-        // round trip through the logarithm.
-        const double peak_db = run.peak_rcl_db();
-        const double peak_sum =
-            peak_db > -1e300 ? mean_square_at_db(peak_db) * static_cast<double>(window) * (1.0 - 1e-12) : 0.0;
-        return tail_.settled(as_double(run.running_rms().sum_of_squares()), peak_sum,
-                             tail_.energy_j(y, level_m_), left < window ? left : window, window,
+        return tail_.settled(as_double(run.running_rms().sum_of_squares()),
+                             as_double(run.peak_sum_of_squares()),
+                             tail_.energy_j(tail_state(run.simulation().state()), level_m_),
+                             run.total_steps() - run.steps_done(), run.running_rms().window_entries(),
                              static_cast<double>(std::numeric_limits<S>::epsilon()));
     }
 

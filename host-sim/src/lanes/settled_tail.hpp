@@ -23,6 +23,7 @@
 
 #include "halftruck/model/model_features.hpp"
 #include "halftruck/model/static_equilibrium.hpp"
+#include "halftruck/model/suspension_force.hpp"
 #include "halftruck/model/vehicle_params.hpp"
 #include "halftruck/model/vehicle_state.hpp"
 #include "halftruck/road/road_source.hpp"
@@ -138,13 +139,14 @@ public:
 
     // Whether a run can end now with its peak: its window's sum of squares
     // `sum_now`, the peak sum so far (a positive one: a run that has not moved
-    // never settles), `future_samples` the samples its window can still take
-    // (the fewer of the window's and the run's left), `epsilon` the scalar's:
-    // its running sums' rounding over a window of `window_entries`, and an
-    // acceleration of 64 roundings of gravity for the forces' own.
-    bool settled(double sum_now, double peak_sum, double energy_j, std::uint64_t future_samples,
+    // never settles), `samples_left` the run's samples to come (its window
+    // takes at most `window_entries` of them), `epsilon` the scalar's: its
+    // running sums' rounding over the window, and an acceleration of 64
+    // roundings of gravity for the forces' own.
+    bool settled(double sum_now, double peak_sum, double energy_j, std::uint64_t samples_left,
                  std::uint64_t window_entries, double epsilon) const {
         if (!(peak_sum > 0.0)) return false;
+        const std::uint64_t future_samples = samples_left < window_entries ? samples_left : window_entries;
         const double acc = std::sqrt(acc_square_bound(energy_j)) + 64.0 * epsilon * p_.gravity_mps2;
         const double rounding = 8.0 * static_cast<double>(window_entries) * epsilon * peak_sum;
         return sum_now + kMargin * acc * acc * static_cast<double>(future_samples) + rounding <= peak_sum;
@@ -204,13 +206,11 @@ private:
         a.d0_m = e.spring_compression_m;
         a.e0_m = e.tire_compression_m;
         a.clearance_m = clearance_m;
-        a.spring_force0_n = spring_force(a, a.d0_m);
+        a.spring_force0_n =
+            spring_force<double>(k, p_.spring_beta_per_m, a.d0_m, f_.spring);  // the model's law
         a.tire_force0_n = kt * a.e0_m;
         a.rate_per_energy = 1.0 / m + 1.0 / p_.sprung_mass_kg + x_m * x_m / p_.pitch_inertia_kgm2;
         return a;
-    }
-    double spring_force(const Axle& a, double d) const {
-        return a.spring_npm * d * (f_.spring ? 1.0 + p_.spring_beta_per_m * std::fmax(d, 0.0) : 1.0);
     }
     double spring_energy(const Axle& a, double d) const {
         double u = 0.5 * a.spring_npm * d * d;

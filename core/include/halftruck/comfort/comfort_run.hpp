@@ -197,6 +197,8 @@ public:
     const SimSetup& sim_setup() const { return sim_setup_; }
     const RideSimulation<S>& simulation() const { return sim_; }
     const RunningRms<S, RmsCapacity>& running_rms() const { return rms_; }
+    // The largest window sum of squares so far (peak_rcl_db()'s), in the ring's terms.
+    Sq peak_sum_of_squares() const { return peak_sum_; }
 
     // Whether the ISO 2631-1 measures run (ok), or why not; the measures.
     WeightingStatus iso_status() const {
